@@ -1,0 +1,150 @@
+"""Effects of motions on the world: cutting into pieces, the stove's switch, heating and frying.
+
+Seed 000, 4.2 (Figs. 17-20): cut(half) makes two halves, turn on switches the stove on, heat and stir
+fry change the food's state over time.  Cutting replaces the body by two physical half bodies at the
+same place; heating follows a first-order law towards the burner's temperature for the heat level.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pybullet as p
+
+from executor.world import DT, World
+
+__all__ = ["cut_in_half", "switch_stove", "update_heat", "in_container", "HOT", "FRY_TEMP"]
+
+HOT = 120.0
+"""Degrees C above which a pan (or what is in it) counts as ``hot``."""
+FRY_TEMP = 140.0
+"""Food in a pan with oil at least this hot accumulates frying time."""
+
+
+def cut_in_half(world: World, name: str) -> list[str]:
+    """Replace a food body by its two halves, a small gap apart along its long axis (Cut(half))."""
+    body = world.bodies[name]
+    spec = body.spec
+    pos, orn = world.pose(name)
+    gap = float(spec.extra.get("cut", {}).get("gap", 0.012))
+    rot = p.getMatrixFromQuaternion(orn)
+    ax = (rot[0], rot[3], rot[6])
+    world.remove_body(name)
+    pieces = []
+    for k, half in enumerate(("+x", "-x")):
+        sign = 1.0 if half == "+x" else -1.0
+        at = tuple(pos[i] + sign * ax[i] * gap / 2 for i in range(3))
+        piece = f"{name}#{k + 1}"
+        if spec.parts[0].shape == "ellipsoid":
+            world.build_body(piece, spec, at, orn, mesh_half=half, piece_of=name)  # type: ignore[arg-type]
+        else:
+            from executor.props import Part, PropSpec
+
+            part = spec.parts[0]
+            dims = (part.dims[0] / 2, part.dims[1], part.dims[2])
+            half_part = Part(part.shape, dims, (part.at[0], part.at[1], part.at[2]), part.color)
+            hspec = PropSpec(**{**spec.__dict__, "parts": (half_part,), "mass": spec.mass / 2})
+            at2 = tuple(pos[i] + sign * ax[i] * (gap / 2 + dims[0] / 2) for i in range(3))
+            world.build_body(piece, hspec, at2, orn, piece_of=name)  # type: ignore[arg-type]
+        world.state.temperature[piece] = world.state.temperature.get(name, 20.0)
+        pieces.append(piece)
+    world.pieces[name] = pieces
+    states = world.state.states.setdefault(name, set())
+    states.discard("whole")
+    states.add("cut_half")
+    return pieces
+
+
+def switch_stove(world: World, name: str, on: bool, level: str = "high") -> None:
+    """Turn a stove on or off: its state and the burner's colour."""
+    states = world.state.states.setdefault(name, set())
+    states.discard("on" if not on else "off")
+    states.add("on" if on else "off")
+    if on:
+        world.state.heat_level[name] = world.state.heat_level.get(name, level)
+    body = world.bodies[name]
+    color = (0.95, 0.25, 0.05, 1) if on else (0.45, 0.1, 0.1, 1)
+    p.changeVisualShape(body.id, -1, shapeIndex=1, rgbaColor=color, physicsClientId=world.sim)
+
+
+def in_container(world: World, body_id: int, container: str) -> bool:
+    """Whether a body's centre lies inside a container's wall, above its bottom."""
+    if container not in world.bodies:
+        return False
+    spec = world.bodies[container].spec
+    radius = spec.inner_radius
+    if radius is None:
+        return False
+    (cx, cy, cz), corn = world.pose(container)
+    (x, y, z), _ = p.getBasePositionAndOrientation(body_id, physicsClientId=world.sim)
+    up = p.getMatrixFromQuaternion(corn)[8]
+    if up < 0.8:
+        return False
+    return math.hypot(x - cx, y - cy) < radius and cz - 0.01 < z < cz + spec.height + 0.03
+
+
+def _on_burner(world: World, stove: str, pan: str) -> bool:
+    spec = world.bodies[stove].spec
+    (sx, sy, _), sorn = world.pose(stove)
+    yaw = p.getEulerFromQuaternion(sorn)[2]
+    bx, by, bz = spec.support or (0.0, 0.0, spec.height)
+    cx = sx + math.cos(yaw) * bx - math.sin(yaw) * by
+    cy = sy + math.sin(yaw) * bx + math.cos(yaw) * by
+    (x, y, z), _ = world.pose(pan)
+    return math.hypot(x - cx, y - cy) < 0.07 and abs(z - bz) < 0.02
+
+
+def update_heat(world: World, seconds: float = DT) -> None:
+    """Heat flow for ``seconds``: burners heat the pans on them, pans heat what is in them, food fries.
+
+    First-order towards the burner temperature of the heat level (time constant 2 s, a compressed
+    kitchen clock); food fries while in a hot pan with oil (Heat, Fry, StirFry of seed 000, 4.2).
+    """
+    st = world.state
+    stoves = [n for n, b in world.bodies.items() if b.spec.kind == "appliance"]
+    pans = [n for n, b in world.bodies.items() if b.spec.kind == "container"]
+    for pan in pans:
+        target = 20.0
+        for stove in stoves:
+            if "on" in st.states.get(stove, ()) and _on_burner(world, stove, pan):
+                levels = world.bodies[stove].spec.extra.get("heat", {})
+                target = float(levels.get(st.heat_level.get(stove, "high"), 240.0))
+        t = st.temperature.get(pan, 20.0)
+        t += (target - t) * min(1.0, seconds / 2.0)
+        st.temperature[pan] = t
+        _set_hot(world, pan, t)
+        contents = [
+            n for n in list(world.bodies) + list(world.particles) if n != pan and _contained(world, n, pan)
+        ]
+        has_oil = any(n in world.particles for n in contents)
+        for n in contents:
+            tn = st.temperature.get(n, 20.0)
+            tn += (t - tn) * min(1.0, seconds / 1.0)
+            st.temperature[n] = tn
+            _set_hot(world, n, tn)
+            body = world.bodies.get(n)
+            if body is not None and body.spec.kind == "food" and has_oil and tn >= FRY_TEMP:
+                key = body.piece_of or n
+                st.cooked[key] = st.cooked.get(key, 0.0) + seconds
+                done = float(body.spec.extra.get("fry", {}).get("done", 3.0))
+                if st.cooked[key] >= done:
+                    states = st.states.setdefault(key, set())
+                    states.discard("raw")
+                    states.add("fried")
+
+
+def _contained(world: World, name: str, container: str) -> bool:
+    ids = world.particles.get(name) or ([world.bodies[name].id] if name in world.bodies else [])
+    if not ids:
+        return False
+    inside = sum(in_container(world, i, container) for i in ids)
+    return inside * 2 > len(ids)
+
+
+def _set_hot(world: World, name: str, temp: float) -> None:
+    key = world.bodies[name].piece_of if name in world.bodies and world.bodies[name].piece_of else name
+    states = world.state.states.setdefault(key, set())
+    if temp >= HOT:
+        states.add("hot")
+    elif temp < HOT - 20:
+        states.discard("hot")

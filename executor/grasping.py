@@ -1,0 +1,668 @@
+"""Grasping and the manipulation skills built on it: pick, place, pour, cut, press, stir.
+
+Seed 000, 3.4: several grasp poses per tool with priorities (Fig. 14); the executor perceives the tool,
+takes the highest-priority grasp pose whose IK solves without collision, then plans with RRT-Connect.
+An object counts as held only after both fingers touch it; a fixed constraint then keeps it in the hand
+until it is released.
+
+Skills are generators: they plan (IK, RRT-Connect) when they run and yield actions (:class:`Move`,
+:class:`Fingers`, :class:`Wait`) that the scheduler in :mod:`executor.run` carries out in the physics
+simulation, interleaving the actions of both arms so that they move at the same time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Generator
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pybullet as p
+
+from executor.effects import cut_in_half, in_container, switch_stove
+from executor.failures import (
+    EffectFailed,
+    GraspFailed,
+    IKUnsolvable,
+    NoCollisionFreeGrasp,
+    ObjectDropped,
+    ObjectNotPerceived,
+)
+from executor.motion import (
+    CollisionChecker,
+    PlanStats,
+    Trajectory,
+    cartesian_path,
+    compose,
+    interpolate_poses,
+    invert,
+    offset,
+    plan_path,
+    solve_ik,
+    time_parameterise,
+)
+from executor.observe import support_of
+from executor.perception import perceive_object
+from executor.props import GraspPose
+from executor.world import HOME, Pose, World
+
+__all__ = ["Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
+
+
+@dataclass
+class Move:
+    """Follow a trajectory; ``replan`` rebuilds it from the arm's current state (after waiting)."""
+
+    traj: Trajectory
+    replan: Callable[[], Trajectory] | None = None
+
+
+@dataclass
+class Fingers:
+    hand: str
+    width: float
+    seconds: float = 0.6
+    force: float = 40.0
+
+
+@dataclass
+class Wait:
+    seconds: float
+
+
+Action = Move | Fingers | Wait
+SkillGen = Generator[Action, Any, Any]
+
+
+def grasp_world_pose(obj_pose: Pose, grasp: GraspPose) -> Pose:
+    """The grasp point's world pose for an object pose and a grasp pose in the object frame."""
+    q = p.getQuaternionFromEuler(tuple(math.radians(a) for a in grasp.rpy))
+    return compose(obj_pose, (grasp.at, tuple(q)))  # type: ignore[arg-type]
+
+
+def choose_grasp(
+    world: World,
+    hand: str,
+    name: str,
+    obj_pose: Pose,
+    *,
+    unit: str | None = None,
+    rng: np.random.Generator | None = None,
+    held: str | None = None,
+    approach: float = 0.1,
+) -> tuple[GraspPose, tuple[float, ...], tuple[float, ...], Pose]:
+    """Highest-priority grasp pose whose IK solves and is collision free (seed 000, 3.4).
+
+    Returns the grasp, the pre-grasp and grasp configurations and the grasp pose.  Raises
+    NoCollisionFreeGrasp (some IK solved, all collided) or IKUnsolvable (no IK at all).
+    """
+    spec = world.bodies[name].spec
+    support = support_of(world, world.bodies[name].id)
+    allow = {name} | ({support} if support else set()) | {"table"}
+    touch = CollisionChecker(world, hand, allow=allow, held=held)
+    free = CollisionChecker(world, hand, held=held)
+    any_ik = False
+    for g in spec.grasps_by_priority():
+        pose = grasp_world_pose(obj_pose, g)
+        pre = offset(pose, dz=approach)
+        q_pre = solve_ik(world, hand, pre, HOME, checker=free, rng=rng)
+        if q_pre is None:
+            any_ik = any_ik or solve_ik(world, hand, pre, HOME, rng=rng, restarts=2) is not None
+            continue
+        any_ik = True
+        q_grasp = solve_ik(world, hand, pose, q_pre, checker=touch, restarts=2, rng=rng)
+        if q_grasp is None or float(np.max(np.abs(np.subtract(q_grasp, q_pre)))) > 0.8:
+            continue
+        return g, q_pre, q_grasp, pose
+    if any_ik:
+        raise NoCollisionFreeGrasp(
+            f"every grasp pose of {name} for the {hand} hand is in collision", unit=unit, obj=name
+        )
+    raise IKUnsolvable(f"no grasp pose of {name} is reachable by the {hand} hand", unit=unit, obj=name)
+
+
+@dataclass
+class Skills:
+    """The robot's skills in one world; planning statistics and the grasps used are recorded."""
+
+    world: World
+    seed: int = 0
+    time_limit: float = 1.0
+    attempts: int = 3
+    speed: float = 0.6
+    stats: PlanStats = field(default_factory=PlanStats)
+    grasps: dict[str, dict[str, str]] = field(default_factory=dict)
+    unit_planning: dict[str, float] = field(default_factory=dict)
+    perceived: dict[str, dict[str, float]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.rng = np.random.default_rng(self.seed)
+        self.queries = 0
+        self.known: dict[str, tuple[float, float, float]] = {}
+
+    # --- primitives ---------------------------------------------------------------------------------
+
+    def _timed(self, unit: str, fn: Callable[[], Any]) -> Any:
+        import time
+
+        t0 = time.perf_counter()
+        try:
+            return fn()
+        finally:
+            self.unit_planning[unit] = self.unit_planning.get(unit, 0.0) + time.perf_counter() - t0
+
+    def held(self, hand: str) -> str | None:
+        hold = self.world.holds.get(hand)
+        return hold.name if hold else None
+
+    def perceive(self, name: str, unit: str) -> Pose:
+        from executor.perception import default_cameras
+
+        # look first with the camera over where the object was last seen (or stands in the scene)
+        x = self.known.get(name, (None,))[0]
+        if x is None:
+            base = name.split("#")[0]
+            x = (
+                self.world.scene.position(base)[0]
+                if base in {o.name for o in self.world.scene.objects}
+                else 0.0
+            )
+        cams = sorted(default_cameras(), key=lambda c: abs(c.target[0] - x))
+        det = perceive_object(self.world, name, cams[:1]) or perceive_object(self.world, name, cams[1:])
+        if det is not None:
+            self.known[name] = det.pose[0]
+        if det is None:
+            raise ObjectNotPerceived(f"no camera sees {name}", unit=unit, obj=name)
+        true_pos, true_orn = self.world.pose(name)
+        d = abs(float(np.dot(true_orn, det.pose[1])))
+        self.perceived[f"{unit}:{name}"] = {
+            "error_cm": round(100 * math.dist(true_pos, det.pose[0]), 3),
+            "error_deg": round(math.degrees(2 * math.acos(min(1.0, d))), 2),
+            "marker": det.marker,
+        }
+        return det.pose
+
+    def goto(
+        self, hand: str, q_goal: tuple[float, ...], unit: str, *, allow: set[str] | None = None
+    ) -> SkillGen:
+        """RRT-Connect to a configuration with whatever the hand holds (seed 000, 3.4)."""
+        held = self.held(hand)
+
+        def plan() -> Trajectory:
+            self.queries += 1
+            checker = CollisionChecker(self.world, hand, held=held, allow=allow or ())
+            path = plan_path(
+                checker,
+                self.world.arm_q(hand),
+                q_goal,
+                seed=self.seed * 1000 + self.queries,
+                time_limit=self.time_limit,
+                attempts=self.attempts,
+                stats=self.stats,
+                unit=unit,
+            )
+            return time_parameterise(hand, path, self.world.arms[hand].max_velocity, speed=self.speed)
+
+        traj = self._timed(unit, plan)
+        yield Move(traj, replan=lambda: self._timed(unit, plan))
+
+    def straight(
+        self,
+        hand: str,
+        poses: list[Pose],
+        unit: str,
+        *,
+        allow: set[str],
+        speed: float = 0.25,
+        check: bool = True,
+    ) -> SkillGen:
+        """A straight-line (Cartesian) motion of the grasp point through ``poses``."""
+        held = self.held(hand)
+
+        def plan() -> Trajectory:
+            checker = CollisionChecker(self.world, hand, held=held, allow=allow) if check else None
+            path = cartesian_path(self.world, hand, self.world.arm_q(hand), poses, checker=checker, unit=unit)
+            return time_parameterise(hand, path, self.world.arms[hand].max_velocity, speed=speed)
+
+        yield Move(self._timed(unit, plan))
+
+    def go_home(self, hand: str, unit: str) -> SkillGen:
+        yield from self.goto(hand, HOME, unit)
+
+    def check_held(self, hand: str, name: str, unit: str) -> None:
+        """Detect a dropped object: the fingers must still touch it and it must be near the hand."""
+        w = self.world
+        if w.holds.get(hand) is None or w.holds[hand].name != name:
+            raise ObjectDropped(f"{name} is no longer in the {hand} hand", unit=unit, obj=name)
+        expected = compose(w.ee_pose(hand), w.holds[hand].in_ee)
+        dist = math.dist(expected[0], w.pose(name)[0])
+        fingers = w.finger_contacts(hand, name)
+        if dist > 0.03 or not any(fingers):
+            w.detach(hand)
+            raise ObjectDropped(f"{name} slipped out of the {hand} hand", unit=unit, obj=name)
+
+    # --- skills --------------------------------------------------------------------------------------
+
+    def pick(self, hand: str, name: str, unit: str, *, lift: float = 0.12) -> SkillGen:
+        """Perceive, choose a grasp by priority, approach, close, verify both fingers, lift."""
+        w = self.world
+        pose = self.perceive(name, unit)
+        grasp, q_pre, q_grasp, gpose = self._timed(
+            unit, lambda: choose_grasp(w, hand, name, pose, unit=unit, rng=self.rng, held=self.held(hand))
+        )
+        self.grasps.setdefault(unit, {})[hand] = f"{name}:{grasp.label}"
+        yield Fingers(hand, 0.08, 0.3)
+        yield from self.goto(hand, q_pre, unit)
+        support = support_of(w, w.bodies[name].id)
+        allow = {name, "table"} | ({support} if support else set())
+        yield from self.straight(
+            hand, interpolate_poses(offset(gpose, dz=0.1), gpose, 0.01), unit, allow=allow
+        )
+        yield Fingers(hand, 0.0, 0.7)
+        left, right = w.finger_contacts(hand, name)
+        if not (left and right):
+            raise GraspFailed(
+                f"{name}: fingers of the {hand} hand touch it: {left}, {right}", unit=unit, obj=name
+            )
+        hold = w.attach(hand, name, grasp.label)
+        # plan with the perceived relation of object and hand, not the simulator's
+        hold.in_ee = compose(invert(gpose), pose)
+        if lift > 0:
+            up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=lift), 0.02)
+            yield from self.straight(hand, up, unit, allow=allow | {"table"}, check=False)
+            self.check_held(hand, name, unit)
+
+    def place_at(
+        self, hand: str, obj_pose: Pose, unit: str, *, onto: str | None, retreat: bool = True
+    ) -> SkillGen:
+        """Put the held object down with its frame at ``obj_pose`` (on a place or on/in an object)."""
+        w = self.world
+        hold = w.holds[hand]
+        name = hold.name
+        ee_goal = compose(obj_pose, invert(hold.in_ee))
+        pre = offset(ee_goal, dz=0.12)
+        checker = CollisionChecker(w, hand, held=name)
+        q_pre = self._timed(unit, lambda: solve_ik(w, hand, pre, HOME, checker=checker, rng=self.rng))
+        if q_pre is None:
+            raise IKUnsolvable(
+                f"cannot reach above the spot for {name} with the {hand} hand", unit=unit, obj=name
+            )
+        yield from self.goto(hand, q_pre, unit)
+        self.check_held(hand, name, unit)
+        allow = {"table"} | ({onto} if onto else set()) | set(self._contents(onto))
+        down = interpolate_poses(w.ee_pose(hand), offset(ee_goal, dz=0.008), 0.01)
+        yield from self.straight(hand, down, unit, allow=allow)
+        self.check_held(hand, name, unit)
+        yield Fingers(hand, 0.08, 0.5)
+        w.detach(hand)
+        yield Wait(0.3)
+        if retreat:
+            up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
+            yield from self.straight(hand, up, unit, allow=allow | {name}, check=False)
+
+    def _contents(self, container: str | None) -> list[str]:
+        if container is None:
+            return []
+        w = self.world
+        return [n for n, b in w.bodies.items() if n != container and in_container(w, b.id, container)]
+
+    def spot_on(self, name: str, target: str, unit: str) -> tuple[Pose, str | None]:
+        """Where an object goes: the support spot of a target object, or a free spot of a place."""
+        w = self.world
+        yaw = p.getEulerFromQuaternion(w.pose(name)[1])[2]
+        if target in w.scene.places:
+            # a place with a fixed appliance that things stand on (the stove): put it on the appliance
+            for obj in w.scene.objects:
+                b = w.bodies.get(obj.name)
+                if (
+                    obj.place == target
+                    and b is not None
+                    and b.spec.fixed
+                    and b.spec.support
+                    and obj.name != name
+                ):
+                    target = obj.name
+                    break
+        if target in w.bodies:
+            tpose = self.perceive(target, unit) if w.bodies[target].spec.marker else w.pose(target)
+            spec = w.bodies[target].spec
+            sx, sy, sz = spec.support or (0.0, 0.0, spec.height)
+            at = compose(tpose, ((sx, sy, sz + 0.004), (0, 0, 0, 1)))
+            tyaw = p.getEulerFromQuaternion(tpose[1])[2]
+            keep = yaw if w.bodies[name].spec.kind != "food" else tyaw
+            return (at[0], tuple(p.getQuaternionFromEuler((0, 0, keep)))), target  # type: ignore[return-value]
+        if target in w.scene.places:
+            return (self.free_spot(name, target, yaw), tuple(p.getQuaternionFromEuler((0, 0, yaw)))), None  # type: ignore[return-value]
+        raise EffectFailed(f"{target!r} is neither an object nor a place of the scene", unit=unit, obj=name)
+
+    def free_spot(self, name: str, place: str, yaw: float) -> tuple[float, float, float]:
+        """A free position in a place for an object, nearest the place's centre on the acting side."""
+        w = self.world
+        region = w.scene.places[place]
+        spec = w.bodies[name].spec
+        fx0, fx1, fy0, fy1 = spec.footprint()
+        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
+        hx = (fx1 - fx0) / 2 * c + (fy1 - fy0) / 2 * s
+        hy = (fx1 - fx0) / 2 * s + (fy1 - fy0) / 2 * c
+        off_x = (fx0 + fx1) / 2 * math.cos(yaw) - (fy0 + fy1) / 2 * math.sin(yaw)
+        off_y = (fx0 + fx1) / 2 * math.sin(yaw) + (fy0 + fy1) / 2 * math.cos(yaw)
+        boxes = []
+        for other, b in w.bodies.items():
+            if other == name or b.piece_of is not None and False:
+                continue
+            if w.holder_of(other) is not None:
+                continue
+            (ox, oy, _), oorn = w.pose(other)
+            oyaw = p.getEulerFromQuaternion(oorn)[2]
+            a0, a1, b0, b1 = b.spec.footprint()
+            cc, ss = abs(math.cos(oyaw)), abs(math.sin(oyaw))
+            ohx = (a1 - a0) / 2 * cc + (b1 - b0) / 2 * ss
+            ohy = (a1 - a0) / 2 * ss + (b1 - b0) / 2 * cc
+            ocx = ox + (a0 + a1) / 2 * math.cos(oyaw) - (b0 + b1) / 2 * math.sin(oyaw)
+            ocy = oy + (a0 + a1) / 2 * math.sin(oyaw) + (b0 + b1) / 2 * math.cos(oyaw)
+            boxes.append((ocx, ocy, ohx, ohy))
+        boxes += list(getattr(w, "reserved", {}).values())
+        (cx, cy), (sw, sd) = region.center, region.size
+        side = -1.0 if w.holder_of(name) == "left" else 1.0
+        prefer = (cx + side * sw / 4, cy)
+        best = None
+        for i in range(-12, 13):
+            for j in range(-12, 13):
+                x, y = cx + i * 0.02, cy + j * 0.02
+                bx, by = x + off_x, y + off_y
+                if abs(x - cx) > sw / 2 + 0.05 or abs(y - cy) > sd / 2 + 0.05:
+                    continue
+                if any(
+                    abs(bx - ox) < hx + ohx + 0.02 and abs(by - oy) < hy + ohy + 0.02
+                    for ox, oy, ohx, ohy in boxes
+                ):
+                    continue
+                d = math.hypot(x - prefer[0], y - prefer[1])
+                if best is None or d < best[0]:
+                    best = (d, x, y)
+        if best is None:
+            raise EffectFailed(f"no free spot for {name} in {place}", obj=name)
+        if not hasattr(w, "reserved"):
+            w.reserved = {}  # type: ignore[attr-defined]
+        w.reserved[name] = (best[1] + off_x, best[2] + off_y, hx, hy)  # type: ignore[attr-defined]
+        return (best[1], best[2], 0.001)
+
+    def pick_and_place(self, hand: str, name: str, target: str, unit: str) -> SkillGen:
+        """PickAndPlace (seed 000, 4.2): pick an object and put it on a place or into/onto an object."""
+        if self.held(hand) != name:
+            yield from self.pick(hand, name, unit)
+        spot, onto = self.spot_on(name, target, unit)
+        yield from self.place_at(hand, spot, unit, onto=onto)
+        getattr(self.world, "reserved", {}).pop(name, None)
+        yield from self.go_home(hand, unit)
+
+    def grasp(self, hand: str, name: str, unit: str) -> SkillGen:
+        """Grasp (seed 000, 4.2): pick up a tool and hold it ready above the table."""
+        if self.held(hand) != name:
+            yield from self.pick(hand, name, unit, lift=0.15)
+
+    def release(self, hand: str, name: str, target: str | None, unit: str) -> SkillGen:
+        """Release (seed 000, 4.2): put the held tool down in a place (its storage) and open the hand."""
+        if self.held(hand) != name:
+            raise ObjectDropped(f"the {hand} hand does not hold {name} to release", unit=unit, obj=name)
+        place = (
+            target if target and target in self.world.scene.places else self.world.scene.object(name).place
+        )
+        spot, onto = self.spot_on(name, place, unit)
+        yield from self.place_at(hand, spot, unit, onto=onto)
+        getattr(self.world, "reserved", {}).pop(name, None)
+        yield from self.go_home(hand, unit)
+
+    def cut(self, hand: str, food: str, unit: str) -> SkillGen:
+        """Cut(half) (seed 000, 4.2): bring the held knife's blade across the food and cut down through it."""
+        w = self.world
+        knife = self.held(hand)
+        if knife is None:
+            raise EffectFailed(f"the {hand} hand holds no knife to cut {food}", unit=unit, obj=food)
+        fpose = self.perceive(food, unit)
+        fyaw = p.getEulerFromQuaternion(fpose[1])[2]
+        spec = w.bodies[knife].spec
+        blade = spec.extra.get("blade", {"at": [0.065, 0, 0.0]})
+        top = fpose[0][2] + w.bodies[food].spec.height
+        bottom = fpose[0][2]
+        best = None
+        for flip in (0.0, math.pi):
+            kyaw = fyaw + math.pi / 2 + flip
+            korn = p.getQuaternionFromEuler((0, 0, kyaw))
+            bx, by, bz = blade["at"]
+            c, s = math.cos(kyaw), math.sin(kyaw)
+            kpos = (fpose[0][0] - (c * bx - s * by), fpose[0][1] - (s * bx + c * by), top + 0.03 - bz)
+            ee = compose((kpos, tuple(korn)), invert(w.holds[hand].in_ee))  # type: ignore[arg-type]
+            q = solve_ik(w, hand, ee, HOME, checker=CollisionChecker(w, hand, held=knife), rng=self.rng)
+            if q is not None:
+                best = (q, ee)
+                break
+        if best is None:
+            raise IKUnsolvable(f"the {hand} hand cannot hold the knife above {food}", unit=unit, obj=food)
+        q_above, ee_above = best
+        yield from self.goto(hand, q_above, unit)
+        self.check_held(hand, knife, unit)
+        board = support_of(w, w.bodies[food].id)
+        allow = {food, "table"} | ({board} if board else set())
+        touch = ee_above[0][2] - (top + 0.03) + top + 0.004
+        yield from self.straight(
+            hand,
+            interpolate_poses(ee_above, offset(ee_above, dz=touch - ee_above[0][2]), 0.01),
+            unit,
+            allow=allow,
+            speed=0.15,
+        )
+        cut_in_half(w, food)
+        yield Wait(0.2)
+        depth = (top - bottom) + 0.002
+        cur = w.ee_pose(hand)
+        yield from self.straight(
+            hand,
+            interpolate_poses(cur, offset(cur, dz=-depth), 0.01),
+            unit,
+            allow=allow | set(w.pieces.get(food, [])),
+            speed=0.1,
+            check=False,
+        )
+        cur = w.ee_pose(hand)
+        yield from self.straight(
+            hand,
+            interpolate_poses(cur, offset(cur, dz=0.1), 0.02),
+            unit,
+            allow=allow | set(w.pieces.get(food, [])),
+            check=False,
+        )
+        self.check_held(hand, knife, unit)
+
+    def pour(
+        self, hand: str, source: str, target: str, unit: str, *, tilt_deg: float | None = None
+    ) -> SkillGen:
+        """Pour (seed 000, 4.2): tilt the source above the target so its contents fall in; put it back."""
+        w = self.world
+        contents = [
+            n
+            for n in list(w.pieces) + list(w.particles) + list(w.bodies)
+            if n != source and self._on_or_in(n, source)
+        ]
+        start_pose = w.pose(source)
+        if self.held(hand) != source:
+            yield from self.pick(hand, source, unit, lift=0.1)
+        tpose = self.perceive(target, unit)
+        tspec = w.bodies[target].spec
+        sspec = w.bodies[source].spec
+        rim = tpose[0][2] + tspec.height
+        spout = sspec.extra.get("spout")
+        (sx, sy, _), sorn = w.pose(source)
+        # pour away from the arm: the source stays between the arm's base and the target (reach)
+        bx, by, _ = w.arms[hand].base
+        d = (
+            np.array([tpose[0][0] - bx, tpose[0][1] - by])
+            if spout
+            else np.array([tpose[0][0] - sx, tpose[0][1] - sy])
+        )
+        d = d / (np.linalg.norm(d) + 1e-9)
+        syaw = p.getEulerFromQuaternion(sorn)[2]
+        c, s = math.cos(syaw), math.sin(syaw)
+        dl = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])  # direction in the source frame
+        main = sspec.parts[0]
+        if spout:
+            ang = math.atan2(dl[1], dl[0])
+            r = math.hypot(spout[0], spout[1])
+            edge = (r * math.cos(ang), r * math.sin(ang), spout[2])
+        else:
+            x0, x1, y0, y1 = main.footprint()
+            tx = (x1 if dl[0] > 0 else x0) / dl[0] if abs(dl[0]) > 1e-6 else math.inf
+            ty = (y1 if dl[1] > 0 else y0) / dl[1] if abs(dl[1]) > 1e-6 else math.inf
+            t = min(abs(tx), abs(ty))
+            edge = (dl[0] * t, dl[1] * t, main.top)
+        level = ((0.0, 0.0, 0.0), tuple(p.getQuaternionFromEuler((0, 0, syaw))))
+        over = (float(tpose[0][0] - d[0] * 0.02), float(tpose[0][1] - d[1] * 0.02), rim + 0.07)
+        axis = (-d[1], d[0], 0.0)  # tilting about this axis lowers the edge towards d
+        checker = CollisionChecker(w, hand, held=source, allow=contents)
+        angles = [tilt_deg] if tilt_deg is not None else ([115.0, 100.0, 90.0] if spout else [55.0, 45.0])
+        found = None
+        for deg in angles:
+            poses = []
+            for k in range(0, 9):
+                rot = tuple(p.getQuaternionFromAxisAngle(axis, math.radians(deg) * k / 8))
+                orn = p.multiplyTransforms((0, 0, 0), rot, (0, 0, 0), level[1])[1]
+                e = p.multiplyTransforms((0, 0, 0), orn, edge, (0, 0, 0, 1))[0]
+                src = ((over[0] - e[0], over[1] - e[1], over[2] - e[2]), tuple(orn))
+                poses.append(compose(src, invert(w.holds[hand].in_ee)))
+            q_level = self._timed(
+                unit, lambda poses=poses: solve_ik(w, hand, poses[0], HOME, checker=checker, rng=self.rng)
+            )
+            if q_level is None:
+                continue
+            try:
+                tilt = self._timed(
+                    unit, lambda q=q_level, poses=poses: cartesian_path(w, hand, q, poses[1:], unit=unit)
+                )
+            except IKUnsolvable:
+                continue
+            found = (q_level, tilt)
+            break
+        if found is None:
+            free = solve_ik(w, hand, poses[0], HOME, rng=self.rng)
+            why = checker.why(free) if free is not None else "unreachable"
+            raise IKUnsolvable(
+                f"cannot tilt {source} above {target} with the {hand} hand ({why})", unit=unit, obj=source
+            )
+        q_level, tilt = found
+        yield from self.goto(hand, q_level, unit, allow=set(contents))
+        vmax = w.arms[hand].max_velocity
+        yield Move(time_parameterise(hand, tilt, vmax, speed=0.3))
+        yield Wait(1.2)
+        yield Move(time_parameterise(hand, list(reversed(tilt)), vmax, speed=0.3))
+        self.check_held(hand, source, unit)
+        yaw0 = p.getEulerFromQuaternion(start_pose[1])[2]
+        back = (
+            (start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
+            tuple(p.getQuaternionFromEuler((0, 0, yaw0))),
+        )
+        onto = support_of(w, -1) if False else None
+        yield from self.place_at(hand, back, unit, onto=onto)  # type: ignore[arg-type]
+        yield from self.go_home(hand, unit)
+
+    def _on_or_in(self, name: str, container: str) -> bool:
+        w = self.world
+        ids = w.ids_of(name)
+        if not ids or name == container:
+            return False
+        for i in ids:
+            if in_container(w, i, container) or support_of(w, i) == container:
+                return True
+        return False
+
+    def press_switch(
+        self, hand: str, appliance: str, unit: str, *, on: bool, level: str = "high"
+    ) -> SkillGen:
+        """TurnOn / TurnOff (seed 000, 4.2): press the appliance's switch with the closed fingers."""
+        w = self.world
+        spose = self.perceive(appliance, unit)
+        sw = w.bodies[appliance].spec.extra.get("switch")
+        if not sw:
+            raise EffectFailed(f"{appliance} has no switch", unit=unit, obj=appliance)
+        top = compose(spose, ((sw["at"][0], sw["at"][1], sw["at"][2] + sw["box"][2] / 2), (0, 0, 0, 1)))
+        down = tuple(p.getQuaternionFromEuler((math.pi, 0, 0)))
+        press = ((top[0][0], top[0][1], top[0][2] + 0.004), down)
+        above = offset(press, dz=0.08)
+        yield Fingers(hand, 0.0, 0.3)
+        q = self._timed(
+            unit, lambda: solve_ik(w, hand, above, HOME, checker=CollisionChecker(w, hand), rng=self.rng)
+        )
+        if q is None:
+            raise IKUnsolvable(f"cannot reach the switch of {appliance}", unit=unit, obj=appliance)
+        yield from self.goto(hand, q, unit)
+        yield from self.straight(
+            hand,
+            interpolate_poses(above, offset(press, dz=-0.006), 0.01),
+            unit,
+            allow={appliance},
+            speed=0.15,
+        )
+        arm = w.arms[hand]
+        touched = bool(p.getContactPoints(arm.body, w.bodies[appliance].id, physicsClientId=w.sim))
+        if not touched:
+            raise EffectFailed(
+                f"the {hand} hand did not touch the switch of {appliance}", unit=unit, obj=appliance
+            )
+        switch_stove(w, appliance, on, level)
+        yield from self.straight(
+            hand, interpolate_poses(w.ee_pose(hand), above, 0.02), unit, allow={appliance}, check=False
+        )
+        yield from self.go_home(hand, unit)
+
+    def hold_in_place(self, hand: str, name: str, unit: str) -> SkillGen:
+        """Grasp an object where it stands and keep holding it (the pan during stir-frying)."""
+        yield from self.pick(hand, name, unit, lift=0.0)
+
+    def let_go(self, hand: str, unit: str) -> SkillGen:
+        w = self.world
+        name = self.held(hand)
+        yield Fingers(hand, 0.08, 0.4)
+        w.detach(hand)
+        up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
+        yield from self.straight(hand, up, unit, allow={name or "", "table"}, check=False)
+        yield from self.go_home(hand, unit)
+
+    def stir(self, hand: str, pan: str, unit: str, *, loops: int = 2) -> SkillGen:
+        """StirFry / Stir (seed 000, 4.2): move the held spatula's blade around inside the pan."""
+        w = self.world
+        tool = self.held(hand)
+        if tool is None:
+            raise EffectFailed(f"the {hand} hand holds no spatula to stir {pan}", unit=unit, obj=pan)
+        ppose = self.perceive(pan, unit)
+        bottom = ppose[0][2] + (w.bodies[pan].spec.support or (0, 0, 0.006))[2]
+        blade = w.bodies[tool].spec.extra.get("blade", {"at": [0.095, 0, 0]})["at"]
+        arm_base = w.arms[hand].base
+        yaw = math.atan2(ppose[0][1] - arm_base[1], ppose[0][0] - arm_base[0])
+        pitch = math.radians(35)
+        orn = tuple(p.getQuaternionFromEuler((0, pitch, yaw)))
+        pts = []
+        for k in range(loops * 4 + 1):
+            a = 2 * math.pi * k / 4
+            cx = ppose[0][0] + 0.035 * math.cos(a)
+            cy = ppose[0][1] + 0.035 * math.sin(a)
+            bw = p.multiplyTransforms((0, 0, 0), orn, blade, (0, 0, 0, 1))[0]
+            src = ((cx - bw[0], cy - bw[1], bottom + 0.03 - bw[2]), orn)
+            pts.append(compose(src, invert(w.holds[hand].in_ee)))
+        above = offset(pts[0], dz=0.08)
+        q = self._timed(
+            unit,
+            lambda: solve_ik(
+                w, hand, above, HOME, checker=CollisionChecker(w, hand, held=tool), rng=self.rng
+            ),
+        )
+        if q is None:
+            raise IKUnsolvable(f"cannot hold {tool} above {pan} with the {hand} hand", unit=unit, obj=tool)
+        yield from self.goto(hand, q, unit)
+        allow = {pan} | set(self._contents(pan))
+        stir = interpolate_poses(above, pts[0], 0.01)
+        for a, b in zip(pts, pts[1:], strict=False):
+            stir += interpolate_poses(a, b, 0.01)
+        yield from self.straight(hand, stir, unit, allow=allow, speed=0.2, check=False)
+        yield from self.straight(
+            hand, interpolate_poses(pts[-1], above, 0.02), unit, allow=allow, check=False
+        )

@@ -1,0 +1,403 @@
+"""Running a plan: ground every functional unit in the simulated world, both hands at once.
+
+Seed 000, 3.3-3.4 and 4.2: the two-hand schedule says which units run at the same time; each unit is
+grounded by perception (ArUco), grasp choice by priority with IK, and RRT-Connect.  Units are
+generators of actions; the scheduler starts a unit once every unit scheduled to end before it has
+finished and its hands are free, and steps the physics with the actions of all running units, so both
+arms move at the same time.  Before a motion starts, its trajectory is checked against the other arm's
+running trajectory over time; on a conflict it waits for that motion to end and is replanned.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from executor.failures import EffectFailed, ExecutionFailure, UnsupportedMotion
+from executor.report import ExecutionReport, UnitReport
+from kb.model import FunctionalUnit, HandNode, ObjectNode, Plan
+from kb.scene import Robot, Scene
+
+__all__ = ["Executor", "execute"]
+
+_FOOD_STATES = ("cut_half",)
+
+
+@dataclass
+class _Active:
+    unit: FunctionalUnit
+    gen: Any
+    hands: tuple[str, ...]
+    action: Any = None
+    t0: float = 0.0
+    waiting_for: str | None = None
+
+
+@dataclass
+class Executor:
+    """Runs plans in a PyBullet world (``gui`` opens a window; headless by default).
+
+    time_limit/attempts: RRT-Connect's time per query and retries (each retry: new seed, twice the time).
+    perturb: (metres, degrees) perturbation of the objects' start poses.
+    """
+
+    scene: Scene
+    robot: Robot
+    seed: int = 0
+    gui: bool = False
+    time_limit: float = 1.0
+    attempts: int = 3
+    perturb: tuple[float, float] | None = None
+    max_sim_time: float = 400.0
+    video_every: float = 0.25
+    frames: list[Any] = field(default_factory=list)
+
+    def execute(self, plan: Plan, *, video: str | None = None) -> ExecutionReport:
+        """Carry out a plan and return the report; failures are recorded in it, never raised."""
+        from executor.world import World
+
+        wall0 = time.perf_counter()
+        report = ExecutionReport(
+            self.scene.name,
+            self.seed,
+            [
+                UnitReport(u.id, u.motion.label, tuple(u.hands or (u.hand,)), u.start, u.end)
+                for u in plan.units
+            ],
+        )
+        try:
+            world = World(self.scene, self.robot, seed=self.seed, perturb=self.perturb, gui=self.gui)
+        except Exception as exc:  # noqa: BLE001 - the report says why nothing ran
+            report.failure = {"type": type(exc).__name__, "unit": None, "object": None, "message": str(exc)}
+            return report
+        try:
+            self._run(world, plan, report, video is not None)
+            self._check(world, plan, report)
+            if video is not None:
+                report.video = self._write_gif(video)
+        except Exception as exc:  # noqa: BLE001 - a bug must still end in a report
+            report.failure = report.failure or {
+                "type": type(exc).__name__,
+                "unit": None,
+                "object": None,
+                "message": f"internal error: {exc}",
+            }
+        finally:
+            report.sim_time = world.time
+            world.close()
+            report.wall_time = time.perf_counter() - wall0
+        return report
+
+    # --- the schedule -----------------------------------------------------------------------------
+
+    def _run(self, world: Any, plan: Plan, report: ExecutionReport, record: bool) -> None:
+        from executor.effects import update_heat
+        from executor.grasping import Fingers, Move, Skills, Wait
+        from executor.motion import trajectories_conflict
+
+        skills = Skills(world, seed=self.seed, time_limit=self.time_limit, attempts=self.attempts)
+        self._skills = skills
+        rep = {u.id: u for u in report.units}
+        pending = sorted(plan.units, key=lambda u: (u.start, u.id))
+        done: set[str] = set()
+        active: dict[str, _Active] = {}
+        next_frame = 0.0
+        heat_every = 12
+        steps = 0
+        failure: ExecutionFailure | None = None
+
+        def fail(a: _Active, exc: ExecutionFailure) -> None:
+            nonlocal failure
+            exc.unit = exc.unit or a.unit.id
+            failure = exc
+            rep[a.unit.id].status = "failed"
+            rep[a.unit.id].error = exc.to_json()
+            rep[a.unit.id].actual_end = world.time
+
+        while (pending or active) and failure is None:
+            busy = {h for a in active.values() for h in a.hands}
+            for u in list(pending):
+                hands = tuple(u.hands or (u.hand,))
+                before = all(v.id in done for v in plan.units if v is not u and v.end <= u.start + 1e-6)
+                if before and not (set(hands) & busy):
+                    pending.remove(u)
+                    active[u.id] = _Active(u, self._unit_gen(skills, u), hands)
+                    rep[u.id].actual_start = world.time
+                    rep[u.id].status = "running"
+                    busy |= set(hands)
+            if not active and pending:
+                u = pending[0]
+                failure = ExecutionFailure(
+                    f"unit {u.id} can never start (its predecessors did not run)", unit=u.id
+                )
+                break
+            # advance every unit that has no current action
+            for uid, a in list(active.items()):
+                while a.action is None and uid in active:
+                    try:
+                        action = a.gen.send(None)
+                    except StopIteration:
+                        active.pop(uid)
+                        done.add(uid)
+                        rep[uid].status = "done"
+                        rep[uid].actual_end = world.time
+                        break
+                    except ExecutionFailure as exc:
+                        fail(a, exc)
+                        break
+                    except (ValueError, KeyError) as exc:
+                        fail(a, EffectFailed(f"{type(exc).__name__}: {exc}", unit=uid))
+                        break
+                    if isinstance(action, Move):
+                        for other in active.values():
+                            if other is a or not isinstance(other.action, Move):
+                                continue
+                            if (
+                                trajectories_conflict(
+                                    world, action.traj, world.time, other.action.traj, other.t0, {}
+                                )
+                                is not None
+                            ):
+                                a.waiting_for = other.unit.id
+                                break
+                    a.action, a.t0 = action, world.time
+                    if isinstance(action, Fingers):
+                        world.set_fingers(action.hand, action.width, action.force)
+                if failure is not None:
+                    break
+            if failure is not None:
+                break
+            # one physics step with every running action
+            for a in active.values():
+                act = a.action
+                if isinstance(act, Move) and a.waiting_for is None:
+                    q, qd = act.traj.sample(world.time - a.t0)
+                    world.set_arm_target(act.traj.hand, tuple(q), tuple(qd))
+            world.step()
+            steps += 1
+            if steps % heat_every == 0:
+                update_heat(world, heat_every * (1 / 240))
+            if record and world.time >= next_frame:
+                self._frame(world)
+                next_frame += self.video_every
+            if world.time > self.max_sim_time:
+                failure = ExecutionFailure(f"simulated time exceeded {self.max_sim_time:.0f} s")
+                break
+            for a in active.values():
+                act = a.action
+                el = world.time - a.t0
+                if isinstance(act, Move):
+                    if a.waiting_for is not None:
+                        if a.waiting_for not in active or not isinstance(active[a.waiting_for].action, Move):
+                            a.waiting_for = None
+                            try:
+                                act.traj = act.replan() if act.replan else act.traj
+                            except ExecutionFailure as exc:
+                                fail(a, exc)
+                                break
+                            a.t0 = world.time
+                    elif el >= act.traj.duration + 0.15:
+                        a.action = None
+                elif isinstance(act, Fingers | Wait) and el >= act.seconds:
+                    a.action = None
+        for u in report.units:
+            u.planning_time = skills.unit_planning.get(u.id, 0.0)
+            u.grasps = skills.grasps.get(u.id, {})
+            if u.status in ("pending", "running") and failure is not None:
+                u.status = "skipped" if u.status == "pending" else "failed"
+        if failure is not None:
+            report.failure = failure.to_json()
+        report.planning_time = sum(skills.unit_planning.values())
+        report.rrt_queries = list(skills.stats.queries)
+        report.perception = dict(skills.perceived)
+
+    # --- grounding units into skills ---------------------------------------------------------------
+
+    def _unit_gen(self, skills: Any, u: FunctionalUnit) -> Any:
+        m = u.motion.motion
+        params = dict(u.motion.params)
+        ins = [n for n in u.inputs if isinstance(n, ObjectNode)]
+        outs = [n for n in u.outputs if isinstance(n, ObjectNode)]
+        in_place = {n.name: n.place for n in ins}
+        moved = [
+            n
+            for n in outs
+            if n.name in in_place and n.place != in_place[n.name] and not n.place.endswith("_hand")
+        ]
+        hand = u.hand
+        w = skills.world
+        if m == "PickAndPlace" or m == "Place":
+            if not moved:
+                raise_later = UnsupportedMotion(
+                    f"{u.id}: PickAndPlace with no object changing place", unit=u.id
+                )
+                return _failing(raise_later)
+            obj = moved[0]
+            return skills.pick_and_place(hand, obj.name, obj.place, u.id)
+        if m == "Grasp":
+            held = [n.holding for n in u.outputs if isinstance(n, HandNode) and n.hand == hand and n.holding]
+            return (
+                skills.grasp(hand, held[0], u.id)
+                if held
+                else _failing(UnsupportedMotion(f"{u.id}: Grasp names no object", unit=u.id))
+            )
+        if m == "Release":
+            held = [n.holding for n in u.inputs if isinstance(n, HandNode) and n.hand == hand and n.holding]
+            if not held:
+                return _failing(UnsupportedMotion(f"{u.id}: Release names no object", unit=u.id))
+            target = next((n.place for n in outs if n.name == held[0]), None)
+            return skills.release(hand, held[0], target, u.id)
+        if m == "Cut" or m == "Peel":
+            food = next(
+                (
+                    n.name
+                    for n in ins
+                    if w.bodies.get(n.name) is not None and w.bodies[n.name].spec.kind == "food"
+                ),
+                None,
+            )
+            if food is None:
+                return _failing(UnsupportedMotion(f"{u.id}: nothing to cut", unit=u.id))
+            return skills.cut(hand, food, u.id)
+        if m == "Pour":
+            content = next((n for n in outs if n.name in in_place and n.place != in_place[n.name]), None)
+            if content is None:
+                return _failing(UnsupportedMotion(f"{u.id}: Pour moves nothing", unit=u.id))
+            source = in_place[content.name]
+            return skills.pour(hand, source, content.place, u.id)
+        if m in ("TurnOn", "TurnOff"):
+            app = next(
+                (n.name for n in ins if n.name in w.bodies and w.bodies[n.name].spec.extra.get("switch")),
+                None,
+            )
+            if app is None:
+                return _failing(UnsupportedMotion(f"{u.id}: no appliance with a switch", unit=u.id))
+            return skills.press_switch(hand, app, u.id, on=m == "TurnOn", level=params.get("heat", "high"))
+        if m in ("Heat", "Boil"):
+            target = next(
+                (n.name for n in ins if n.name in w.bodies and w.bodies[n.name].spec.kind == "container"),
+                None,
+            )
+            return _heat(skills, target, params.get("heat", "high"), u)
+        if m in ("StirFry", "Fry", "Stir", "Mix"):
+            return _stir_fry(skills, u, ins)
+        if m == "Season":
+            return _failing(UnsupportedMotion(f"{u.id}: no skill for {m} yet", unit=u.id))
+        return _failing(UnsupportedMotion(f"{u.id}: the executor has no skill for {m}", unit=u.id))
+
+    # --- checking --------------------------------------------------------------------------------------
+
+    def _check(self, world: Any, plan: Plan, report: ExecutionReport) -> None:
+        from executor.observe import compare_final, observe
+
+        world.settle(0.3)
+        seen = observe(world)
+        report.observed = [n.to_json() for n in seen.values()]
+        mismatches, unverified = compare_final(world, plan, seen)
+        report.mismatches = [m.to_json() for m in mismatches]
+        report.unverified = unverified
+
+    # --- video -----------------------------------------------------------------------------------------
+
+    def _frame(self, world: Any) -> None:
+        from executor.perception import Camera, render
+
+        cam = Camera("scene", (0.0, 1.25, 0.95), (0.0, 0.3, 0.1), fov=60.0, width=320, height=240)
+        rgb, _, _ = render(world, cam)
+        self.frames.append(rgb.copy())
+
+    def _write_gif(self, path: str) -> str:
+        from PIL import Image
+
+        images = [Image.fromarray(f) for f in self.frames] or [Image.new("RGB", (320, 240))]
+        images[0].save(
+            path, save_all=True, append_images=images[1:], duration=int(self.video_every * 1000), loop=0
+        )
+        return path
+
+
+def _failing(exc: ExecutionFailure) -> Any:
+    raise exc
+    yield  # pragma: no cover - makes this a generator
+
+
+def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any:
+    """Heat (seed 000, 4.2): wait with the target on a burner that is on until it is hot."""
+    from executor.grasping import Wait
+
+    w = skills.world
+    if target is None:
+        raise EffectFailed(f"{u.id}: nothing to heat", unit=u.id)
+    for name, b in w.bodies.items():
+        if b.spec.kind == "appliance":
+            w.state.heat_level[name] = level
+    limit = w.time + max(4.0, min(15.0, u.duration))
+    while w.time < limit:
+        if "hot" in w.state.states.get(target, ()):
+            return
+        yield Wait(0.2)
+    raise EffectFailed(f"{target} did not get hot (is it on a burner that is on?)", unit=u.id, obj=target)
+
+
+def _stir_fry(skills: Any, u: FunctionalUnit, ins: list[ObjectNode]) -> Any:
+    """StirFry (seed 000, 4.2): the other hand holds the pan while the tool hand stirs in it."""
+    from executor.grasping import Wait
+
+    w = skills.world
+    hand = u.hand
+    hands = tuple(u.hands or (hand,))
+    pan = next(
+        (
+            n.name
+            for n in ins
+            if n.name in w.bodies
+            and w.bodies[n.name].spec.kind == "container"
+            and w.bodies[n.name].spec.inner_radius
+        ),
+        None,
+    )
+    food = [
+        n.name
+        for n in ins
+        if (n.name in w.bodies or n.name in w.pieces)
+        and (w.bodies.get(n.name) is None or w.bodies[n.name].spec.kind == "food")
+    ]
+    if pan is None:
+        raise EffectFailed(f"{u.id}: no pan to stir in", unit=u.id)
+    other = next((h for h in hands if h != hand), None)
+    if skills.held(hand) is None:
+        tool = next(
+            (n.holding for n in u.inputs if isinstance(n, HandNode) and n.hand == hand and n.holding), None
+        )
+        if tool is None:
+            raise EffectFailed(f"{u.id}: the {hand} hand holds no tool to stir with", unit=u.id)
+        yield from skills.grasp(hand, tool, u.id)
+    if other is not None and skills.held(other) != pan:
+        yield from skills.hold_in_place(other, pan, u.id)
+    yield from skills.stir(hand, pan, u.id)
+    limit = w.time + 8.0
+    while w.time < limit and any("fried" not in w.state.states.get(f, ()) for f in food):
+        yield Wait(0.2)
+    if other is not None:
+        yield from skills.let_go(other, u.id)
+    for f in food:
+        if "fried" not in w.state.states.get(f, ()) and u.motion.motion in ("StirFry", "Fry"):
+            raise EffectFailed(
+                f"{f} did not fry (pan {math.floor(w.state.temperature.get(pan, 0))} C)", unit=u.id, obj=f
+            )
+
+
+def execute(
+    plan: Plan,
+    scene: Scene,
+    robot: Robot,
+    *,
+    seed: int = 0,
+    video: str | None = None,
+    gui: bool = False,
+    **options: Any,
+) -> ExecutionReport:
+    """Ground and run a plan in simulation and check the final state (seed 000, 3.4 and 4.2)."""
+    return Executor(scene, robot, seed=seed, gui=gui, **options).execute(plan, video=video)

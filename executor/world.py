@@ -1,0 +1,581 @@
+"""The simulated kitchen: a PyBullet world built from one scene file and one robot file.
+
+Seed 000, 4.1 and Fig. 15: a dual-arm robot at a table with a left and a right storage space, a work
+space between them and a stove.  Two Franka Panda arms from ``pybullet_data`` stand on fixed bases;
+every prop is built from ``kb/props.yaml`` (see :mod:`executor.props`).  The world keeps two PyBullet
+clients: ``sim`` runs the physics, ``plan`` is a static twin used only for collision checking by the
+motion planner, synchronised from ``sim`` before each query (so planning never disturbs physics).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pybullet as p
+import pybullet_data
+
+from executor.props import MARKER_BORDER, PropSpec, scene_props, write_ellipsoid_obj, write_quad_obj
+from kb.scene import Robot, Scene
+
+__all__ = ["World", "ArmModel", "HOME", "TABLE_TOP", "ARM_JOINTS", "EE_LINK", "FINGERS", "HAND_LINK"]
+
+TABLE_TOP = 0.0
+ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
+FINGERS = (9, 10)
+HAND_LINK = 8
+EE_LINK = 11
+HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.9, 0.785)
+FINGER_OPEN = 0.04
+DT = 1.0 / 240.0
+
+Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
+
+
+@dataclass
+class ArmModel:
+    """One Panda arm: its hand name, body ids in the simulation and the planning twin, limits."""
+
+    hand: str
+    body: int
+    twin: int
+    base: tuple[float, float, float]
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    max_velocity: tuple[float, ...]
+    max_force: tuple[float, ...]
+
+
+@dataclass
+class Body:
+    """A simulated object body: its scene name, prop spec, sim id, twin id (or -1)."""
+
+    name: str
+    spec: PropSpec
+    id: int
+    twin: int
+    piece_of: str | None = None
+
+
+@dataclass
+class Hold:
+    """An object held by a hand: the constraint and the object's pose in the grasp-point frame."""
+
+    name: str
+    constraint: int
+    in_ee: Pose
+    grasp: str = ""
+
+
+@dataclass
+class WorldState:
+    """Symbolic state kept beside the geometry: states of objects (cut, on/off, temperatures)."""
+
+    states: dict[str, set[str]] = field(default_factory=dict)
+    temperature: dict[str, float] = field(default_factory=dict)
+    cooked: dict[str, float] = field(default_factory=dict)
+    heat_level: dict[str, str] = field(default_factory=dict)
+
+
+def _yaw_quat(yaw_deg: float) -> tuple[float, float, float, float]:
+    return tuple(p.getQuaternionFromEuler((0.0, 0.0, math.radians(yaw_deg))))  # type: ignore[return-value]
+
+
+class World:
+    """A PyBullet world for one scene and one robot (seed 000, Fig. 15).
+
+    ``perturb`` = (metres, degrees): every object standing directly in a place starts that far (uniformly)
+    from its scene pose, drawn from ``seed``.  ``gui`` opens the PyBullet window instead of DIRECT.
+    """
+
+    def __init__(
+        self,
+        scene: Scene,
+        robot: Robot,
+        *,
+        seed: int = 0,
+        perturb: tuple[float, float] | None = None,
+        gui: bool = False,
+    ) -> None:
+        self.scene = scene
+        self.robot = robot
+        self.seed = seed
+        self.rng = random.Random(seed)
+        self.sim = p.connect(p.GUI if gui else p.DIRECT)
+        self.plan = p.connect(p.DIRECT)
+        self.tmp = Path(tempfile.mkdtemp(prefix="sous-world-"))
+        self.time = 0.0
+        self.specs = scene_props(scene)
+        self.bodies: dict[str, Body] = {}
+        self.by_id: dict[int, str] = {}
+        self.particles: dict[str, list[int]] = {}
+        self.pieces: dict[str, list[str]] = {}
+        self.holds: dict[str, Hold] = {}
+        self.state = WorldState()
+        self.switch_link: dict[str, int] = {}
+        self._textures: dict[int, int] = {}
+        for c in (self.sim, self.plan):
+            p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=c)
+        p.setGravity(0, 0, -9.81, physicsClientId=self.sim)
+        p.setTimeStep(DT, physicsClientId=self.sim)
+        self._quad = write_quad_obj(self.tmp / "quad.obj")
+        self.table = self._build_table()
+        self.arms: dict[str, ArmModel] = {
+            a.hand: self._build_arm(a.hand, a.base, a.model) for a in robot.arms
+        }
+        self._build_objects(perturb)
+        self.settle(0.5)
+
+    # --- building -----------------------------------------------------------------------------------
+
+    def _build_table(self) -> tuple[int, int]:
+        ids = []
+        for c in (self.sim, self.plan):
+            half = (0.85, 0.45, 0.025)
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+            vis = p.createVisualShape(
+                p.GEOM_BOX, halfExtents=half, rgbaColor=(0.93, 0.93, 0.90, 1), physicsClientId=c
+            )
+            ids.append(p.createMultiBody(0, col, vis, (0, 0.45 + 0.01, TABLE_TOP - 0.025), physicsClientId=c))
+            p.changeDynamics(ids[-1], -1, lateralFriction=0.6, physicsClientId=c)
+        return ids[0], ids[1]
+
+    def _build_arm(self, hand: str, base: tuple[float, float, float], model: str) -> ArmModel:
+        orn = p.getQuaternionFromEuler((0, 0, math.pi / 2))
+        ids = []
+        for c in (self.sim, self.plan):
+            body = p.loadURDF(model, base, orn, useFixedBase=True, physicsClientId=c)
+            for j, q in zip(ARM_JOINTS, HOME, strict=True):
+                p.resetJointState(body, j, q, physicsClientId=c)
+            for j in FINGERS:
+                p.resetJointState(body, j, FINGER_OPEN, physicsClientId=c)
+            ids.append(body)
+        body = ids[0]
+        infos = [p.getJointInfo(body, j, physicsClientId=self.sim) for j in ARM_JOINTS]
+        for j in FINGERS:
+            p.changeDynamics(body, j, lateralFriction=1.5, spinningFriction=0.01, physicsClientId=self.sim)
+        for j, q in zip(ARM_JOINTS, HOME, strict=True):
+            p.setJointMotorControl2(
+                body, j, p.POSITION_CONTROL, q, force=infos[j][10], physicsClientId=self.sim
+            )
+        for j in FINGERS:
+            p.setJointMotorControl2(
+                body, j, p.POSITION_CONTROL, FINGER_OPEN, force=40, physicsClientId=self.sim
+            )
+        return ArmModel(
+            hand,
+            body,
+            ids[1],
+            base,
+            tuple(i[8] for i in infos),
+            tuple(i[9] for i in infos),
+            tuple(i[11] for i in infos),
+            tuple(i[10] for i in infos),
+        )
+
+    def _marker_texture(self, marker_id: int) -> int:
+        if marker_id not in self._textures:
+            dictionary = cv2.aruco.getPredefinedDictionary(cv2.aruco.DICT_4X4_50)
+            px = 240
+            img = cv2.aruco.generateImageMarker(dictionary, marker_id, px)
+            pad = int(px * MARKER_BORDER)
+            img = cv2.copyMakeBorder(img, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=255)
+            path = self.tmp / f"marker_{marker_id}.png"
+            cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_GRAY2BGR))
+            self._textures[marker_id] = p.loadTexture(str(path), physicsClientId=self.sim)
+        return self._textures[marker_id]
+
+    def _shapes(self, spec: PropSpec, c: int, mesh_half: str = "") -> tuple[int, int]:
+        kinds, halves, radii, lengths, files, scales, poss, orns, colors = [], [], [], [], [], [], [], [], []
+
+        def add(
+            kind: int,
+            at,
+            orn=(0, 0, 0, 1),
+            half=(0, 0, 0),
+            radius=0.0,
+            length=0.0,
+            fname="",
+            color=(1, 1, 1, 1),
+        ) -> None:
+            kinds.append(kind)
+            halves.append(half)
+            radii.append(radius)
+            lengths.append(length)
+            files.append(fname)
+            scales.append((1, 1, 1))
+            poss.append(at)
+            orns.append(orn)
+            colors.append(color)
+
+        for part in spec.parts:
+            if part.shape == "box":
+                add(p.GEOM_BOX, part.at, half=tuple(d / 2 for d in part.dims), color=part.color)
+            elif part.shape == "cylinder":
+                add(p.GEOM_CYLINDER, part.at, radius=part.dims[0], length=part.dims[1], color=part.color)
+            elif part.shape == "ellipsoid":
+                fname = self.tmp / f"ellipsoid_{'_'.join(f'{d:.4f}' for d in part.dims)}{mesh_half}.obj"
+                if not fname.exists():
+                    write_ellipsoid_obj(fname, part.dims, mesh_half)  # type: ignore[arg-type]
+                add(p.GEOM_MESH, part.at, fname=str(fname), color=part.color)
+            else:  # ring: the wall of a container as segments of boxes
+                radius, height, thick, segments = part.dims
+                n = int(segments)
+                seg_len = 2 * radius * math.tan(math.pi / n) + 0.002
+                for k in range(n):
+                    a = 2 * math.pi * k / n
+                    r = radius - thick / 2
+                    at = (part.at[0] + r * math.cos(a), part.at[1] + r * math.sin(a), part.at[2])
+                    add(
+                        p.GEOM_BOX,
+                        at,
+                        orn=p.getQuaternionFromEuler((0, 0, a)),
+                        half=(thick / 2, seg_len / 2, height / 2),
+                        color=part.color,
+                    )
+        col = p.createCollisionShapeArray(
+            kinds,
+            radii=radii,
+            halfExtents=halves,
+            lengths=lengths,
+            fileNames=files,
+            meshScales=scales,
+            collisionFramePositions=poss,
+            collisionFrameOrientations=orns,
+            physicsClientId=c,
+        )
+        vis = -1
+        if c == self.sim:
+            vis = p.createVisualShapeArray(
+                kinds,
+                radii=radii,
+                halfExtents=halves,
+                lengths=lengths,
+                fileNames=files,
+                meshScales=scales,
+                rgbaColors=colors,
+                visualFramePositions=poss,
+                visualFrameOrientations=orns,
+                physicsClientId=c,
+            )
+        return col, vis
+
+    def build_body(
+        self,
+        name: str,
+        spec: PropSpec,
+        pos: tuple[float, float, float],
+        orn: tuple[float, float, float, float],
+        *,
+        mesh_half: str = "",
+        piece_of: str | None = None,
+        twin: bool = True,
+    ) -> Body:
+        """Create the simulated body (and its static planning twin) of one object at a pose."""
+        ids = []
+        for c in (self.sim, self.plan) if twin else (self.sim,):
+            col, vis = self._shapes(spec, c, mesh_half)
+            mass = 0.0 if spec.fixed or c == self.plan else spec.mass
+            links: dict[str, list] = {k: [] for k in ("m", "c", "v", "p", "o", "ip", "io", "par", "jt", "ax")}
+
+            def link(col_id: int, vis_id: int, at, links=links) -> None:
+                links["m"].append(0.001 if col_id < 0 else 0.05)
+                links["c"].append(col_id)
+                links["v"].append(vis_id)
+                links["p"].append(at)
+                links["o"].append((0, 0, 0, 1))
+                links["ip"].append((0, 0, 0))
+                links["io"].append((0, 0, 0, 1))
+                links["par"].append(0)
+                links["jt"].append(p.JOINT_FIXED)
+                links["ax"].append((0, 0, 1))
+
+            marker_link = switch_link = -1
+            if spec.marker is not None and c == self.sim:
+                edge = spec.marker.size * (1 + 2 * MARKER_BORDER)
+                mvis = p.createVisualShape(
+                    p.GEOM_MESH, fileName=str(self._quad), meshScale=(edge, edge, 1), physicsClientId=c
+                )
+                mx, my, mz = spec.marker.at
+                link(-1, mvis, (mx, my, mz + 0.0006))
+                marker_link = len(links["m"]) - 1
+            sw = spec.extra.get("switch")
+            if sw:
+                half = tuple(d / 2 for d in sw["box"])
+                scol = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+                svis = (
+                    p.createVisualShape(
+                        p.GEOM_BOX,
+                        halfExtents=half,
+                        rgbaColor=sw.get("color", (1, 0, 0, 1)),
+                        physicsClientId=c,
+                    )
+                    if c == self.sim
+                    else -1
+                )
+                link(scol, svis, tuple(sw["at"]))
+                switch_link = len(links["m"]) - 1
+            kw = {}
+            if links["m"]:
+                kw = dict(
+                    linkMasses=links["m"],
+                    linkCollisionShapeIndices=links["c"],
+                    linkVisualShapeIndices=links["v"],
+                    linkPositions=links["p"],
+                    linkOrientations=links["o"],
+                    linkInertialFramePositions=links["ip"],
+                    linkInertialFrameOrientations=links["io"],
+                    linkParentIndices=links["par"],
+                    linkJointTypes=links["jt"],
+                    linkJointAxis=links["ax"],
+                )
+            body = p.createMultiBody(mass, col, vis, pos, orn, physicsClientId=c, **kw)
+            for li in range(-1, len(links["m"])):
+                p.changeDynamics(
+                    body,
+                    li,
+                    lateralFriction=spec.friction,
+                    rollingFriction=0.0005,
+                    spinningFriction=0.001,
+                    physicsClientId=c,
+                )
+            if marker_link >= 0:
+                p.changeVisualShape(
+                    body,
+                    marker_link,
+                    textureUniqueId=self._marker_texture(spec.marker.id),
+                    rgbaColor=(1, 1, 1, 1),
+                    physicsClientId=c,
+                )
+            if switch_link >= 0 and c == self.sim:
+                self.switch_link[name] = switch_link
+            ids.append(body)
+        b = Body(name, spec, ids[0], ids[1] if twin else -1, piece_of)
+        self.bodies[name] = b
+        self.by_id[b.id] = name
+        return b
+
+    def _build_objects(self, perturb: tuple[float, float] | None) -> None:
+        scene = self.scene
+        placed: dict[str, tuple[tuple[float, float, float], float]] = {}
+
+        def pose_of(name: str) -> tuple[tuple[float, float, float], float]:
+            if name in placed:
+                return placed[name]
+            obj = scene.object(name)
+            if obj.place in scene.places:
+                x, y = obj.at if obj.at is not None else scene.places[obj.place].center
+                yaw = obj.yaw
+                if perturb is not None and not self.specs[name].fixed:
+                    d, a = perturb
+                    x += self.rng.uniform(-d, d)
+                    y += self.rng.uniform(-d, d)
+                    yaw += self.rng.uniform(-a, a)
+                placed[name] = ((x, y, TABLE_TOP + 0.001), yaw)
+            else:
+                (cx, cy, cz), cyaw = pose_of(obj.place)
+                holder = self.specs[obj.place]
+                sx, sy, sz = holder.support or (0.0, 0.0, holder.height)
+                c, s = math.cos(math.radians(cyaw)), math.sin(math.radians(cyaw))
+                if obj.at is not None:
+                    x, y = obj.at
+                else:
+                    x, y = cx + c * sx - s * sy, cy + s * sx + c * sy
+                placed[name] = ((x, y, cz + sz + 0.002), cyaw + obj.yaw)
+            return placed[name]
+
+        for obj in scene.objects:
+            spec = self.specs[obj.name]
+            (x, y, z), yaw = pose_of(obj.name)
+            if spec.kind == "liquid" and "particles" in spec.extra:
+                self._build_particles(obj.name, spec, (x, y, z))
+                self.state.states[obj.name] = set(obj.state)
+                continue
+            self.build_body(obj.name, spec, (x, y, z), _yaw_quat(yaw))
+            self.state.states[obj.name] = set(obj.state)
+            self.state.temperature[obj.name] = 20.0
+
+    def _build_particles(self, name: str, spec: PropSpec, at: tuple[float, float, float]) -> None:
+        """A liquid as a few small spheres (seed 000's oil): pouring moves them physically."""
+        count = int(spec.extra["particles"].get("count", 6))
+        radius = float(spec.extra["particles"].get("radius", 0.008))
+        col = p.createCollisionShape(p.GEOM_SPHERE, radius=radius, physicsClientId=self.sim)
+        color = spec.parts[0].color
+        vis = p.createVisualShape(p.GEOM_SPHERE, radius=radius, rgbaColor=color, physicsClientId=self.sim)
+        ids = []
+        for k in range(count):
+            ox = (k % 2 - 0.5) * 2.2 * radius
+            oy = ((k // 2) % 2 - 0.5) * 2.2 * radius
+            oz = radius + 0.002 + (k // 4) * 2.2 * radius
+            body = p.createMultiBody(
+                spec.mass, col, vis, (at[0] + ox, at[1] + oy, at[2] + oz), physicsClientId=self.sim
+            )
+            p.changeDynamics(
+                body, -1, lateralFriction=spec.friction, rollingFriction=0.0001, physicsClientId=self.sim
+            )
+            ids.append(body)
+            self.by_id[body] = name
+        self.particles[name] = ids
+        self.state.temperature[name] = 20.0
+
+    # --- stepping and reading ------------------------------------------------------------------------
+
+    def step(self, n: int = 1) -> None:
+        for _ in range(n):
+            p.stepSimulation(physicsClientId=self.sim)
+            self.time += DT
+
+    def settle(self, seconds: float) -> None:
+        self.step(max(1, int(seconds / DT)))
+
+    def pose(self, name: str) -> Pose:
+        """Ground-truth pose of an object body (for effects, observation and tests, never for grasping)."""
+        pos, orn = p.getBasePositionAndOrientation(self.bodies[name].id, physicsClientId=self.sim)
+        return tuple(pos), tuple(orn)  # type: ignore[return-value]
+
+    def arm_q(self, hand: str) -> tuple[float, ...]:
+        arm = self.arms[hand]
+        return tuple(s[0] for s in p.getJointStates(arm.body, ARM_JOINTS, physicsClientId=self.sim))
+
+    def ee_pose(self, hand: str) -> Pose:
+        s = p.getLinkState(
+            self.arms[hand].body, EE_LINK, computeForwardKinematics=True, physicsClientId=self.sim
+        )
+        return tuple(s[4]), tuple(s[5])  # type: ignore[return-value]
+
+    def set_arm_target(self, hand: str, q: tuple[float, ...], qd: tuple[float, ...] | None = None) -> None:
+        arm = self.arms[hand]
+        kwargs = {"targetVelocities": list(qd)} if qd is not None else {}
+        p.setJointMotorControlArray(
+            arm.body,
+            ARM_JOINTS,
+            p.POSITION_CONTROL,
+            targetPositions=list(q),
+            forces=list(arm.max_force),
+            positionGains=[0.3] * 7,
+            velocityGains=[1.0] * 7,
+            physicsClientId=self.sim,
+            **kwargs,
+        )
+
+    def set_fingers(self, hand: str, width: float, force: float = 40.0) -> None:
+        arm = self.arms[hand]
+        for j in FINGERS:
+            p.setJointMotorControl2(
+                arm.body,
+                j,
+                p.POSITION_CONTROL,
+                width / 2,
+                force=force,
+                maxVelocity=0.1,
+                physicsClientId=self.sim,
+            )
+
+    def finger_contacts(self, hand: str, name: str) -> tuple[bool, bool]:
+        """Whether each finger of a hand touches the object (its body or any of its pieces)."""
+        arm = self.arms[hand]
+        ids = self.ids_of(name)
+        touching = []
+        for j in FINGERS:
+            touching.append(any(p.getContactPoints(arm.body, b, j, physicsClientId=self.sim) for b in ids))
+        return touching[0], touching[1]
+
+    def ids_of(self, name: str) -> list[int]:
+        """Sim body ids of an object: its body, its pieces' bodies, or its particles."""
+        if name in self.pieces:
+            return [self.bodies[n].id for n in self.pieces[name] if n in self.bodies]
+        if name in self.particles:
+            return list(self.particles[name])
+        return [self.bodies[name].id] if name in self.bodies else []
+
+    def remove_body(self, name: str) -> None:
+        b = self.bodies.pop(name)
+        self.by_id.pop(b.id, None)
+        p.removeBody(b.id, physicsClientId=self.sim)
+        if b.twin >= 0:
+            p.removeBody(b.twin, physicsClientId=self.plan)
+
+    # --- holding ----------------------------------------------------------------------------------------
+
+    def attach(self, hand: str, name: str, grasp: str = "") -> Hold:
+        """Keep a grasped object in the hand with a fixed constraint at its current relative pose."""
+        arm = self.arms[hand]
+        ee_pos, ee_orn = self.ee_pose(hand)
+        obj_pos, obj_orn = self.pose(name)
+        inv_pos, inv_orn = p.invertTransform(ee_pos, ee_orn)
+        rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        hs = p.getLinkState(arm.body, HAND_LINK, physicsClientId=self.sim)
+        hinv = p.invertTransform(hs[0], hs[1])  # constraint frames are relative to the link COM
+        in_hand = p.multiplyTransforms(hinv[0], hinv[1], obj_pos, obj_orn)
+        cid = p.createConstraint(
+            arm.body,
+            HAND_LINK,
+            self.bodies[name].id,
+            -1,
+            p.JOINT_FIXED,
+            (0, 0, 0),
+            in_hand[0],
+            (0, 0, 0),
+            in_hand[1],
+            (0, 0, 0, 1),
+            physicsClientId=self.sim,
+        )
+        p.changeConstraint(cid, maxForce=500, physicsClientId=self.sim)
+        hold = Hold(name, cid, (tuple(rel_pos), tuple(rel_orn)), grasp)  # type: ignore[arg-type]
+        self.holds[hand] = hold
+        return hold
+
+    def detach(self, hand: str) -> str | None:
+        hold = self.holds.pop(hand, None)
+        if hold is None:
+            return None
+        p.removeConstraint(hold.constraint, physicsClientId=self.sim)
+        return hold.name
+
+    def holder_of(self, name: str) -> str | None:
+        for hand, hold in self.holds.items():
+            if hold.name == name:
+                return hand
+        return None
+
+    # --- planning twin ------------------------------------------------------------------------------------
+
+    def sync_twin(self) -> None:
+        """Copy every body pose and joint state from the simulation into the planning twin."""
+        for b in self.bodies.values():
+            if b.twin < 0:
+                continue
+            pos, orn = p.getBasePositionAndOrientation(b.id, physicsClientId=self.sim)
+            p.resetBasePositionAndOrientation(b.twin, pos, orn, physicsClientId=self.plan)
+        for hand, arm in self.arms.items():
+            for j, q in zip(ARM_JOINTS, self.arm_q(hand), strict=True):
+                p.resetJointState(arm.twin, j, q, physicsClientId=self.plan)
+            for j in FINGERS:
+                q = p.getJointState(arm.body, j, physicsClientId=self.sim)[0]
+                p.resetJointState(arm.twin, j, q, physicsClientId=self.plan)
+
+    def close(self) -> None:
+        for c in (self.sim, self.plan):
+            try:
+                p.disconnect(physicsClientId=c)
+            except p.error:
+                pass
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def quat_angle(a: tuple[float, ...], b: tuple[float, ...]) -> float:
+    """Angle in degrees between two orientations."""
+    d = abs(float(np.dot(np.asarray(a), np.asarray(b))))
+    return math.degrees(2 * math.acos(min(1.0, d)))

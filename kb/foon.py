@@ -1,0 +1,973 @@
+"""FOON interoperability: read and write FOON's text format, map it onto the sous ontology.
+
+Seed 000, 3.1 extends FOON (the Functional Object-Oriented Network of Paulius et al.): a functional
+unit joins input object nodes through one motion node to output object nodes; sous adds hand nodes
+and tools.  This module reads FOON subgraph files (FOON-111) and universal FOONs into typed records,
+writes any of them back, exports sous plans as FOON (hand nodes as objects, as FOON draws hands),
+and bridges FOON to the sous planner (:func:`to_instructions`, :func:`scene_for`).
+
+The text format, as found in the FOON-111 files and the course's universal ``FOON.txt``::
+
+    # Source: ...                    comment (kept as the graph's header)
+    //                               unit separator
+    O278<TAB>mixing bowl<TAB>1       object: O + optional id, label, optional motion flag (1: moves),
+                                     optional dish-type marker (set on a recipe's goal node)
+    S41<TAB>empty                    state of the object above: S + optional id, label
+    S65<TAB>in<TAB>[carton]          ... with a related object
+    S23<TAB>contains<TAB>{a,b}       ... with an ingredient set
+    M54<TAB>pour<TAB>1:15<TAB>1:31   motion: M + optional id, label, optional start and end times
+    O...                             objects after the motion line are the unit's outputs
+
+The course dialect leaves out every id, flag and time (``O<TAB>onion``); both dialects read into
+the same records and are written back in the dialect they came in.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+__all__ = [
+    "FoonError",
+    "FoonProblem",
+    "FoonState",
+    "FoonObject",
+    "FoonMotion",
+    "FoonUnit",
+    "FoonGraph",
+    "ObjectKey",
+    "parse_foon",
+    "read_foon",
+    "write_foon",
+    "object_from_json",
+]
+
+CONTAINMENT = ("in", "on", "under", "below", "inside", "into", "onto")
+"""State labels whose related object is where the object is: FOON's container."""
+
+INGREDIENT_STATE = "contains"
+"""The state whose ingredient set lists what a container holds."""
+
+
+class FoonError(ValueError):
+    """A FOON file is malformed; the message names the file, the line and what was expected."""
+
+    def __init__(self, source: str, line: int, message: str) -> None:
+        super().__init__(f"{source}:{line}: {message}")
+        self.source = source
+        self.line = line
+        self.reason = message
+
+
+@dataclass(frozen=True)
+class FoonProblem:
+    """A defect the lenient reader worked around (recorded, never silent)."""
+
+    source: str
+    line: int
+    reason: str
+
+    def __str__(self) -> str:
+        return f"{self.source}:{self.line}: {self.reason}"
+
+
+@dataclass(frozen=True)
+class FoonState:
+    """One ``S`` line: a state label, optionally a related object ``[x]`` or an ingredient set ``{a,b}``.
+
+    related: the bracketed object (``"carton"`` for ``in [carton]``; ``""`` for ``[]``), else None.
+    ingredients: the braced set, as written in order, else None.
+    id: FOON's state id (``S65``), None in the course dialect.
+    """
+
+    label: str
+    related: str | None = None
+    ingredients: tuple[str, ...] | None = None
+    id: int | None = None
+
+    @property
+    def text(self) -> str:
+        """The state as one phrase: ``in [carton]``, ``contains {a,b}``, ``chopped``."""
+        if self.related is not None:
+            return f"{self.label} [{self.related}]"
+        if self.ingredients is not None:
+            return f"{self.label} {{{','.join(self.ingredients)}}}"
+        return self.label
+
+
+ObjectKey = tuple[str, tuple[str, ...], tuple[str, ...], str | None]
+"""(label, sorted states, sorted ingredients, container): when two FOON object nodes are one node."""
+
+
+@dataclass(frozen=True)
+class FoonObject:
+    """One FOON object node (``O`` line and its ``S`` lines).
+
+    label: FOON's object label (``mixing bowl``).
+    states: its state lines in file order.
+    in_motion: FOON's motion identifier (True: the object moves in this unit), None when not written.
+    id: FOON's object id (``O278``), None in the course dialect.
+    dish_type: FOON's dish-type marker, written on a recipe's goal node, else None.
+    """
+
+    label: str
+    states: tuple[FoonState, ...] = ()
+    in_motion: bool | None = None
+    id: int | None = None
+    dish_type: int | None = None
+
+    @property
+    def container(self) -> str | None:
+        """The object this one is in or on (``in [bowl]``, ``on [plate]``, ``under [pan]``), else None."""
+        where = None
+        for s in self.states:
+            if s.label in CONTAINMENT and s.related:
+                where = s.related
+        return where
+
+    @property
+    def ingredients(self) -> tuple[str, ...]:
+        """What the object contains (``contains {a,b}``), in file order."""
+        found: tuple[str, ...] = ()
+        for s in self.states:
+            if s.label == INGREDIENT_STATE:
+                if s.ingredients is not None:
+                    found = s.ingredients
+                elif s.related:
+                    found = (s.related,)
+        return found
+
+    @property
+    def state_labels(self) -> tuple[str, ...]:
+        """The states other than container and ingredients, as phrases (``chopped``, ``with mixing bowl``)."""
+        out = []
+        for s in self.states:
+            if s.label == INGREDIENT_STATE and (s.ingredients is not None or s.related):
+                continue
+            if s.label in CONTAINMENT and s.related:
+                continue
+            if s.related:
+                out.append(f"{s.label} {s.related}")
+            elif s.ingredients is not None:
+                out.append(f"{s.label} {{{','.join(sorted(s.ingredients))}}}")
+            else:
+                out.append(s.label)
+        return tuple(out)
+
+    @functools.cached_property
+    def key(self) -> ObjectKey:
+        """Identity of the node in a universal FOON: label, states, ingredients and container.
+
+        Two object nodes with equal keys are the same node (FOON merges them when it builds a
+        universal FOON); ids, motion flags and the order of states do not matter.
+        """
+        return (self.label, tuple(sorted(self.state_labels)), tuple(sorted(self.ingredients)), self.container)
+
+    @staticmethod
+    def make(label: str, states: Iterable[str] = (), ingredients: Iterable[str] = (),
+             container: str | None = None) -> FoonObject:
+        """An object node from the course's JSON form (label, states, ingredients, container)."""
+        lines = [FoonState(s) for s in states]
+        ingredients = tuple(ingredients)
+        if ingredients:
+            lines.append(FoonState(INGREDIENT_STATE, ingredients=ingredients))
+        if container:
+            lines.append(FoonState("in", related=container))
+        return FoonObject(label, tuple(lines))
+
+    def to_json(self) -> dict[str, Any]:
+        """The course's JSON form of the node (``goal_nodes.json``, ``kitchen.json``)."""
+        return {"label": self.label, "states": sorted(self.state_labels),
+                "ingredients": sorted(self.ingredients), "container": self.container}
+
+
+def object_from_json(data: dict[str, Any], where: str = "goal") -> FoonObject:
+    """Read a node in the course's JSON form; raise FoonError naming what is missing."""
+    if not isinstance(data, dict) or not isinstance(data.get("label"), str):
+        raise FoonError(where, 0, "expected an object {\"label\": ..., \"states\": [...], "
+                                  "\"ingredients\": [...], \"container\": ... or null}")
+    for key in ("states", "ingredients"):
+        value = data.get(key, [])
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise FoonError(where, 0, f"{key!r} must be a list of strings, got {value!r}")
+    container = data.get("container")
+    if container is not None and not isinstance(container, str):
+        raise FoonError(where, 0, f"'container' must be a string or null, got {container!r}")
+    return FoonObject.make(data["label"], data.get("states", []), data.get("ingredients", []), container)
+
+
+@dataclass(frozen=True)
+class FoonMotion:
+    """A FOON motion node (``M`` line): label and, when recorded, the video times it spans."""
+
+    label: str
+    start: str | None = None
+    end: str | None = None
+    id: int | None = None
+
+    @property
+    def times(self) -> tuple[str, str] | None:
+        return None if self.start is None or self.end is None else (self.start, self.end)
+
+
+@dataclass(frozen=True)
+class FoonUnit:
+    """A FOON functional unit: input objects, one motion, output objects (seed 000, 3.1.4).
+
+    line: the line of the file the unit starts on (0 when the unit was built, not read).
+    """
+
+    inputs: tuple[FoonObject, ...]
+    motion: FoonMotion
+    outputs: tuple[FoonObject, ...]
+    line: int = field(default=0, compare=False)
+
+    @property
+    def key(self) -> tuple[frozenset[ObjectKey], str, frozenset[ObjectKey]]:
+        """Identity of the unit in a universal FOON (inputs, motion label, outputs as node keys)."""
+        return (frozenset(o.key for o in self.inputs), self.motion.label,
+                frozenset(o.key for o in self.outputs))
+
+
+@dataclass(frozen=True)
+class FoonGraph:
+    """A FOON subgraph or universal FOON as read from one file.
+
+    units: the functional units in file order.  source: the file (or a name).
+    comments: the ``#`` lines, without the ``#``.  problems: what the lenient reader skipped or
+    found incomplete (empty when the file is clean).
+    """
+
+    units: tuple[FoonUnit, ...]
+    source: str = ""
+    comments: tuple[str, ...] = ()
+    problems: tuple[FoonProblem, ...] = ()
+
+    @property
+    def objects(self) -> tuple[FoonObject, ...]:
+        """Every object node occurrence, inputs before outputs, unit by unit."""
+        return tuple(o for u in self.units for o in (*u.inputs, *u.outputs))
+
+    @property
+    def motions(self) -> tuple[FoonMotion, ...]:
+        return tuple(u.motion for u in self.units)
+
+    @property
+    def goals(self) -> tuple[FoonObject, ...]:
+        """The nodes carrying a dish-type marker (a recipe's goal), in file order."""
+        return tuple(o for o in self.objects if o.dish_type is not None)
+
+    @property
+    def starting_objects(self) -> tuple[FoonObject, ...]:
+        """Input nodes that no unit of the graph produces (by key), first occurrence of each key."""
+        produced = {o.key for u in self.units for o in u.outputs}
+        seen: dict[ObjectKey, FoonObject] = {}
+        for u in self.units:
+            for o in u.inputs:
+                if o.key not in produced:
+                    seen.setdefault(o.key, o)
+        return tuple(seen.values())
+
+
+# ----------------------------------------------------------------------------------------------
+# Reading
+
+_ID = re.compile(r"^([OSM])(\d*)$")
+
+
+class _Reader:
+    """Line-by-line FOON reader; ``strict`` raises on a malformed unit, else records and skips it."""
+
+    def __init__(self, source: str, strict: bool) -> None:
+        self.source = source
+        self.strict = strict
+        self.units: list[FoonUnit] = []
+        self.comments: list[str] = []
+        self.problems: list[FoonProblem] = []
+        self._reset(0)
+
+    def _reset(self, line: int) -> None:
+        self.inputs: list[FoonObject] = []
+        self.outputs: list[FoonObject] = []
+        self.motion: FoonMotion | None = None
+        self.current: tuple[str, int | None, bool | None, int | None] | None = None
+        self.states: list[FoonState] = []
+        self.start = line
+        self.skipping = False
+
+    def fail(self, line: int, message: str) -> None:
+        """Raise (strict) or record the problem and skip to the next separator."""
+        if self.strict:
+            raise FoonError(self.source, line, message)
+        self.problems.append(FoonProblem(self.source, line, f"{message}; unit skipped"))
+        self.skipping = True
+
+    def _close_object(self) -> None:
+        if self.current is None:
+            return
+        label, oid, flag, dish = self.current
+        obj = FoonObject(label, tuple(self.states), flag, oid, dish)
+        (self.outputs if self.motion is not None else self.inputs).append(obj)
+        self.current = None
+        self.states = []
+
+    def close_unit(self, line: int) -> None:
+        if not self.skipping:
+            self._close_object()
+            if self.motion is None:
+                if self.inputs:
+                    self.fail(self.start, f"unit of {len(self.inputs)} objects has no motion line (M) "
+                                          f"before the separator on line {line}")
+            else:
+                if not self.outputs:
+                    self.problems.append(FoonProblem(self.source, self.start,
+                                                     f"unit '{self.motion.label}' has no output objects"))
+                self.units.append(FoonUnit(tuple(self.inputs), self.motion, tuple(self.outputs),
+                                           self.start))
+        self._reset(line + 1)
+
+    @staticmethod
+    def _int(text: str) -> int | None:
+        return int(text) if text else None
+
+    def line(self, number: int, raw: str) -> None:
+        text = raw.rstrip("\r\n")
+        if not text.strip():
+            return
+        if text.startswith("#"):
+            self.comments.append(text[1:])
+            return
+        if text.startswith("//"):
+            self.close_unit(number)
+            return
+        if self.skipping:
+            return
+        fields = [f.strip() for f in text.split("\t")]
+        head = _ID.match(fields[0])
+        if head is None:
+            self.fail(number, f"cannot read {text[:40]!r}: a FOON line starts with O (object), S (state), "
+                              "M (motion) followed by an optional number and a tab, or is // or a # comment")
+            return
+        kind, number_text = head.group(1), head.group(2)
+        if len(fields) < 2 or not fields[1]:
+            self.fail(number, f"{kind} line has no label after the tab")
+            return
+        if not self.inputs and self.current is None and self.motion is None:
+            self.start = number
+        if kind == "O":
+            self._object(number, fields, self._int(number_text))
+        elif kind == "S":
+            self._state(number, fields, self._int(number_text))
+        else:
+            self._motion(number, fields, self._int(number_text))
+
+    def _object(self, number: int, fields: list[str], oid: int | None) -> None:
+        if len(fields) > 4:
+            self.fail(number, f"object line has {len(fields)} fields; expected O<id>, label, motion flag "
+                              "(0 or 1) and an optional dish-type number")
+            return
+        flag: bool | None = None
+        dish: int | None = None
+        if len(fields) >= 3:
+            if not fields[2].isdigit():
+                self.fail(number, f"object '{fields[1]}': motion flag must be 0 or 1, got {fields[2]!r}")
+                return
+            flag = int(fields[2]) != 0  # FOON-111 also writes 00
+        if len(fields) == 4:
+            if not fields[3].isdigit():
+                self.fail(number, f"object '{fields[1]}': dish-type marker must be a number, "
+                                  f"got {fields[3]!r}")
+                return
+            dish = int(fields[3])
+        self._close_object()
+        self.current = (fields[1], oid, flag, dish)
+
+    def _state(self, number: int, fields: list[str], sid: int | None) -> None:
+        if self.current is None:
+            self.fail(number, f"state '{fields[1]}' comes before any object line (O) of its unit")
+            return
+        if len(fields) > 3:
+            self.fail(number, f"state line has {len(fields)} fields; expected S<id>, label and an "
+                              "optional [related object] or {ingredients}")
+            return
+        related: str | None = None
+        ingredients: tuple[str, ...] | None = None
+        if len(fields) == 3 and fields[2]:
+            extra = fields[2]
+            if extra.startswith("[") and extra.endswith("]"):
+                related = extra[1:-1].strip()
+            elif extra.startswith("{") and extra.endswith("}"):
+                inner = extra[1:-1]
+                ingredients = tuple(i.strip() for i in inner.split(",")) if inner.strip() else ()
+            else:
+                self.fail(number, f"state '{fields[1]}': third field {extra!r} must be a related object "
+                                  "in [brackets] or ingredients in {braces}")
+                return
+        self.states.append(FoonState(fields[1], related, ingredients, sid))
+
+    def _motion(self, number: int, fields: list[str], mid: int | None) -> None:
+        if self.motion is not None:
+            self.fail(number, f"second motion line '{fields[1]}' in one unit (after "
+                              f"'{self.motion.label}'); separate units with //")
+            return
+        if len(fields) not in (2, 4):
+            self.fail(number, f"motion '{fields[1]}' has {len(fields)} fields; expected M<id>, label and "
+                              "either no times or a start and an end time")
+            return
+        self._close_object()
+        if not self.inputs:
+            self.fail(number, f"motion '{fields[1]}' has no input objects before it")
+            return
+        start, end = (fields[2], fields[3]) if len(fields) == 4 else (None, None)
+        self.motion = FoonMotion(fields[1], start, end, mid)
+
+
+def parse_foon(text: str, source: str = "<foon>", strict: bool = True) -> FoonGraph:
+    """Read FOON text into a :class:`FoonGraph` (both dialects; see the module docstring).
+
+    Raises FoonError naming ``source`` and the line for a malformed line or unit.  With
+    ``strict=False`` a malformed unit is skipped instead and recorded in ``graph.problems``.
+    A unit with no outputs is kept (FOON's own files have some) and recorded as a problem.
+    """
+    reader = _Reader(source, strict)
+    number = 0
+    for number, raw in enumerate(text.splitlines(), 1):
+        reader.line(number, raw)
+    reader.close_unit(number + 1)
+    return FoonGraph(tuple(reader.units), source, tuple(reader.comments), tuple(reader.problems))
+
+
+def read_foon(path: str | Path, strict: bool = True) -> FoonGraph:
+    """Read a FOON file (see :func:`parse_foon`); an unreadable file raises FoonError too."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8", errors="strict")
+    except UnicodeDecodeError as exc:
+        raise FoonError(str(path), 0, f"not UTF-8 text ({exc.reason})") from None
+    except OSError as exc:
+        raise FoonError(str(path), 0, f"cannot read ({exc.strerror or exc})") from None
+    return parse_foon(text, str(path), strict)
+
+
+# ----------------------------------------------------------------------------------------------
+# Writing
+
+def _tag(kind: str, number: int | None) -> str:
+    return kind if number is None else f"{kind}{number}"
+
+
+def _object_lines(obj: FoonObject) -> list[str]:
+    head = [_tag("O", obj.id), obj.label]
+    if obj.in_motion is not None:
+        head.append("1" if obj.in_motion else "0")
+        if obj.dish_type is not None:
+            head.append(str(obj.dish_type))
+    elif obj.dish_type is not None:
+        head += ["0", str(obj.dish_type)]
+    lines = ["\t".join(head)]
+    for s in obj.states:
+        parts = [_tag("S", s.id), s.label]
+        if s.related is not None:
+            parts.append(f"[{s.related}]")
+        elif s.ingredients is not None:
+            parts.append("{" + ",".join(s.ingredients) + "}")
+        lines.append("\t".join(parts))
+    return lines
+
+
+def write_foon(graph: FoonGraph | Sequence[FoonUnit], comments: Sequence[str] = ()) -> str:
+    """FOON text for a graph (or units): ``#`` comments, then each unit between ``//`` lines.
+
+    Ids, motion flags and times are written when the records have them, so a FOON-111 file comes
+    back in its dialect and a course file in its own; :func:`parse_foon` reads the text back to
+    equal records.
+    """
+    if isinstance(graph, FoonGraph):
+        units, comments = graph.units, tuple(comments) or graph.comments
+    else:
+        units = tuple(graph)
+    lines = [f"#{c}" for c in comments]
+    lines.append("//")
+    for unit in units:
+        for obj in unit.inputs:
+            lines += _object_lines(obj)
+        m = unit.motion
+        motion = [_tag("M", m.id), m.label]
+        if m.start is not None and m.end is not None:
+            motion += [m.start, m.end]
+        lines.append("\t".join(motion))
+        for obj in unit.outputs:
+            lines += _object_lines(obj)
+        lines.append("//")
+    return "\n".join(lines) + "\n"
+
+
+# ----------------------------------------------------------------------------------------------
+# Mapping onto the ontology
+
+FOONX_IRI = "https://w3id.org/sous/foon-extension#"
+"""Namespace of the classes and states a FOON import adds to the ontology."""
+
+
+def _norm(label: str) -> str:
+    """FOON label to a comparable phrase: lower case, ``*`` (FOON's mark) and hyphens dropped."""
+    label = re.sub(r"\s*\([^)]*\)\s*$", "", label)  # "cut (half)": parameters, as plan_to_foon writes
+    return " ".join(label.lower().rstrip("*").replace("-", " ").replace("_", " ").split())
+
+
+def _camel(label: str) -> str:
+    name = "".join(w[:1].upper() + w[1:] for w in re.split(r"[^0-9A-Za-z]+", label) if w)
+    return name if name and not name[0].isdigit() else f"F{name}"
+
+
+@dataclass(frozen=True)
+class Extension:
+    """One term a FOON import added: FOON's label, its kind, new local name, and where it hangs."""
+
+    kind: str          # "motion", "object" or "state"
+    label: str         # FOON's label as written
+    name: str          # local name in FOONX_IRI
+    parent: str        # ontology local name: superclass (motion, object) or class (state)
+    count: int         # occurrences in the graphs
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": self.kind, "label": self.label, "class": self.name, "parent": self.parent,
+                "count": self.count}
+
+
+@dataclass(frozen=True)
+class FoonMapping:
+    """How FOON's labels map onto the sous ontology, and what a FOON import adds to it.
+
+    motions, objects, states: FOON label -> ontology local name, for labels the ontology has
+    (by rdfs:label or skos:altLabel, matched on lemmas).  added: the labels it lacks, each a new
+    subclass (or state individual) with FOON's label in :data:`FOONX_IRI`; ``extension`` holds them
+    as an rdflib Graph (:meth:`extension_turtle`).
+    """
+
+    motions: dict[str, str]
+    objects: dict[str, str]
+    states: dict[str, str]
+    added: tuple[Extension, ...]
+    extension: Any = field(compare=False, repr=False)  # rdflib.Graph
+
+    def ontology_class(self, label: str, kind: str = "object") -> str | None:
+        """The ontology class (local name) of a FOON label: its own, or the added class's parent."""
+        table = {"motion": self.motions, "object": self.objects, "state": self.states}[kind]
+        if label in table:
+            return table[label]
+        for ext in self.added:
+            if ext.kind == kind and ext.label == label:
+                return ext.parent
+        return None
+
+    def unmapped(self, kind: str) -> dict[str, int]:
+        return {e.label: e.count for e in self.added if e.kind == kind}
+
+    def extension_turtle(self) -> str:
+        return self.extension.serialize(format="turtle")
+
+    def to_json(self) -> dict[str, Any]:
+        return {"mapped": {"motions": dict(sorted(self.motions.items())),
+                           "objects": dict(sorted(self.objects.items())),
+                           "states": dict(sorted(self.states.items()))},
+                "added": [e.to_json() for e in self.added]}
+
+
+class _Terms:
+    """The ontology's labels for motions (main and sub), objects and states, via the Vocabulary."""
+
+    def __init__(self) -> None:
+        from rdflib import RDF, RDFS, SKOS, URIRef
+
+        from ontology.namespace import SOUS_IRI
+        from ontology.vocabulary import Vocabulary
+
+        self.vocabulary = Vocabulary.default()
+        graph = self.vocabulary._graph  # the merged ontology the vocabulary was built from
+        self.sous = SOUS_IRI
+        self.motion_labels: dict[str, str] = {}
+        self.state_labels: dict[str, str] = {}
+        self.state_names: dict[str, str] = {}
+        states = set(graph.subjects(RDF.type, URIRef(SOUS_IRI + "ObjectState")))
+        for pred in (RDFS.label, SKOS.altLabel):
+            for subj, obj in graph.subject_objects(pred):
+                text = str(subj)
+                if not text.startswith(SOUS_IRI):
+                    continue
+                name = text[len(SOUS_IRI):]
+                if subj in states:
+                    self.state_labels.setdefault(_norm(str(obj)), name)
+                    self.state_names.setdefault(name, str(obj))
+                    self.state_labels.setdefault(_norm(name), name)
+                elif self.vocabulary.is_a(name, "Motion"):
+                    self.motion_labels.setdefault(_norm(str(obj)), name)
+                    self.motion_labels.setdefault(_norm(name), name)
+
+    def motion(self, label: str) -> tuple[str | None, str]:
+        """(class, parent if not found) for a FOON motion label."""
+        phrase = _norm(label)
+        found = self.motion_labels.get(phrase) or self.vocabulary.lookup_motion(phrase)
+        if found:
+            return found, ""
+        first = phrase.split(" ")[0] if phrase else ""
+        parent = self.motion_labels.get(first) or self.vocabulary.lookup_motion(first) or "MainMotion"
+        return None, parent
+
+    def object(self, label: str, role: str) -> tuple[str | None, str]:
+        """(class, parent if not found) for a FOON object label; ``role`` is the fallback parent."""
+        words = [self.vocabulary.object_noun(w) for w in _norm(label).split(" ") if w]
+        if words and words[-1] == "hand" and len(words) <= 2:
+            return "Hand", ""  # a hand node written as a FOON object (plan_to_foon)
+        match = self.vocabulary.match_object(words) if words else None
+        if match and match[1] == 0 and match[2] == len(words):
+            return match[0], ""
+        if match and match[2] == len(words):  # "refined sugar": a kind of sugar
+            return None, match[0]
+        return None, role
+
+    def state(self, label: str) -> str | None:
+        return self.state_labels.get(_norm(label))
+
+
+@functools.lru_cache(maxsize=1)
+def _terms() -> _Terms:
+    return _Terms()
+
+
+def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
+    """Map every FOON motion, object and state label of ``graphs`` onto the sous ontology.
+
+    Seed 000, 3.1: sous's functional units are FOON's plus hands and tools, so FOON's motions and
+    objects are the ontology's classes.  A label the ontology has (rdfs:label/skos:altLabel, by
+    lemma) maps to its class; one it lacks becomes a new subclass with FOON's label - under the
+    class its head noun names ("refined sugar" under Sugar), its first verb names ("cut open" under
+    Cut), or by its role in the graphs (Food if it is an ingredient, Container if things are in it,
+    else PhysicalObject; MainMotion) - recorded in the mapping's extension graph, never dropped.
+    """
+    from collections import Counter
+
+    from rdflib import OWL, RDF, RDFS, Graph, Literal, Namespace, URIRef
+    from rdflib.namespace import DCTERMS
+
+    if isinstance(graphs, FoonGraph):
+        graphs = [graphs]
+    graphs = list(graphs)
+    terms = _terms()
+    motions: Counter[str] = Counter()
+    objects: Counter[str] = Counter()
+    states: Counter[str] = Counter()
+    containers: set[str] = set()
+    ingredients: set[str] = set()
+    sources: dict[tuple[str, str], str] = {}
+    for g in graphs:
+        for unit in g.units:
+            motions[unit.motion.label] += 1
+            sources.setdefault(("motion", unit.motion.label), g.source)
+            for obj in (*unit.inputs, *unit.outputs):
+                objects[obj.label] += 1
+                sources.setdefault(("object", obj.label), g.source)
+                for s in obj.states:
+                    if s.label in CONTAINMENT and s.related:
+                        containers.add(s.related)
+                    elif s.label == INGREDIENT_STATE:
+                        containers.add(obj.label)
+                        ingredients.update(s.ingredients or ())
+                    if s.related is None and s.ingredients is None:
+                        states[s.label] += 1
+                        sources.setdefault(("state", s.label), g.source)
+    sous = Namespace(terms.sous)
+    foonx = Namespace(FOONX_IRI)
+    ext = Graph()
+    ext.bind("sous", sous)
+    ext.bind("foonx", foonx)
+    ext.bind("owl", OWL)
+    ext.bind("dcterms", DCTERMS)
+    onto = URIRef(FOONX_IRI.rstrip("#"))
+    ext.add((onto, RDF.type, OWL.Ontology))
+    ext.add((onto, OWL.imports, URIRef(terms.sous.rstrip("#"))))
+    ext.add((onto, RDFS.comment, Literal("Terms a FOON import added to the sous ontology: FOON labels the "
+                                         "ontology lacks, each under its nearest sous class.", lang="en")))
+    mapped: dict[str, dict[str, str]] = {"motion": {}, "object": {}, "state": {}}
+    added: list[Extension] = []
+    used: set[str] = set()
+
+    def add(kind: str, label: str, parent: str, count: int) -> None:
+        base = _camel(label)
+        name = base if base not in used else base + kind.capitalize()
+        used.add(name)
+        iri = foonx[name]
+        if kind == "state":
+            ext.add((iri, RDF.type, OWL.NamedIndividual))
+            ext.add((iri, RDF.type, sous[parent]))
+        else:
+            ext.add((iri, RDF.type, OWL.Class))
+            ext.add((iri, RDFS.subClassOf, sous[parent]))
+        ext.add((iri, RDFS.label, Literal(label, lang="en")))
+        ext.add((iri, DCTERMS.source, Literal(sources[(kind, label)])))
+        added.append(Extension(kind, label, name, parent, count))
+
+    for label, count in sorted(motions.items()):
+        cls, parent = terms.motion(label)
+        if cls:
+            mapped["motion"][label] = cls
+        else:
+            add("motion", label, parent, count)
+    for label, count in sorted(objects.items()):
+        role = "Food" if label in ingredients else "Container" if label in containers else "PhysicalObject"
+        cls, parent = terms.object(label, role)
+        if cls:
+            mapped["object"][label] = cls
+        else:
+            add("object", label, parent, count)
+    for label, count in sorted(states.items()):
+        name = terms.state(label)
+        if name:
+            mapped["state"][label] = name
+        else:
+            add("state", label, "ObjectState", count)
+    return FoonMapping(mapped["motion"], mapped["object"], mapped["state"], tuple(added), ext)
+
+
+# ----------------------------------------------------------------------------------------------
+# Bridges to the sous planner and back
+
+def _mapping(graph: FoonGraph, mapping: FoonMapping | None) -> FoonMapping:
+    return mapping if mapping is not None else map_to_ontology(graph)
+
+
+def _main_motion(mapping: FoonMapping, label: str) -> tuple[str, tuple[tuple[str, str], ...]] | None:
+    """The MainMotion class (and manner parameters) a FOON motion label stands for, or None."""
+    vocabulary = _terms().vocabulary
+    cls = mapping.ontology_class(label, "motion")
+    if cls is None or cls == "MainMotion" or not vocabulary.is_a(cls, "MainMotion"):
+        return None
+    motion, manners = vocabulary.reported_motion(cls)
+    return motion, tuple(sorted(("manner", m) for m in manners))
+
+
+def _is(mapping: FoonMapping, label: str, *ancestors: str) -> bool:
+    cls = mapping.ontology_class(label, "object")
+    vocabulary = _terms().vocabulary
+    return cls is not None and any(vocabulary.is_a(cls, a) for a in ancestors)
+
+
+def _build_instructions(graph: FoonGraph, mapping: FoonMapping) -> tuple[str, list[Any]]:
+    from kb.recipe import Instruction, Mention
+
+    text = ""
+    out: list[Any] = []
+    made: dict[ObjectKey, int] = {}
+
+    def mention(obj: FoonObject, start: int) -> Mention:
+        words = _norm(obj.label).split(" ")
+        return Mention(obj.label, (start, start + len(obj.label)), mapping.ontology_class(obj.label),
+                       words[-1] if words else obj.label, None, made.get(obj.key))
+
+    for unit in graph.units:
+        motion = _main_motion(mapping, unit.motion.label)
+        if motion is None:  # a unit the planner inserts itself: its outputs carry their makers over
+            makers = [made[o.key] for o in unit.inputs if o.key in made]
+            for o in unit.outputs:
+                if makers:
+                    made.setdefault(o.key, max(makers))
+            continue
+        foods = [o for o in unit.inputs if _is(mapping, o.label, "Food", "Seasoning")]
+        tools = [o for o in unit.inputs if _is(mapping, o.label, "Tool")]
+        moved = {o.label for o in foods}
+        landing = [o.container for o in unit.outputs if o.label in moved and o.container]
+        if not landing:
+            landing = [o.label for o in unit.outputs
+                       if set(o.ingredients) & moved and o.label not in moved]
+        tools = [o for o in tools if o.label not in landing[:1]]  # the strainer the food lands in
+        sentence_start = len(text)
+        verb = unit.motion.label.rstrip("*")
+        text += verb
+        objects = []
+        for k, obj in enumerate(dict((o.label, o) for o in foods).values()):
+            text += " and " if k else " "
+            objects.append(mention(obj, len(text)))
+            text += obj.label
+        tool = None
+        if tools:
+            text += " with "
+            tool = mention(tools[0], len(text))
+            text += tools[0].label
+        target = None
+        if landing:
+            text += " into "
+            holder = next((o for o in unit.outputs if o.label == landing[0]), None)
+            target = (mention(holder, len(text)) if holder is not None else
+                      Mention(landing[0], (len(text), len(text) + len(landing[0])),
+                              mapping.ontology_class(landing[0]), _norm(landing[0]).split(" ")[-1]))
+            text += landing[0]
+        text += "."
+        out.append(Instruction(index=len(out), motion=motion[0], verb=verb, span=(sentence_start,
+                               sentence_start + len(verb)), objects=tuple(objects), tool=tool,
+                               target=target, params=motion[1], sentence=(sentence_start, len(text))))
+        text += "\n"
+        for o in unit.outputs:
+            made[o.key] = len(out) - 1
+    return text, out
+
+
+def to_instructions(graph: FoonGraph, mapping: FoonMapping | None = None) -> list[Any]:
+    """The FOON graph as recipe instructions for the sous planner (seed 000, 3.2: text -> units).
+
+    One :class:`kb.recipe.Instruction` per unit whose motion maps to a MainMotion (FOON's
+    pick-and-place and motions the ontology lacks are left to the planner's sub-motions):
+    objects are the unit's input foods, tool its utensil input, target the container its output
+    lands in; an object made by an earlier instruction refers to it (``refers_to``).  Spans index
+    the text :func:`instruction_text` returns (one generated sentence per instruction).
+    """
+    return _build_instructions(graph, _mapping(graph, mapping))[1]
+
+
+def instruction_text(graph: FoonGraph, mapping: FoonMapping | None = None) -> str:
+    """The generated sentences the spans of :func:`to_instructions` point into."""
+    return _build_instructions(graph, _mapping(graph, mapping))[0]
+
+
+_PLACES = {
+    "left_storage": ((-0.50, 0.40), (0.30, 0.50)),
+    "work_space": ((0.00, 0.30), (0.45, 0.25)),
+    "stove": ((0.00, 0.60), (0.40, 0.20)),
+    "right_storage": ((0.50, 0.40), (0.30, 0.50)),
+}
+
+
+def _grid(count: int, center: tuple[float, float], size: tuple[float, float]) -> list[tuple[float, float]]:
+    """``count`` distinct positions on a grid filling a place."""
+    if count == 0:
+        return []
+    cols = max(1, math.ceil(math.sqrt(count * size[0] / size[1])))
+    rows = math.ceil(count / cols)
+    x0, y0 = center[0] - size[0] / 2, center[1] - size[1] / 2
+    return [(round(x0 + (i % cols + 0.5) * size[0] / cols, 3),
+             round(y0 + (i // cols + 0.5) * size[1] / rows, 3)) for i in range(count)]
+
+
+def _snake(label: str) -> str:
+    return re.sub(r"[^0-9a-z]+", "_", label.lower()).strip("_") or "object"
+
+
+def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
+    """A generated :class:`kb.scene.Scene` holding the graph's starting objects (seed 000, Fig. 15).
+
+    The starting objects are the inputs no unit produces, one per label.  An object that starts in
+    or on another starting object stays there (cream in its carton); the others are placed
+    alternately in the left and right storage spaces at distinct positions.  A stove stands on the
+    stove place; the work space is free.
+    """
+    from kb.scene import Place, Scene, SceneObject
+
+    mapping = _mapping(graph, mapping)
+    firsts: dict[str, FoonObject] = {}
+    for obj in graph.starting_objects:
+        firsts.setdefault(obj.label, obj)
+    names: dict[str, str] = {}
+    for label in firsts:
+        base = _snake(label)
+        name, k = base, 2
+        while name in names.values() or name in _PLACES:
+            name, k = f"{base}_{k}", k + 1
+        names[label] = name
+    inside: dict[str, str] = {}
+    for label, obj in firsts.items():
+        holder = obj.container
+        if holder in names and holder != label:
+            up = holder
+            while up in inside and up != label:
+                up = inside[up]
+            if up != label:  # no cycle of objects in each other
+                inside[label] = holder
+    storage: list[str] = []
+    objects: list[SceneObject] = []
+    for label, obj in firsts.items():
+        cls = mapping.ontology_class(label) or "PhysicalObject"
+        states = tuple(dict.fromkeys(mapping.states.get(s, _snake(s)) for s in obj.state_labels
+                                     if " " not in s or s in mapping.states))
+        if label in inside:
+            objects.append(SceneObject(names[label], cls, names[inside[label]], states,
+                                       props={"foon_label": label}))
+        elif _is(mapping, label, "Stove"):
+            objects.append(SceneObject(names[label], cls, "stove", states, _PLACES["stove"][0],
+                                       props={"foon_label": label}))
+        else:
+            storage.append(label)
+    sides = {"left_storage": storage[0::2], "right_storage": storage[1::2]}
+    for side, labels in sides.items():
+        for label, at in zip(labels, _grid(len(labels), *_PLACES[side]), strict=True):
+            obj = firsts[label]
+            states = tuple(dict.fromkeys(mapping.states.get(s, _snake(s)) for s in obj.state_labels
+                                         if " " not in s or s in mapping.states))
+            objects.append(SceneObject(names[label], mapping.ontology_class(label) or "PhysicalObject",
+                                       side, states, at, props={"foon_label": label}))
+    places = {n: Place(n, c, s) for n, (c, s) in _PLACES.items()}
+    stem = Path(graph.source).stem if graph.source else "graph"
+    return Scene(f"foon-{stem}", "dual-panda", places, tuple(objects), graph.source)
+
+
+def _clock(seconds: float) -> str:
+    minutes, rest = divmod(max(seconds, 0.0), 60.0)
+    text = f"{int(minutes)}:{rest:05.2f}"
+    return text[:-3] if text.endswith(".00") else text
+
+
+def _motion_label(motion: str) -> str:
+    labels = _terms().vocabulary.labels(motion)
+    if labels:
+        return labels[0]
+    return re.sub(r"(?<!^)(?=[A-Z])", " ", motion).lower()
+
+
+def plan_to_foon(plan: Any) -> str:
+    """A sous plan (:class:`kb.model.Plan`) as FOON text (seed 000, 3.1.5: FOON plus hands and tools).
+
+    Every unit - main and inserted sub-units - becomes a FOON unit: object nodes keep their states
+    and say where they are (``in [left storage]``, ``in [right hand]``); hand nodes become FOON
+    objects such as ``right hand`` with state ``empty`` or ``holding [knife]``; the motion line
+    carries the unit's ontology label (parameters in parentheses) and its start and end times.  An
+    object whose node changes in a unit is marked as moving (FOON's motion flag).
+    """
+    from kb.model import HandNode, ObjectNode
+
+    def label(name: str) -> str:
+        return name.replace("_", " ")
+
+    def node_key(node: Any) -> tuple[str, str]:
+        return ("hand", node.hand) if isinstance(node, HandNode) else ("object", node.name)
+
+    def foon_object(node: Any, moved: bool) -> FoonObject:
+        if isinstance(node, HandNode):
+            states = ((FoonState("empty"),) if node.holding is None
+                      else (FoonState("holding", related=label(node.holding)),))
+            return FoonObject(f"{label(node.hand)} hand", states, moved)
+        assert isinstance(node, ObjectNode)
+        names = _terms().state_names
+        states = (tuple(FoonState(names.get(s, label(s))) for s in node.state)
+                  + (FoonState("in", related=label(node.place)),))
+        return FoonObject(label(node.name), states, moved)
+
+    units = []
+    for unit in plan.units:
+        after = {node_key(n): n for n in unit.outputs}
+        inputs = tuple(foon_object(n, after.get(node_key(n), n) != n) for n in unit.inputs)
+        before = {node_key(n): n for n in unit.inputs}
+        outputs = tuple(foon_object(n, before.get(node_key(n), n) != n) for n in unit.outputs)
+        name = _motion_label(unit.motion.motion)
+        if unit.motion.params:
+            name += f" ({', '.join(v for _, v in unit.motion.params)})"
+        units.append(FoonUnit(inputs, FoonMotion(name, _clock(unit.start), _clock(unit.end)), outputs))
+    comments = [f" sous plan: {len(plan.units)} units, makespan {plan.makespan:g} s, "
+                f"hands {', '.join(plan.hands)}"]
+    if plan.scene:
+        comments.append(f" scene: {plan.scene}")
+    if plan.recipe:
+        comments += [f" recipe: {line}" for line in plan.recipe.splitlines()]
+    return write_foon(units, comments)

@@ -1,0 +1,284 @@
+"""Scenes and robots: the kitchen a plan starts from, as validated YAML files.
+
+A scene is the single description of the world (seed 000, Fig. 15: objects start in the left or
+right storage space, a work space between them): the planner's initial object nodes and the
+simulator's bodies both come from it.  A robot file names the hands and where each arm stands,
+which is what the hand-choice costs of seed 000, 3.3 (Fig. 13) are computed from.
+
+Coordinates are metres in the table frame: x to the robot's right, y away from the robot,
+z up, origin at the table's front edge midpoint.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from kb.model import ObjectNode
+
+__all__ = [
+    "SceneError",
+    "Place",
+    "SceneObject",
+    "Scene",
+    "Arm",
+    "Robot",
+    "load_scene",
+    "load_robot",
+    "scene_names",
+    "robot_names",
+    "hand_costs",
+]
+
+
+class SceneError(ValueError):
+    """A scene or robot file is unreadable or invalid; the message names the file and the key."""
+
+
+@dataclass(frozen=True)
+class Place:
+    """A named region of the table (``left_storage``, ``work_space``, ``stove``).
+
+    type: its ontology class (``StorageSpace``, ``WorkSpace``, ``StoveArea``); when the file does
+    not say, the reasoner reads it off the name.
+    """
+
+    name: str
+    center: tuple[float, float]
+    size: tuple[float, float]
+    type: str | None = None
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object of the scene.
+
+    name: unique name (``potato``); type: ontology class (``Potato``); place: a place of the
+    scene or another object's name (``cutting_board``); state: initial states.
+    at: optional (x, y) position on the table; when absent the object stands in its place.
+    yaw: heading in degrees.  props: any further keys (shape, size, mass, marker, grasps),
+    which the executor reads and validates.
+    """
+
+    name: str
+    type: str
+    place: str
+    state: tuple[str, ...] = ()
+    at: tuple[float, float] | None = None
+    yaw: float = 0.0
+    props: dict[str, Any] = field(default_factory=dict, compare=False, hash=False)
+
+    @property
+    def node(self) -> ObjectNode:
+        return ObjectNode(self.name, self.type, self.place, tuple(sorted(self.state)))
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    robot: str
+    places: dict[str, Place]
+    objects: tuple[SceneObject, ...]
+    source: str = ""
+
+    def object(self, name: str) -> SceneObject:
+        for obj in self.objects:
+            if obj.name == name:
+                return obj
+        raise KeyError(name)
+
+    def position(self, name: str) -> tuple[float, float]:
+        """Where an object or place is on the table: its own ``at``, else that of what holds it."""
+        seen: set[str] = set()
+        while name not in self.places:
+            if name in seen:
+                raise SceneError(f"{self.source}: objects {sorted(seen)} are placed on each other in a cycle")
+            seen.add(name)
+            obj = self.object(name)
+            if obj.at is not None:
+                return obj.at
+            name = obj.place
+        return self.places[name].center
+
+    @property
+    def initial_nodes(self) -> tuple[ObjectNode, ...]:
+        return tuple(o.node for o in self.objects)
+
+
+@dataclass(frozen=True)
+class Arm:
+    """One arm of a robot: its hand's name and where its base stands on the table."""
+
+    hand: str
+    base: tuple[float, float, float]
+    model: str = "franka_panda/panda.urdf"
+    reach: float = 0.85
+
+
+@dataclass(frozen=True)
+class Robot:
+    name: str
+    arms: tuple[Arm, ...]
+    source: str = ""
+
+    @property
+    def hands(self) -> tuple[str, ...]:
+        return tuple(a.hand for a in self.arms)
+
+    def arm(self, hand: str) -> Arm:
+        for a in self.arms:
+            if a.hand == hand:
+                return a
+        raise KeyError(hand)
+
+    def with_hands(self, count: int) -> Robot:
+        """The same robot using only its first ``count`` arms (``--hands 1``: a one-armed robot)."""
+        if not 1 <= count <= len(self.arms):
+            raise SceneError(f"robot {self.name} has {len(self.arms)} hands; cannot use {count}")
+        # The right arm is the one a one-armed robot keeps: order arms right first.
+        ordered = sorted(self.arms, key=lambda a: a.hand != "right")
+        return Robot(self.name if count == len(self.arms) else f"{self.name}-{count}",
+                     tuple(ordered[:count]), self.source)
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SceneError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
+        raise SceneError(f"{where}: not valid YAML ({getattr(exc, 'problem', exc)})") from None
+    if not isinstance(data, dict):
+        raise SceneError(f"{path}: expected a mapping with keys name, robot, places, objects")
+    return data
+
+
+def _pair(value: Any, where: str) -> tuple[float, float]:
+    if (not isinstance(value, list | tuple) or len(value) != 2
+            or not all(isinstance(v, int | float) for v in value)):
+        raise SceneError(f"{where}: expected two numbers [x, y], got {value!r}")
+    return (float(value[0]), float(value[1]))
+
+
+def _data_file(kind: str, name: str) -> Path:
+    path = Path(name)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        return path
+    resource = resources.files("kb") / kind / f"{name}.yaml"
+    if not resource.is_file():
+        known = ", ".join(_names(kind)) or "none"
+        raise SceneError(f"no {kind[:-1]} named {name!r}; known: {known} (or give a .yaml file)")
+    return Path(str(resource))
+
+
+def _names(kind: str) -> list[str]:
+    return sorted(p.name.removesuffix(".yaml") for p in resources.files("kb").joinpath(kind).iterdir()
+                  if p.name.endswith(".yaml"))
+
+
+def scene_names() -> list[str]:
+    """Names of the scenes that ship with sous."""
+    return _names("scenes")
+
+
+def robot_names() -> list[str]:
+    """Names of the robots that ship with sous."""
+    return _names("robots")
+
+
+def load_scene(name_or_path: str | Path) -> Scene:
+    """Read and validate a scene by name (``paper-potato``) or path; raise SceneError naming the key."""
+    path = _data_file("scenes", str(name_or_path))
+    data = _read_yaml(path)
+    src = str(path)
+    for key in ("name", "places", "objects"):
+        if key not in data:
+            raise SceneError(f"{src}: missing key {key!r} (a scene has name, robot, places, objects)")
+    places_raw = data["places"]
+    if not isinstance(places_raw, dict) or not places_raw:
+        raise SceneError(f"{src}: 'places' must map place names to {{center: [x, y], size: [w, d]}}")
+    places: dict[str, Place] = {}
+    for pname, spec in places_raw.items():
+        where = f"{src}: places.{pname}"
+        if not isinstance(spec, dict) or "center" not in spec:
+            raise SceneError(f"{where}: expected {{center: [x, y], size: [w, d]}}")
+        ptype = spec.get("type")
+        if ptype is not None and not isinstance(ptype, str):
+            raise SceneError(f"{where}.type: expected a place class such as StorageSpace, got {ptype!r}")
+        places[pname] = Place(pname, _pair(spec["center"], f"{where}.center"),
+                              _pair(spec.get("size", [0.3, 0.3]), f"{where}.size"), ptype)
+    objs_raw = data["objects"]
+    if not isinstance(objs_raw, dict) or not objs_raw:
+        raise SceneError(f"{src}: 'objects' must map object names to {{type: Class, place: where}}")
+    objects: list[SceneObject] = []
+    for oname, spec in objs_raw.items():
+        where = f"{src}: objects.{oname}"
+        if not isinstance(spec, dict):
+            raise SceneError(f"{where}: expected a mapping with type and place")
+        for key in ("type", "place"):
+            if not isinstance(spec.get(key), str):
+                raise SceneError(f"{where}: missing or non-text key {key!r}")
+        state = spec.get("state", [])
+        if isinstance(state, str):
+            state = [state]
+        if not isinstance(state, list) or not all(isinstance(s, str) for s in state):
+            raise SceneError(f"{where}.state: expected a list of state names")
+        at = _pair(spec["at"], f"{where}.at") if "at" in spec else None
+        yaw = spec.get("yaw", 0.0)
+        if not isinstance(yaw, int | float):
+            raise SceneError(f"{where}.yaw: expected degrees as a number, got {yaw!r}")
+        props = {k: v for k, v in spec.items() if k not in ("type", "place", "state", "at", "yaw")}
+        objects.append(SceneObject(str(oname), spec["type"], spec["place"], tuple(state), at,
+                                   float(yaw), props))
+    names = {o.name for o in objects}
+    for obj in objects:
+        if obj.place not in places and obj.place not in names:
+            raise SceneError(f"{src}: objects.{obj.name}.place: {obj.place!r} is neither a place "
+                             f"({', '.join(places)}) nor an object of the scene")
+    scene = Scene(str(data["name"]), str(data.get("robot", "dual-panda")), places, tuple(objects), src)
+    for obj in objects:
+        scene.position(obj.name)  # rejects cycles
+    return scene
+
+
+def load_robot(name_or_path: str | Path) -> Robot:
+    """Read and validate a robot description by name (``dual-panda``) or path."""
+    path = _data_file("robots", str(name_or_path))
+    data = _read_yaml(path)
+    src = str(path)
+    arms_raw = data.get("arms")
+    if not isinstance(arms_raw, dict) or not arms_raw:
+        raise SceneError(f"{src}: 'arms' must map hand names to {{base: [x, y, z]}}")
+    arms = []
+    for hand, spec in arms_raw.items():
+        where = f"{src}: arms.{hand}"
+        base = spec.get("base") if isinstance(spec, dict) else None
+        if not isinstance(base, list) or len(base) != 3:
+            raise SceneError(f"{where}.base: expected [x, y, z]")
+        arms.append(Arm(str(hand), (float(base[0]), float(base[1]), float(base[2])),
+                        str(spec.get("model", "franka_panda/panda.urdf")), float(spec.get("reach", 0.85))))
+    return Robot(str(data.get("name", path.stem)), tuple(arms), src)
+
+
+def hand_costs(scene: Scene, robot: Robot) -> dict[tuple[str, str], int]:
+    """Cost for each (hand, object or place): planar distance from the arm base, in centimetres.
+
+    Seed 000, 3.3 (Fig. 13): an object is grasped by the hand nearer to it; the cost is what the
+    reasoner minimises after makespan and unit count.
+    """
+    costs: dict[tuple[str, str], int] = {}
+    targets = [o.name for o in scene.objects] + list(scene.places)
+    for arm in robot.arms:
+        for target in targets:
+            x, y = scene.position(target)
+            costs[(arm.hand, target)] = round(100 * math.hypot(x - arm.base[0], y - arm.base[1]))
+    return costs

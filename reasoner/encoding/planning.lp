@@ -1,0 +1,173 @@
+% planning.lp -- the generic planning encoding of sous (seed 000, 3.2.2-3.3).
+%
+% It turns the functional units of the unit library (kb/units/main, kb/units/sub) into a plan:
+% main units from the text, every missing sub-unit inserted where an input node does not match
+% (Fig. 9 C-2), hand deadlocks resolved by releasing or handing over (Fig. 9 E-1), each unit on a
+% hand.  Time is a sequence of steps with at most one unit a step (a step is not a time: the
+% schedule in seconds is timing.lp's); the multi-shot driver adds steps until a plan exists.
+%
+% Expects (facts from the scene, the robot and the recipe reader):
+%   object(O), isa(O,C)            O is an object of class C (and of every superclass of C)
+%   place(P), place_type(P,PT)     P is a place of the table of type PT (storage, work_space, stove)
+%   hand(H), hands(N)              the robot's hands and how many there are
+%   init(F)                        fluent F holds before the first step
+%   instruction(I,M), text(I)      instruction I of the text asks for main motion M
+%   mention(I,R,C)                 the text names an object of class C in role R of instruction I
+%   same_object(I,R,J,R2)          role R of I is the object of role R2 of J (a pronoun, "it")
+%   param(I,K,V)                   parameter K of instruction I is V ("manner","half")
+%   object_role(R)                 R is a role for an ingredient (object, object2, ...)
+%   place_cost(H,P,C)              cost C of hand H working at place P (distance, cm)
+% Expects (from the unit library):
+%   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
+%   establishes(M,E)               a unit of motion M may be inserted wherever a unit needs E
+%   and, for sub-motions and implied main motions, action/1, motion/2, acting/2, pre/2, add/2,
+%   del/2, uses/2, duration/2 directly.
+% Defines:
+%   after(I,J)                     text instruction J must follow I (I changes what J uses, or back)
+%   role(I,R,O)                    the object that fills role R of instruction I
+%   action(A), acting(A,H), support(A,H), motion(A,M), main_of(A,I)
+%   pre(A,F), add(A,F), del(A,F), uses(A,O), duration(A,D)
+%   occ(A,T)                       unit A is the unit of step T
+%   holds(F,T)                     fluent F holds after step T (T=0: initially)
+% Fluents: at(O,X) (X a place, an object it lies on/in, or a hand), state(O,S), done(I),
+%   and derived ones: free(H), at_type(O,PT), accessible(O).
+
+#const hands_free_at_end = 1.   % the robot ends with empty hands
+
+#program base.
+
+% --- implied main units: a main motion inserted where a unit needs what it establishes --
+% (seed 000, 4.2: "heat oil in a frying pan" also pours the oil and turns the stove on)
+% Only input nodes of the text's own units call for them, so implied units do not chain.
+wanted_by_text(F) :- pre(main(I,H,S),F), text(I).
+instruction(implied(M,O),M) :- establishes(M,state(R,S)), wanted_by_text(state(O,S)), object(O).
+given(implied(M,O),R,O) :- establishes(M,state(R,S)), wanted_by_text(state(O,S)), object(O).
+instruction(implied(M,O1,O2),M) :- establishes(M,on(R1,R2)), wanted_by_text(at(O1,O2)), object(O1), object(O2).
+given(implied(M,O1,O2),R1,O1) :- establishes(M,on(R1,R2)), wanted_by_text(at(O1,O2)), object(O1), object(O2).
+given(implied(M,O1,O2),R2,O2) :- establishes(M,on(R1,R2)), wanted_by_text(at(O1,O2)), object(O1), object(O2).
+
+% --- roles: which scene object fills each role of each instruction --------------------
+needs(I,R,C) :- mention(I,R,C).
+needs(I,R,C) :- default_needs(I,R,C), not mention(I,R,_).
+role_of(I,R) :- needs(I,R,_).
+role_of(I,R) :- same_object(I,R,_,_).
+bound_elsewhere(I,R) :- same_object(I,R,_,_).
+bound_elsewhere(I,R) :- given(I,R,_).
+cand(I,R,O) :- role_of(I,R), not bound_elsewhere(I,R), object(O), isa(O,C) : needs(I,R,C).
+ncand(I,R,N) :- role_of(I,R), not bound_elsewhere(I,R), N = #count{ O : cand(I,R,O) }.
+role(I,R,O) :- cand(I,R,O), ncand(I,R,1).
+{ role(I,R,O) : cand(I,R,O) } 1 :- ncand(I,R,N), N > 1.
+role(I,R,O) :- same_object(I,R,J,R2), role(J,R2,O).
+role(I,R,O) :- given(I,R,O), isa(O,C) : needs(I,R,C).
+filled(I,R) :- role(I,R,_).
+% the ingredients of an instruction: its object roles (object, object2, ...) that are filled
+ingredient_role(I,R) :- role_of(I,R), object_role(R).
+% an unfilled role is refuted under the assumption check(filled(I,R)): the core explains it
+#external check(filled(I,R)) : role_of(I,R), text(I).
+:- role_of(I,R), text(I), not filled(I,R), check(filled(I,R)).
+% two roles of one instruction are two different objects
+:- role(I,R1,O), role(I,R2,O), R1 < R2.
+
+% --- main units: one action per instruction and acting hand ----------------------------
+main_motion_of(I,M) :- instruction(I,M), not realised_as(I,_).
+main_motion_of(I,M) :- realised_as(I,M).
+action(main(I,H,S)) :- instruction(I,_), hand(H), hand(S), H != S, support_hand(I), hands(2).
+action(main(I,H,none)) :- instruction(I,_), hand(H), not support_hand(I).
+action(main(I,H,none)) :- instruction(I,_), hand(H), support_hand(I), hands(1).
+main_of(main(I,H,S),I) :- action(main(I,H,S)).
+motion(main(I,H,S),M) :- action(main(I,H,S)), main_motion_of(I,M).
+acting(main(I,H,S),H) :- action(main(I,H,S)).
+support(main(I,H,S),S) :- action(main(I,H,S)), S != none.
+duration(main(I,H,S),D) :- action(main(I,H,S)), duration(I,D).
+
+% unit preconditions in role terms become fluents over the bound objects
+pre(main(I,H,S), at(O1,O2))          :- action(main(I,H,S)), pre(I,on(R1,R2)), role(I,R1,O1), role(I,R2,O2).
+pre(main(I,H,S), at_type(O,PT))      :- action(main(I,H,S)), pre(I,at_type(R,PT)), role(I,R,O).
+pre(main(I,H,S), at(O,H))            :- action(main(I,H,S)), pre(I,held(R)), role(I,R,O).
+pre(main(I,H,S), state(O,St))        :- action(main(I,H,S)), pre(I,state(R,St)), role(I,R,O).
+pre(main(I,H,S), accessible(O))      :- action(main(I,H,S)), pre(I,accessible(R)), role(I,R,O).
+pre(main(I,H,S), loose(O))           :- action(main(I,H,S)), pre(I,loose(R)), role(I,R,O).
+pre(main(I,H,S), free(H))            :- action(main(I,H,S)), pre(I,free_hand).
+pre(main(I,H,S), free(S))            :- action(main(I,H,S)), S != none.
+add(main(I,H,S), at(O1,O2))          :- action(main(I,H,S)), effect(I,on(R1,R2)), role(I,R1,O1), role(I,R2,O2).
+add(main(I,H,S), state(O,St))        :- action(main(I,H,S)), effect(I,state(R,St)), role(I,R,O).
+del(main(I,H,S), state(O,St))        :- action(main(I,H,S)), effect(I,unstate(R,St)), role(I,R,O).
+uses(main(I,H,S), O)                 :- action(main(I,H,S)), role(I,_,O).
+% a main unit needs every one of its roles filled
+unfilled(I) :- role_of(I,R), not filled(I,R).
+
+% --- relevance: the fluents some unit needs, so sub-units are generated only for them --
+wanted(F) :- pre(A,F), action(A).
+
+% a text instruction that cannot be done is refuted under the assumption check(done(I))
+#external check(done(I)) : text(I).
+
+% the order of the text binds only where one instruction changes an object another one uses
+affects(I,O) :- effect(I,on(R,_)), role(I,R,O).
+affects(I,O) :- effect(I,on(_,R)), role(I,R,O).
+affects(I,O) :- effect(I,state(R,_)), role(I,R,O).
+affects(I,O) :- effect(I,unstate(R,_)), role(I,R,O).
+after(I,J) :- text(I), text(J), I < J, affects(I,O), role(J,_,O).
+after(I,J) :- text(I), text(J), I < J, affects(J,O), role(I,_,O).
+
+% --- generic bookkeeping --------------------------------------------------------------
+motion_kind(M, main) :- main_motion(M).
+uses(A,H) :- acting(A,H).
+uses(A,H) :- support(A,H).
+mover(O) :- add(_, at(O,_)).
+
+#program derive(t).
+% derived fluents after step t
+loc(O,X,t) :- holds(at(O,X),t).
+loc(O,P,t) :- holds(at(O,C),t), loc(C,P,t), object(C).
+holding(H,t) :- holds(at(_,H),t), hand(H).
+holds(free(H),t) :- hand(H), not holding(H,t).
+holds(at_type(O,PT),t) :- loc(O,P,t), place_type(P,PT).
+in_storage(O,t) :- loc(O,P,t), place_type(P,storage).
+holds(accessible(O),t) :- object(O), not in_storage(O,t).
+held_obj(O,t) :- holds(at(O,H),t), hand(H).
+holds(loose(O),t) :- object(O), not held_obj(O,t).
+at_home(O,t) :- init(at(O,X)), holds(at(O,X),t).
+inside(O2,O,t) :- holds(at(O2,O),t), object(O).
+inside(O3,O,t) :- holds(at(O3,O2),t), inside(O2,O,t), object(O2).
+
+#program initial.
+holds(F,0) :- init(F).
+
+#program step(t).
+% guess: at most one unit a step; once a step is empty, so are all later ones
+{ occ(A,t) : action(A) } 1.
+busy(t) :- occ(_,t).
+:- busy(t), t > 1, not busy(t-1).
+
+% check: every input node of the unit matches the configuration before it
+:- occ(A,t), pre(A,F), not holds(F,t-1).
+% a main unit runs once; units sharing an object keep the text's order (DESIGN.md)
+:- occ(A,t), main_of(A,I), holds(done(I),t-1).
+:- occ(A,t), main_of(A,I), unfilled(I).
+:- occ(A,t), main_of(A,J), after(I,J), not holds(done(I),t-1).
+
+% state transition: effects, then inertia
+holds(at(O,X),t) :- occ(A,t), add(A,at(O,X)).
+moved(O,t) :- occ(A,t), add(A,at(O,_)).
+holds(at(O,X),t) :- holds(at(O,X),t-1), not moved(O,t).
+holds(state(O,S),t) :- occ(A,t), add(A,state(O,S)).
+unset(O,S,t) :- occ(A,t), del(A,state(O,S)).
+holds(state(O,S),t) :- holds(state(O,S),t-1), not unset(O,S,t).
+holds(done(I),t) :- occ(A,t), main_of(A,I).
+holds(done(I),t) :- holds(done(I),t-1).
+
+% what a step touches: its objects, its hands, and whatever lies on or in what it moves
+used(R,t) :- occ(A,t), uses(A,R).
+used(O2,t) :- occ(A,t), add(A,at(O,_)), inside(O2,O,t-1).
+
+% optimise (below the makespan, which the driver bounds): fewest units, then the hand nearer
+% to what it works on (seed 000, 3.3, Fig. 13)
+:~ occ(A,t). [1@2,t]
+:~ occ(A,t), acting(A,H), uses(A,O), at_home(O,t-1), object_cost(H,O,C). [C@1,t,O]
+:~ occ(A,t), acting(A,H), uses(A,O), object(O), not at_home(O,t-1), loc(O,P,t-1), place_cost(H,P,C). [C@1,t,O]
+
+#program check(t).
+#external query(t).
+:- query(t), text(I), not holds(done(I),t), check(done(I)).
+:- query(t), hands_free_at_end = 1, holding(H,t), hand(H).

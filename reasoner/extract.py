@@ -1,0 +1,189 @@
+"""From the solver's best model to a :class:`kb.model.Plan`: units, nodes, provenance, schedule.
+
+Seed 000, 3.1.4: each unit's input and output object/hand nodes are read off the configuration
+before and after its step; Fig. 11: an inserted unit records which input of which unit it
+satisfies (the first later unit whose input node it made true).
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import clingo
+
+from kb.model import (
+    FunctionalUnit,
+    HandNode,
+    InsertedFor,
+    MotionNode,
+    ObjectNode,
+    Plan,
+    SourceSpan,
+)
+from reasoner.facts import camel, name_of
+from reasoner.solve import Solution, schedule
+
+__all__ = ["TextSource", "build_plan"]
+
+
+@dataclass(frozen=True)
+class TextSource:
+    """What a text instruction contributes to its unit: parameters and where it came from."""
+
+    params: tuple[tuple[str, str], ...]
+    span: SourceSpan | None
+
+
+def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list[clingo.Symbol]]:
+    by: dict[tuple[str, int], list[clingo.Symbol]] = defaultdict(list)
+    for s in atoms:
+        if s.type == clingo.SymbolType.Function:
+            by[(s.name, len(s.arguments))].append(s)
+    return by
+
+
+class _World:
+    """The configuration after every step, indexed for node construction."""
+
+    def __init__(self, by: dict[tuple[str, int], list[clingo.Symbol]], hands: tuple[str, ...],
+                 types: dict[str, str]) -> None:
+        self.hands = hands
+        self.types = types
+        self.place: dict[tuple[str, int], str] = {}
+        self.states: dict[tuple[str, int], set[str]] = defaultdict(set)
+        self.holds: set[tuple[str, int]] = set()
+        for s in by[("holds", 2)]:
+            fluent, t = s.arguments[0], s.arguments[1].number
+            self.holds.add((str(fluent), t))
+            if fluent.name == "at":
+                self.place[(name_of(fluent.arguments[0]), t)] = name_of(fluent.arguments[1])
+            elif fluent.name == "state":
+                self.states[(name_of(fluent.arguments[0]), t)].add(name_of(fluent.arguments[1]))
+
+    def where(self, obj: str, t: int) -> str:
+        place = self.place[(obj, t)]
+        return f"{place}_hand" if place in self.hands else place
+
+    def object_node(self, obj: str, t: int) -> ObjectNode:
+        return ObjectNode(obj, self.types[obj], self.where(obj, t), tuple(sorted(self.states[(obj, t)])))
+
+    def hand_node(self, hand: str, t: int) -> HandNode:
+        held = [o for (o, tt), p in self.place.items() if tt == t and p == hand]
+        return HandNode(hand, held[0] if held else None)
+
+
+def _describe(fluent: clingo.Symbol) -> str:
+    args = [name_of(a) for a in fluent.arguments]
+    match fluent.name, args:
+        case "at", [o, x]:
+            return f"{o} in the {x} hand" if x in ("left", "right") else f"{o} on/in {x}"
+        case "at_type", [o, pt]:
+            return f"{o} at the {pt.replace('_', ' ')}"
+        case "state", [o, s]:
+            return f"{o} {s}"
+        case "free", [h]:
+            return f"the {h} hand free"
+        case "accessible", [o]:
+            return f"{o} out of storage"
+        case "loose", [o]:
+            return f"{o} not held"
+    return str(fluent)
+
+
+def _node_for(fluent: clingo.Symbol, world: _World, t: int) -> ObjectNode | HandNode:
+    args = [name_of(a) for a in fluent.arguments]
+    if fluent.name == "free":
+        return world.hand_node(args[0], t)
+    if fluent.name == "at" and args[1] in world.hands:
+        return world.hand_node(args[1], t)
+    return world.object_node(args[0], t)
+
+
+def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, str],
+               sources: dict[int, TextSource], main_motions: frozenset[str], recipe: str,
+               scene: str, initial: tuple[ObjectNode, ...], motion_class: Callable[[str], str] = camel,
+               ) -> Plan:
+    """Turn the solution's atoms into the plan's functional units with nodes and provenance."""
+    by = _index(solution.atoms)
+    world = _World(by, hands, types)
+    steps, times = schedule(solution.atoms)
+    step_of = {str(a): t for t, a in zip(sorted(times), steps, strict=True)}
+
+    facts_of: dict[str, dict[str, list[clingo.Symbol]]] = defaultdict(lambda: defaultdict(list))
+    for key in ("motion", "acting", "support", "uses", "pre", "add", "main_of"):
+        for s in by[(key, 2)]:
+            action = str(s.arguments[0])
+            if action in step_of:
+                facts_of[action][key].append(s.arguments[1])
+
+    # which step first made each fluent true before a later step needed it (Fig. 11 provenance)
+    def established_by(fluent: clingo.Symbol, before: int) -> int | None:
+        key = str(fluent)
+        t = before - 1
+        if (key, t) not in world.holds:
+            return None
+        while t > 0 and (key, t - 1) in world.holds:
+            t -= 1
+        return t if t > 0 else None
+
+    needed_by: dict[int, tuple[int, clingo.Symbol]] = {}
+    for action, t in sorted(step_of.items(), key=lambda p: p[1]):
+        for fluent in facts_of[action]["pre"]:
+            origin = established_by(fluent, t)
+            if origin is not None and origin not in needed_by:
+                needed_by[origin] = (t, fluent)
+
+    horizon = max(times, default=0)
+    ids = {t: f"u{i + 1}" for i, t in enumerate(sorted(times, key=lambda t: (times[t][0], t)))}
+    units: list[FunctionalUnit] = []
+    for action, t in step_of.items():
+        facts = facts_of[action]
+        motion = name_of(facts["motion"][0])
+        acting = name_of(facts["acting"][0])
+        unit_hands = (acting, *(name_of(h) for h in facts["support"]))
+        objects = list(dict.fromkeys(name_of(o) for o in facts["uses"] if name_of(o) not in hands))
+        inputs = tuple([world.object_node(o, t - 1) for o in objects]
+                       + [world.hand_node(h, t - 1) for h in unit_hands])
+        outputs = tuple([world.object_node(o, t) for o in objects]
+                        + [world.hand_node(h, t) for h in unit_hands])
+        text = [s.number for s in facts["main_of"] if s.type == clingo.SymbolType.Number]
+        source = sources.get(text[0]) if text else None
+        inserted_for = None
+        if not text:
+            if t in needed_by:
+                later, fluent = needed_by[t]
+                later_motion = name_of(facts_of[str(steps[sorted(times).index(later)])]["motion"][0])
+                inserted_for = InsertedFor(ids[later], _node_for(fluent, world, later - 1),
+                                           f"{motion_class(later_motion)} needs {_describe(fluent)}")
+            else:
+                hand_after = world.hand_node(acting, horizon)
+                inserted_for = InsertedFor("end", hand_after, "the robot ends with empty hands")
+        units.append(FunctionalUnit(
+            id=ids[t],
+            motion=MotionNode(motion_class(motion), tuple(sorted(source.params)) if source else ()),
+            kind="main" if motion in main_motions else "sub",
+            hand=acting,
+            hands=unit_hands,
+            start=float(times[t][0]),
+            end=float(times[t][1]),
+            inputs=inputs,
+            outputs=outputs,
+            inserted_for=inserted_for,
+            source=source.span if source else None,
+        ))
+    units.sort(key=lambda u: (u.start, int(u.id[1:])))
+    final = tuple(world.object_node(o.name, horizon) for o in initial)
+    return Plan(
+        units=tuple(units),
+        hands=hands,
+        makespan=float(solution.makespan),
+        optimal=solution.optimal,
+        lower_bound=float(solution.lower_bound),
+        initial=initial,
+        final=final,
+        recipe=recipe,
+        scene=scene,
+        stats=dict(solution.stats),
+    )

@@ -1,0 +1,134 @@
+"""The functional-unit library: main-motion and sub-motion databases as answer-set files.
+
+Seed 000, 3.2.1: "functional units with arguments" stored in a main-motion DB and a sub-motion DB.
+Each unit is one ``.lp`` file that opens with a comment documenting its predicates; the library
+that ships lives in ``kb/units/{main,sub}`` and a domain expert adds directories of their own
+(``sous plan --units DIR``) without touching Python.  A file in an added directory replaces the
+shipped file of the same name.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import clingo
+import clingo.ast
+
+__all__ = ["UnitFile", "UnitLibrary", "UnitLibraryError", "load_library"]
+
+# Predicates the planning encoding owns; a unit file that defines them would change how planning
+# works rather than what a motion is, so it is refused.
+_RESERVED = {"occ", "holds", "busy", "used", "query", "shares", "keyed", "moved", "unset", "bounded"}
+_MAIN_MOTION = re.compile(r"^\s*main_motion\(\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.", re.MULTILINE)
+
+
+class UnitLibraryError(ValueError):
+    """A unit file is malformed; the message names the file and line."""
+
+
+@dataclass(frozen=True)
+class UnitFile:
+    """One functional unit with arguments: its file, database (main/sub), text and motions."""
+
+    path: str
+    kind: str
+    text: str
+    motions: tuple[str, ...]
+
+    @property
+    def summary(self) -> str:
+        first = self.text.lstrip().splitlines()[0] if self.text.strip() else ""
+        return first.lstrip("% ").strip()
+
+
+@dataclass(frozen=True)
+class UnitLibrary:
+    files: tuple[UnitFile, ...]
+
+    @property
+    def main_motions(self) -> frozenset[str]:
+        """Snake-case names of the main motions that have a unit (``cut``, ``stir_fry``)."""
+        return frozenset(m for f in self.files for m in f.motions)
+
+    def program(self) -> list[tuple[str, str]]:
+        """(path, text) of every unit file, in a stable order."""
+        return [(f.path, f.text) for f in self.files]
+
+
+def _check_syntax(path: str, text: str) -> None:
+    messages: list[str] = []
+
+    def logger(code: clingo.MessageCode, message: str) -> None:
+        messages.append(message.strip())
+
+    heads: list[tuple[str, int]] = []
+
+    def visit(stm: clingo.ast.AST) -> None:
+        if stm.ast_type == clingo.ast.ASTType.Rule:
+            head = stm.head
+            atom = getattr(head, "atom", None)
+            symbol = getattr(atom, "symbol", None) if atom is not None else None
+            name = getattr(symbol, "name", None)
+            if name in _RESERVED:
+                heads.append((name, stm.location.begin.line))
+
+    try:
+        clingo.ast.parse_string(text, visit, logger=logger)
+    except RuntimeError:
+        detail = next((m for m in messages if "error" in m), messages[0] if messages else "syntax error")
+        # clingo says "<string>:LINE:COL-COL: error: ..."; put the real file name in front.
+        match = re.match(r"<string>:(\d+):(\d+)(?:-\d+)?:\s*(.*)", detail.splitlines()[0])
+        if match:
+            line, col, what = match.groups()
+            raise UnitLibraryError(f"{path}:{line}:{col}: {what}") from None
+        raise UnitLibraryError(f"{path}: {detail}") from None
+    for name, line in heads:
+        raise UnitLibraryError(
+            f"{path}:{line}: a unit may not define '{name}', which the planning encoding owns; "
+            "write pre/2, effect/2, add/2 and del/2 instead")
+
+
+def _read_unit(path: str, kind: str, text: str) -> UnitFile:
+    if not text.lstrip().startswith("%"):
+        raise UnitLibraryError(
+            f"{path}:1: a unit file starts with a comment block saying what motion it defines "
+            "and documenting its roles and predicates")
+    _check_syntax(path, text)
+    return UnitFile(path, kind, text, tuple(_MAIN_MOTION.findall(text)))
+
+
+def _shipped() -> dict[str, tuple[str, str, str]]:
+    units: dict[str, tuple[str, str, str]] = {}
+    root = resources.files("kb") / "units"
+    for kind in ("main", "sub"):
+        for entry in sorted(root.joinpath(kind).iterdir(), key=lambda e: e.name):
+            if entry.name.endswith(".lp"):
+                units[entry.name] = (f"kb/units/{kind}/{entry.name}", kind, entry.read_text(encoding="utf-8"))
+    return units
+
+
+def load_library(extra_dirs: tuple[str | Path, ...] | list[str | Path] = ()) -> UnitLibrary:
+    """Load the shipped unit library plus the given directories (each with ``.lp`` files, or with
+    ``main/`` and ``sub/`` subdirectories); raise UnitLibraryError naming file and line."""
+    units = _shipped()
+    for directory in extra_dirs:
+        root = Path(directory)
+        if not root.is_dir():
+            raise UnitLibraryError(f"{root}: not a directory of unit files (.lp)")
+        found = False
+        for kind, folder in (("main", root / "main"), ("sub", root / "sub"), ("main", root)):
+            if not folder.is_dir():
+                continue
+            for path in sorted(folder.glob("*.lp")):
+                found = True
+                try:
+                    text = path.read_text(encoding="utf-8")
+                except (OSError, UnicodeDecodeError) as exc:
+                    raise UnitLibraryError(f"{path}: cannot read ({exc})") from None
+                units[path.name] = (str(path), kind, text)
+        if not found:
+            raise UnitLibraryError(f"{root}: no unit files (.lp) in it, nor in main/ or sub/")
+    return UnitLibrary(tuple(_read_unit(path, kind, text) for path, kind, text in units.values()))

@@ -1,0 +1,208 @@
+"""Complete and schedule a recipe: instructions + scene + unit library -> optimal two-hand plan.
+
+Seed 000, 3.2-3.3: the main units come from the text; every sub-unit the text leaves unsaid is
+inserted; each unit goes to a hand; the two hands work at once wherever objects allow.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import clingo
+
+from kb.model import ObjectNode, Plan, PlanningError, SourceSpan
+from kb.scene import Robot, Scene, load_robot, load_scene
+from reasoner.extract import TextSource, build_plan
+from reasoner.facts import OBJECT_ROLES, InstructionFacts, camel, instruction_facts, name_of, scene_facts, snake
+from reasoner.library import UnitLibrary, load_library
+from reasoner.solve import SolveOptions, solve_plan
+
+__all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading"]
+
+
+def _vocabulary():
+    from ontology.vocabulary import Vocabulary
+
+    return Vocabulary.default()
+
+
+def _superclasses_of(vocabulary) -> Callable[[str], tuple[str, ...]]:
+    def superclasses(cls: str) -> tuple[str, ...]:
+        try:
+            return tuple(vocabulary.superclasses(cls))
+        except KeyError:
+            return ()
+
+    return superclasses
+
+
+def _unit_motion(cls: str, library: UnitLibrary, superclasses) -> str | None:
+    for candidate in (cls, *superclasses(cls)):
+        if snake(candidate) in library.main_motions:
+            return snake(candidate)
+    return None
+
+
+def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
+                              ) -> tuple[list[InstructionFacts], dict[int, TextSource]]:
+    """The reader's instructions as planner input: the unit each motion is done by, the classes
+    the text names for each role, pronouns resolved, parameters; raise PlanningError naming the
+    word when a motion has no unit or an object is unknown."""
+    vocabulary = vocabulary or _vocabulary()
+    superclasses = _superclasses_of(vocabulary)
+    known = sorted(camel(m) for m in library.main_motions)
+    facts: list[InstructionFacts] = []
+    sources: dict[int, TextSource] = {}
+    for ins in reading.instructions:
+        motion = _unit_motion(ins.motion, library, superclasses)
+        where = f"'{ins.verb}' at {ins.span[0]}-{ins.span[1]}"
+        if motion is None:
+            near = difflib.get_close_matches(ins.motion, known, n=3, cutoff=0.0)
+            raise PlanningError(
+                f"no functional unit for motion {ins.motion} (verb {where}); units exist for "
+                f"{', '.join(known)}. Nearest: {', '.join(near)}. Add a unit file with --units DIR")
+        params = list(ins.params)
+        if snake(ins.motion) != motion:
+            params.append(("variant", snake(ins.motion)))
+        roles: list[tuple[str, str]] = []
+        same_as: list[tuple[str, int, str]] = []
+        slots = [(OBJECT_ROLES[k], m) for k, m in enumerate(ins.objects[: len(OBJECT_ROLES)])]
+        slots += [(r, m) for r, m in (("tool", ins.tool), ("target", ins.target)) if m is not None]
+        for role, mention in slots:
+            if mention.refers_to is not None:
+                same_as.append((role, mention.refers_to, "object"))
+            elif mention.cls is not None:
+                roles.append((role, mention.cls))
+            else:
+                near = vocabulary.nearest(mention.head, "object") if hasattr(vocabulary, "nearest") else []
+                raise PlanningError(
+                    f"unknown object '{mention.text}' at {mention.span[0]}-{mention.span[1]} "
+                    f"(in '{ins.verb}'); nearest known: {', '.join(near[:3]) or 'none'}. "
+                    "Add it as a class with an rdfs:label to the ontology")
+        facts.append(InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params))))
+        text = reading.text[ins.span[0]:ins.sentence[1]] if hasattr(ins, "sentence") else ins.verb
+        sources[ins.index] = TextSource(tuple(sorted(ins.params)),
+                                        SourceSpan(ins.index, ins.span[0], ins.sentence[1], text.strip()))
+    return facts, sources
+
+
+def _explain(instructions: Sequence[InstructionFacts]) -> Callable[[list[clingo.Symbol], str, clingo.Control], str]:
+    by_index = {i.index: i for i in instructions}
+
+    def describe(index: int) -> str:
+        ins = by_index[index]
+        objs = ", ".join(cls for role, cls in ins.roles if role.startswith("object")) or "?"
+        return f"{ins.motion}({objs})"
+
+    def explain(core: list[clingo.Symbol], kind: str, ctl: clingo.Control) -> str:
+        needs: dict[tuple[int, str], list[str]] = {}
+        for atom in ctl.symbolic_atoms.by_signature("needs", 3):
+            i, role, cls = atom.symbol.arguments
+            if i.type == clingo.SymbolType.Number:
+                needs.setdefault((i.number, name_of(role)), []).append(name_of(cls))
+        reasons = []
+        for sym in core:
+            if sym.name != "check":
+                continue
+            inner = sym.arguments[0]
+            if inner.name == "filled" and inner.arguments[0].type == clingo.SymbolType.Number:
+                index, role = inner.arguments[0].number, name_of(inner.arguments[1])
+                classes = " and ".join(camel(c) for c in needs.get((index, role), []))
+                reasons.append(f"{describe(index)} needs a {role} of type {classes}; the scene has none")
+            elif inner.name == "done":
+                index = inner.arguments[0].number
+                missing = _unreachable(ctl, index)
+                detail = f": nothing in the library can make {missing}" if missing else ""
+                reasons.append(f"{describe(index)} (instruction {index + 1}) cannot be carried out{detail}")
+        return "; ".join(reasons) or f"no plan exists ({kind})"
+
+    return explain
+
+
+def _unreachable(ctl: clingo.Control, index: int) -> str:
+    """Input nodes of an instruction's units that no unit can establish and that do not hold at first."""
+    wanted = []
+    for atom in ctl.symbolic_atoms.by_signature("pre", 2):
+        action, fluent = atom.symbol.arguments
+        if action.name == "main" and action.arguments[0] == clingo.Number(index):
+            wanted.append(fluent)
+    addable = {str(a.symbol.arguments[1]) for a in ctl.symbolic_atoms.by_signature("add", 2)}
+    initial = {str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature("init", 1)}
+    place_types = {(name_of(a.symbol.arguments[0]), name_of(a.symbol.arguments[1]))
+                   for a in ctl.symbolic_atoms.by_signature("place_type", 2)}
+    missing = []
+    for fluent in dict.fromkeys(wanted):
+        if fluent.name in ("state", "at") and str(fluent) not in addable | initial:
+            missing.append(f"{name_of(fluent.arguments[0])} {name_of(fluent.arguments[1])}")
+        elif fluent.name == "at_type" and not any(t == name_of(fluent.arguments[1]) for _, t in place_types):
+            missing.append(f"a place of type {name_of(fluent.arguments[1])} for "
+                           f"{name_of(fluent.arguments[0])} (the scene has none)")
+    return ", ".join(missing)
+
+
+def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, robot: Robot, *,
+                      library: UnitLibrary | None = None, sources: dict[int, TextSource] | None = None,
+                      recipe: str = "", options: SolveOptions | None = None, vocabulary=None) -> Plan:
+    """Plan given instructions in the scene for the robot (seed 000, 3.2.2-3.3).
+
+    Raises PlanningError, with the reason in domain words, when no plan exists.
+    """
+    library = library or load_library()
+    options = options or SolveOptions()
+    vocabulary = vocabulary or _vocabulary()
+    superclasses = _superclasses_of(vocabulary)
+    if not instructions:
+        raise PlanningError("nothing to plan: the text has no instruction with a known motion")
+    facts = scene_facts(scene, robot, superclasses) + instruction_facts(instructions)
+    durations = _text_durations(library, facts, instructions)
+    solution = solve_plan(library, facts, text_instructions=len(instructions), main_work=sum(durations),
+                          hands=len(robot.hands), options=options, explain=_explain(instructions))
+    types = {o.name: o.type for o in scene.objects}
+    initial = tuple(ObjectNode(o.name, o.type, o.place, tuple(sorted(o.state))) for o in scene.objects)
+    return build_plan(solution, hands=robot.hands, types=types, sources=sources or {},
+                      main_motions=library.main_motions, recipe=recipe, scene=scene.name, initial=initial)
+
+
+def _text_durations(library: UnitLibrary, facts: list[str], instructions: Sequence[InstructionFacts]) -> list[int]:
+    """Seconds each text instruction's unit takes (it must run whatever the plan), from the units."""
+    ctl = clingo.Control(["--warn=none"])
+    for _, text in library.program():
+        ctl.add("base", [], text)
+    ctl.add("base", [], "\n".join(facts))
+    ctl.ground([("base", [])])
+    found = {a.symbol.arguments[0].number: a.symbol.arguments[1].number
+             for a in ctl.symbolic_atoms.by_signature("duration", 2)
+             if a.symbol.arguments[0].type == clingo.SymbolType.Number}
+    return [found.get(i.index, 0) for i in instructions]
+
+
+def plan_reading(reading, scene: Scene | str = "kitchen", robot: Robot | str | None = None, *,
+                 units: Sequence[str | Path] = (), hands: int | None = None,
+                 options: SolveOptions | None = None, vocabulary=None) -> Plan:
+    """Plan what the recipe reader understood (a :class:`kb.recipe.Reading`)."""
+    scene = load_scene(scene) if isinstance(scene, str | Path) else scene
+    robot = robot or scene.robot
+    robot = load_robot(robot) if isinstance(robot, str | Path) else robot
+    if hands is not None:
+        robot = robot.with_hands(hands)
+    library = load_library(tuple(units))
+    vocabulary = vocabulary or _vocabulary()
+    instructions, sources = instructions_from_reading(reading, library, vocabulary)
+    return plan_instructions(instructions, scene, robot, library=library, sources=sources,
+                             recipe=reading.text, options=options, vocabulary=vocabulary)
+
+
+def plan_recipe(text: str, scene: Scene | str = "kitchen", robot: Robot | str | None = None, *,
+                units: Sequence[str | Path] = (), hands: int | None = None,
+                options: SolveOptions | None = None) -> Plan:
+    """Read a recipe and plan it: ``plan_recipe("Cut a potato into half, and pour it into a bowl.",
+    "paper-potato")`` gives the paper's Fig. 17 task graph with its two-hand schedule."""
+    from kb.recipe import read_recipe, require_plannable
+
+    vocabulary = _vocabulary()
+    reading = read_recipe(text, vocabulary)
+    require_plannable(reading)
+    return plan_reading(reading, scene, robot, units=units, hands=hands, options=options,
+                        vocabulary=vocabulary)

@@ -1,0 +1,283 @@
+"""The recipe reader (seed 000, 3.2.2: parse a sentence for the relation between object and motion)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from executor.cli import main
+from kb.recipe import RecipeError, read_recipe, require_plannable
+from ontology.vocabulary import Lemmatizer, Vocabulary
+
+DATA = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "recipes"
+
+
+def word(text: str, span: tuple[int, int]) -> str:
+    return text[span[0] : span[1]]
+
+
+def test_paper_recipe_cut_potato_into_half_and_pour_into_bowl() -> None:
+    """Seed 000, Figure 17: "Cut potatoes into half and pour them into a bowl"."""
+    text = "Cut a potato into half, and pour it into a bowl."
+    cut, pour = read_recipe(text).instructions
+    assert (cut.index, cut.motion, cut.verb, word(text, cut.span)) == (0, "Cut", "cut", "Cut")
+    assert [(m.cls, m.head, m.text) for m in cut.objects] == [("Potato", "potato", "a potato")]
+    assert cut.params == (("manner", "half"),)
+    assert cut.target is None and cut.tool is None
+    assert (pour.motion, pour.verb, word(text, pour.span)) == ("Pour", "pour", "pour")
+    (it,) = pour.objects
+    assert (it.text, it.cls, it.head, it.refers_to, word(text, it.span)) == (
+        "it",
+        "Potato",
+        "potato",
+        0,
+        "it",
+    )
+    assert (pour.target.cls, pour.target.text) == ("Bowl", "a bowl")
+    assert pour.params == ()
+
+
+def test_paper_recipe_plural_wording() -> None:
+    text = "Cut potatoes into half and pour them into a bowl"
+    cut, pour = read_recipe(text).instructions
+    assert [m.cls for m in cut.objects] == ["Potato"] and cut.params == (("manner", "half"),)
+    assert [(m.text, m.cls, m.refers_to) for m in pour.objects] == [("them", "Potato", 0)]
+    assert pour.target.cls == "Bowl"
+
+
+def test_paper_recipe_heat_oil_and_fry_pork() -> None:
+    """Seed 000, Figure 19: "Heat oil in a frying pan over high heat and fry pork"."""
+    text = "Heat oil in a frying pan over high heat, and fry pork."
+    heat, fry = read_recipe(text).instructions
+    assert (heat.motion, heat.verb, word(text, heat.span)) == ("Heat", "heat", "Heat")
+    assert [m.cls for m in heat.objects] == ["Oil"]
+    assert (heat.target.cls, heat.target.text) == ("FryingPan", "a frying pan")
+    assert heat.params == (("heat", "high"),)
+    assert (fry.motion, fry.verb, word(text, fry.span)) == ("Fry", "fry", "fry")
+    assert [m.cls for m in fry.objects] == ["Pork"]
+    assert fry.target is None  # the reasoner carries the pan over; the reader invents nothing
+
+
+def test_dice_is_cut_with_manner_and_put_is_place() -> None:
+    text = "Dice the onion and put it in the pan."
+    dice, put = read_recipe(text).instructions
+    assert (dice.motion, dice.verb, dice.params) == ("Cut", "dice", (("manner", "diced"),))
+    assert [m.cls for m in dice.objects] == ["Onion"]
+    assert (put.motion, put.verb) == ("Place", "put")
+    assert [(m.text, m.cls, m.refers_to) for m in put.objects] == [("it", "Onion", 0)]
+    assert put.target.cls == "FryingPan"
+
+
+def test_leading_phrase_before_the_verb() -> None:
+    text = "In a large bowl, whisk the eggs."
+    (whisk,) = read_recipe(text).instructions
+    assert (whisk.motion, whisk.verb, word(text, whisk.span)) == ("Mix", "whisk", "whisk")
+    assert [m.cls for m in whisk.objects] == ["Egg"]
+    assert (whisk.target.cls, whisk.target.text) == ("Bowl", "a large bowl")
+
+
+def test_whisk_together_coordinated_objects() -> None:
+    text = "In a large bowl, whisk together flour and salt."
+    (whisk,) = read_recipe(text).instructions
+    assert whisk.motion == "Mix"
+    assert [(m.cls, m.text) for m in whisk.objects] == [("Flour", "flour"), ("Salt", "salt")]
+    assert whisk.target.cls == "Bowl"
+
+
+def test_using_a_tool_and_implicit_object() -> None:
+    text = "Using a knife, cut the onion. Add to the pan."
+    cut, add = read_recipe(text).instructions
+    assert (cut.motion, cut.tool.cls, cut.tool.text) == ("Cut", "Knife", "a knife")
+    assert (add.motion, add.verb) == ("Place", "add")
+    (implicit,) = add.objects
+    assert (implicit.text, implicit.cls, implicit.head, implicit.refers_to) == ("", "Onion", "onion", 0)
+    assert implicit.span[0] == implicit.span[1] == add.span[1]
+    assert add.target.cls == "FryingPan"
+
+
+def test_numbered_steps_and_quantities() -> None:
+    text = "1. Peel 2 potatoes.\n2. Cut them into cubes with a knife.\n3. Boil for 10 minutes."
+    peel, cut, boil = read_recipe(text).instructions
+    assert [i.index for i in (peel, cut, boil)] == [0, 1, 2]
+    assert [(m.cls, m.quantity) for m in peel.objects] == [("Potato", "2")]
+    assert (cut.tool.cls, cut.params) == ("Knife", (("manner", "cubes"),))
+    assert [(m.cls, m.refers_to) for m in cut.objects] == [("Potato", 0)]
+    assert boil.params == (("duration", "10 min"),)
+    assert [(m.cls, m.refers_to) for m in boil.objects] == [("Potato", 1)]
+    assert word(text, peel.sentence) == "Peel 2 potatoes"
+
+
+def test_quantities_units_and_partitives() -> None:
+    text = "Whisk together the 2 cups flour, 1/2 teaspoon baking powder, and 1/4 teaspoon salt."
+    (whisk,) = read_recipe(text).instructions
+    assert [(m.cls, m.quantity) for m in whisk.objects] == [
+        ("Flour", "2 cups"),
+        ("BakingPowder", "1/2 teaspoon"),
+        ("Salt", "1/4 teaspoon"),
+    ]
+    for m in whisk.objects:
+        assert word(text, m.span) == m.text
+
+
+def test_participle_clause_is_a_mix_instruction() -> None:
+    text = "Add the two eggs one at a time, mixing well after each addition."
+    add, mix = read_recipe(text).instructions
+    assert (add.motion, [m.cls for m in add.objects]) == ("Place", ["Egg"])
+    assert ("manner", "one at a time") in add.params
+    assert (mix.motion, mix.verb, word(text, mix.span)) == ("Mix", "mix", "mixing")
+    assert ("manner", "well") in mix.params
+    assert [(m.cls, m.refers_to) for m in mix.objects] == [("Egg", 0)]
+
+
+def test_temperature_duration_heat_and_until() -> None:
+    r = read_recipe(
+        "Preheat the oven to 350°F. Bake for 12-14 minutes until golden brown. "
+        "Microwave the plate, covered, on high for 1.5 minutes."
+    )
+    preheat, bake, micro = r.instructions
+    assert (preheat.motion, preheat.objects[0].cls, preheat.params) == (
+        "Preheat",
+        "Oven",
+        (("temperature", "350 F"),),
+    )
+    assert bake.motion == "Bake" and Vocabulary.default().is_a("Bake", "Heat")
+    assert bake.params == (("duration", "12-14 min"), ("until", "golden brown"))
+    assert micro.param("duration") == "1.5 min" and micro.param("heat") == "high"
+    assert micro.objects[0].cls == "Plate"
+
+
+def test_control_verbs_and_phrasal_verbs() -> None:
+    cases = {
+        "Continue to microwave for 30 more seconds": ("Microwave", "microwave"),
+        "Let the coffee drain into the mug": ("Drain", "drain"),
+        "Use the knife to scoop jelly from the jar": ("Scoop", "scoop"),
+        "Turn on the stove": ("TurnOn", "turn"),
+        "Turn the heat down to medium": ("AdjustHeat", "turn"),
+        "Bring the water to a boil": ("Boil", "bring"),
+        "Slowly pour the milk over the cereal": ("Pour", "pour"),
+        "When the oil is hot, add the onion": ("Place", "add"),
+    }
+    for text, (motion, verb) in cases.items():
+        first = read_recipe(text).instructions[0]
+        assert (first.motion, first.verb) == (motion, verb), text
+
+
+def test_verbless_ingredient_steps() -> None:
+    add = read_recipe("1/2 tsp salt to the pan").instructions[0]
+    assert (add.motion, add.verb, add.span[0] == add.span[1]) == ("Place", "add", True)
+    assert ([m.cls for m in add.objects], add.target.cls) == (["Salt"], "FryingPan")
+    season = read_recipe("pepper to taste").instructions[0]
+    assert (season.motion, season.verb, season.params) == ("Season", "season", (("amount", "to taste"),))
+
+
+def test_unknown_verb_is_reported_with_nearest_words() -> None:
+    reading = read_recipe("Blorp the potato.")
+    assert reading.instructions == ()
+    (item,) = reading.unrecognized
+    assert (item.text, item.span) == ("Blorp", (0, 5))
+    assert item.reason.startswith("unknown verb 'blorp' (nearest: ")
+    with pytest.raises(RecipeError) as err:
+        require_plannable(reading)
+    message = str(err.value)
+    assert "unknown verb 'blorp' at 0-5; nearest known:" in message and "ontology/lexicon.ttl" in message
+    assert isinstance(err.value, ValueError) and err.value.word == "blorp"
+
+
+def test_require_plannable_accepts_a_clean_reading_and_rejects_empty_text() -> None:
+    require_plannable(read_recipe("Cut a potato into half."))
+    with pytest.raises(RecipeError, match="no cooking instruction"):
+        require_plannable(read_recipe("   "))
+
+
+def test_to_json_document() -> None:
+    doc = read_recipe("Cut a potato into half, and pour it into a bowl.").to_json()
+    assert [i["motion"] for i in doc["instructions"]] == ["Cut", "Pour"]
+    assert doc["instructions"][1]["objects"][0]["refers_to"] == 0
+    assert doc["instructions"][0]["params"] == [["manner", "half"]]
+    assert doc["unrecognized"] == []
+    json.dumps(doc)
+
+
+def test_vocabulary_lookups() -> None:
+    v = Vocabulary.default()
+    assert v.lookup_motion("dice") == "Dice" and v.reported_motion("Dice") == ("Cut", ("diced",))
+    assert v.lookup_motion("turn on") == "TurnOn" and v.lookup_motion("blorp") is None
+    assert v.lookup_object(["large", "cutting", "board"]) == "CuttingBoard"
+    assert v.lookup_object(["extra", "virgin", "olive", "oil"]) == "ExtraVirginOliveOil"
+    assert v.is_a("ExtraVirginOliveOil", "Seasoning") and "Oil" in v.superclasses("ExtraVirginOliveOil")
+    assert v.labels("Dice")[0] == "dice"
+    assert "blend" in v.nearest("blendd", "motion")
+    assert Lemmatizer.verb("chopped")[0] == "chop" and Lemmatizer.noun("tomatoes")[0] == "tomato"
+
+
+def test_cli_parse_text_file_and_json(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["parse", "Cut a potato into half, and pour it into a bowl."]) == 0
+    out = capsys.readouterr().out
+    assert "Cut" in out and "Pour" in out and "manner=half" in out
+    recipe = tmp_path / "recipe.txt"
+    recipe.write_text("1. Heat oil in a frying pan.\n2. Fry pork.\n3. Blorp it.\n", encoding="utf-8")
+    assert main(["parse", str(recipe), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert [i["motion"] for i in doc["instructions"]] == ["Heat", "Fry"]
+    assert [u["text"] for u in doc["unrecognized"]] == ["Blorp"]
+
+
+def test_cli_parse_nothing_readable_exits_2() -> None:
+    proc = subprocess.run(
+        [sys.executable, "-m", "executor.cli", "parse", "blorp the zorg"],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[2],
+    )
+    assert proc.returncode == 2
+    assert proc.stderr.startswith("sous: ") and "blorp" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def _gold(gold: str) -> set[str]:
+    vocab = Vocabulary.default()
+    out = {gold.lower()}
+    for w in gold.lower().replace("/", " ").split():
+        if w not in ("and", "or"):
+            lemmas = Lemmatizer.verb(w)
+            out.add(next((lem for lem in lemmas if vocab.is_verb(lem)), lemmas[0]))
+    return out
+
+
+def test_real_data_thresholds() -> None:
+    """CaptainCook4D main verbs >= 90%; recipe-scrapers steps with an action >= 85%."""
+    tsv, jsonl = DATA / "captaincook4d_steps.tsv", DATA / "recipe_scrapers_dev.jsonl"
+    if not (tsv.is_file() and jsonl.is_file()):
+        pytest.skip(f"recipe data not found under {DATA}")
+    rows = list(csv.DictReader(tsv.open(encoding="utf-8"), delimiter="\t"))
+    hits = 0
+    for row in rows:
+        reading = read_recipe(row["text"])
+        hits += bool(reading.instructions) and reading.instructions[0].verb in _gold(row["gold_verb"])
+    assert hits / len(rows) >= 0.90
+    steps = [s for line in jsonl.open(encoding="utf-8") if line.strip() for s in json.loads(line)["steps"]]
+    covered = sum(bool(read_recipe(s).instructions) for s in steps)
+    assert covered / len(steps) >= 0.85
+
+
+def test_reader_degrades_to_suffix_rules_without_lemminflect() -> None:
+    code = (
+        "import sys; sys.modules['lemminflect'] = None\n"
+        "from kb.recipe import read_recipe\n"
+        "from ontology.vocabulary import Lemmatizer\n"
+        "r = read_recipe('Dice the onions and put them in the pan.')\n"
+        "rows = [(i.motion, i.verb, [m.cls for m in i.objects]) for i in r.instructions]\n"
+        "print(Lemmatizer.available, rows)\n"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[2],
+        check=True,
+    )
+    assert proc.stdout.strip() == "False [('Cut', 'dice', ['Onion']), ('Place', 'put', ['Onion'])]"

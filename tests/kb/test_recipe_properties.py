@@ -1,0 +1,96 @@
+"""Properties of the recipe reader on any text (seed 000, 3.2.2): it reads, never raises, spans hold."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from kb.recipe import Reading, read_recipe
+from ontology.vocabulary import Lemmatizer, Vocabulary
+
+WORDS = [
+    "cut",
+    "Pour",
+    "it",
+    "into",
+    "a",
+    "bowl",
+    "and",
+    "the",
+    "potato",
+    "1/2",
+    "cup",
+    "flour",
+    ",",
+    ".",
+    "In",
+    "whisk",
+    "together",
+    "salt",
+    "pepper",
+    "to",
+    "taste",
+    "with",
+    "knife",
+    "over",
+    "high",
+    "heat",
+    "for",
+    "10",
+    "minutes",
+    "until",
+    "golden",
+    "Using",
+    "let",
+    "them",
+    "\n",
+    "2.",
+    "blorp",
+    "°F",
+    "350",
+    "continue",
+    "mixing",
+    "well",
+    "then",
+    "turn",
+    "on",
+    "off",
+    "stove",
+    "½",
+    "-",
+    "(",
+    ")",
+    ":",
+    "'",
+]
+
+texts = st.one_of(st.text(max_size=200), st.lists(st.sampled_from(WORDS), max_size=40).map(" ".join))
+
+
+def check(text: str, reading: Reading) -> None:
+    assert isinstance(reading, Reading) and reading.text == text
+    vocab = Vocabulary.default()
+    for k, ins in enumerate(reading.instructions):
+        assert ins.index == k
+        assert ins.motion in vocab.motion_classes
+        s, e = ins.span
+        assert 0 <= s <= e <= len(text)
+        if s < e:
+            assert ins.verb in Lemmatizer.verb(text[s:e]) or ins.verb.split()[0] in Lemmatizer.verb(text[s:e])
+        assert 0 <= ins.sentence[0] <= ins.sentence[1] <= len(text)
+        assert list(ins.params) == sorted(ins.params)
+        for m in [*ins.objects, ins.tool, ins.target]:
+            if m is None:
+                continue
+            assert 0 <= m.span[0] <= m.span[1] <= len(text)
+            assert text[m.span[0] : m.span[1]] == m.text
+            assert m.refers_to is None or 0 <= m.refers_to < k
+    for item in reading.unrecognized:
+        assert text[item.span[0] : item.span[1]] == item.text
+        assert not item.reason.startswith("internal error"), item.reason
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(texts)
+def test_any_text_gives_a_reading_and_never_raises(text: str) -> None:
+    check(text, read_recipe(text))
