@@ -60,7 +60,8 @@ def main() -> None:
             totals.append(rep.planning_time)
             queries += [q for q in rep.rrt_queries if q > 0]
             if not rep.success:
-                why = rep.failure["type"] + ":" + rep.failure["unit"] if rep.failure else "final-state mismatch"
+                failure = rep.failure
+                why = f"{failure['type']}:{failure['unit']}" if failure else "final-state mismatch"
                 reasons[why] += 1
         print(f"{name:<8} {source:<12} {ok:>2}/{args.seeds:<2} {ok / args.seeds:>6.0%} "
               f"{statistics.median(totals):>8.2f}s {_q(totals, 0.9):>8.2f}s "

@@ -313,14 +313,15 @@ def plan_path(
         return [start, goal]
     arm = checker.arm
     limit = time_limit
+    ou.setLogLevel(ou.LogLevel.LOG_ERROR)
     for attempt in range(attempts):
         t0 = time.perf_counter()
         ou.RNG.setSeed(int(seed * 7919 + attempt * 104729) % (2**31 - 1) + 1)
         space = ob.RealVectorStateSpace(7)
         bounds = ob.RealVectorBounds(7)
         for i in range(7):
-            bounds.setLow(i, arm.lower[i] + 1e-3)
-            bounds.setHigh(i, arm.upper[i] - 1e-3)
+            bounds.setLow(i, arm.lower[i])
+            bounds.setHigh(i, arm.upper[i])
         space.setBounds(bounds)
         ss = og.SimpleSetup(space)
 
@@ -331,8 +332,8 @@ def plan_path(
         ss.getSpaceInformation().setStateValidityCheckingResolution(0.004)
         s, g = space.allocState(), space.allocState()
         for i in range(7):
-            s[i] = float(start[i])
-            g[i] = float(goal[i])
+            s[i] = min(max(float(start[i]), arm.lower[i]), arm.upper[i])
+            g[i] = min(max(float(goal[i]), arm.lower[i]), arm.upper[i])
         ss.setStartAndGoalStates(s, g)
         ss.setPlanner(og.RRTConnect(ss.getSpaceInformation()))
         ss.solve(limit)

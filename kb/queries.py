@@ -203,11 +203,31 @@ def bind_parameters(spec: QuerySpec, values: Mapping[str, str]) -> str:
     if not values:
         return spec.text
     terms = {name: parameter_term(spec.parameter(name), value) for name, value in values.items()}
-    block = " ".join(f"VALUES ?{name} {{ {term.n3()} }}" for name, term in terms.items())
-    pos = _where_brace(spec.text)
-    if pos is None:
+    top = _where_brace(spec.text)
+    if top is None:
         raise QueryError(f"{spec.name}: cannot find the WHERE block to bind parameters into")
-    return spec.text[: pos + 1] + " " + block + " " + spec.text[pos + 1 :]
+    # a variable that a sub-select projects is bound inside it (the same answers, far less work)
+    inserts: dict[int, list[str]] = {}
+    groups = _select_groups(spec.text)
+    for name, term in terms.items():
+        inner = [pos for names, pos in groups if name in names and pos > top]
+        inserts.setdefault(inner[-1] if inner else top, []).append(f"VALUES ?{name} {{ {term.n3()} }}")
+    text = spec.text
+    for pos in sorted(inserts, reverse=True):
+        text = text[: pos + 1] + " " + " ".join(inserts[pos]) + " " + text[pos + 1 :]
+    return text
+
+
+def _select_groups(text: str) -> list[tuple[set[str], int]]:
+    """For each SELECT in ``text``: the variables it projects and the index of its WHERE group's ``{``."""
+    out: list[tuple[set[str], int]] = []
+    for m in re.finditer(r"\bSELECT\b", text, flags=re.IGNORECASE):
+        brace = text.find("{", m.end())
+        if brace < 0:
+            continue
+        head = re.sub(r"#[^\n]*", "", text[m.end() : brace])
+        out.append(({v[1:] for v in re.findall(r"[?$][A-Za-z_][A-Za-z0-9_]*", head)}, brace))
+    return out
 
 
 def _where_brace(text: str) -> int | None:

@@ -111,3 +111,96 @@ def temporal_lower_bound(ctl: clingo.Control) -> int:
                     changed = True
     bound = max((time.get(str(clingo.Function("done", [i])), _INF) for i in texts), default=0)
     return 0 if bound == _INF else int(bound)
+
+
+def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
+    """One-object bound: the units every plan must run on one object are done one after another.
+
+    For each object, the text's units that use it and, for each input node of those units that
+    does not hold at first and that only units using the object can make true, the shortest such
+    unit (a landmark, seed 000's inserted sub-unit in every plan), add up; the last of them is
+    followed by the release of the tool it holds when the robot must end with empty hands.
+    """
+    atoms = ctl.symbolic_atoms
+    actions = {a.symbol.arguments[0] for a in atoms.by_signature("action", 1)}
+    duration = {a.symbol.arguments[0]: a.symbol.arguments[1].number for a in atoms.by_signature("duration", 2)
+                if a.symbol.arguments[0] in actions}
+    uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
+    for a in atoms.by_signature("uses", 2):
+        if a.symbol.arguments[0] in actions:
+            uses[a.symbol.arguments[0]].add(str(a.symbol.arguments[1]))
+    adders: dict[str, set[clingo.Symbol]] = defaultdict(set)
+    for a in atoms.by_signature("add", 2):
+        if a.symbol.arguments[0] in actions:
+            adders[str(a.symbol.arguments[1])].add(a.symbol.arguments[0])
+    initial = {str(a.symbol.arguments[0]) for a in atoms.by_signature("init", 1)}
+    place_type: dict[str, set[str]] = defaultdict(set)
+    for a in atoms.by_signature("place_type", 2):
+        place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
+    hands = {str(a.symbol.arguments[0]) for a in atoms.by_signature("hand", 1)}
+    texts = {a.symbol.arguments[0] for a in atoms.by_signature("text", 1)}
+    roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
+    for a in atoms.by_signature("role", 3):
+        if a.is_fact:
+            roles[a.symbol.arguments[0]].add(str(a.symbol.arguments[2]))
+    after = {(a.symbol.arguments[0], a.symbol.arguments[1]) for a in atoms.by_signature("after", 2) if a.is_fact}
+    variants: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
+    for a in atoms.by_signature("main_of", 2):
+        if a.symbol.arguments[1] in texts:
+            variants[a.symbol.arguments[1]].append(a.symbol.arguments[0])
+    pre_facts: dict[clingo.Symbol, set[str]] = defaultdict(set)
+    held: dict[clingo.Symbol, set[str]] = defaultdict(set)
+    for a in atoms.by_signature("pre", 2):
+        action, fluent = a.symbol.arguments
+        if action in actions and a.is_fact:
+            pre_facts[action].add(str(fluent))
+            if fluent.name == "at" and str(fluent.arguments[1]) in hands:
+                held[action].add(str(fluent.arguments[0]))
+
+    def adders_of(fluent: str) -> set[clingo.Symbol]:
+        found = set(adders.get(fluent, ()))
+        if fluent.startswith("at_type(") or fluent.startswith("accessible("):
+            inner = fluent[fluent.index("(") + 1:-1]
+            obj = inner.split(",")[0]
+            kind = inner.split(",")[1] if "," in inner else None
+            for key, acts in adders.items():
+                if key.startswith(f"at({obj},"):
+                    where = key[len(f"at({obj},"):-1]
+                    if (kind is None and "storage" not in place_type.get(where, {"storage"}) or
+                            kind is not None and kind in place_type.get(where, ())):
+                        found |= acts
+        return found
+
+    best = 0
+    release = min((d for a, d in duration.items() if a.name == "release"), default=0)
+    for obj in {o for i in texts for o in roles[i]}:
+        units: list[tuple[clingo.Symbol, int]] = []
+        landmark_fluents: dict[str, int] = {}
+        for i in texts:
+            if obj not in roles[i] or not variants[i]:
+                continue
+            units.append((i, min(duration.get(v, 0) for v in variants[i])))
+            common = set.intersection(*(pre_facts[v] for v in variants[i]))
+            for fluent in common:
+                if fluent in initial:
+                    continue
+                acts = adders_of(fluent)
+                if acts and all(obj in uses[a] for a in acts):
+                    landmark_fluents[fluent] = min(duration.get(a, 0) for a in acts)
+        # distinct landmark fluents need distinct units unless one unit makes several of them
+        chosen: list[set[clingo.Symbol]] = []
+        extra = 0
+        for fluent, d in sorted(landmark_fluents.items(), key=lambda p: -p[1]):
+            acts = adders_of(fluent)
+            if any(acts & other for other in chosen):
+                continue
+            chosen.append(acts)
+            extra += d
+        total = sum(d for _, d in units) + extra
+        using = {i for i, _ in units}
+        last = [i for i in using if not any((i, j) in after for j in using)]
+        tail = 0
+        if hands_free_at_end and last and all(held[v] for i in last for v in variants[i]):
+            tail = release
+        best = max(best, total + tail)
+    return best

@@ -15,7 +15,15 @@ import clingo
 from kb.model import ObjectNode, Plan, PlanningError, SourceSpan
 from kb.scene import Robot, Scene, load_robot, load_scene
 from reasoner.extract import TextSource, build_plan
-from reasoner.facts import OBJECT_ROLES, InstructionFacts, camel, instruction_facts, name_of, scene_facts, snake
+from reasoner.facts import (
+    OBJECT_ROLES,
+    InstructionFacts,
+    camel,
+    instruction_facts,
+    name_of,
+    scene_facts,
+    snake,
+)
 from reasoner.library import UnitLibrary, load_library
 from reasoner.solve import SolveOptions, solve_plan
 
@@ -55,7 +63,9 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
     known = sorted(camel(m) for m in library.main_motions)
     facts: list[InstructionFacts] = []
     sources: dict[int, TextSource] = {}
-    for ins in reading.instructions:
+    by_index: dict[int, InstructionFacts] = {}
+    starts = [ins.span[0] for ins in reading.instructions]
+    for position, ins in enumerate(reading.instructions):
         motion = _unit_motion(ins.motion, library, superclasses)
         where = f"'{ins.verb}' at {ins.span[0]}-{ins.span[1]}"
         if motion is None:
@@ -71,8 +81,8 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
         slots = [(OBJECT_ROLES[k], m) for k, m in enumerate(ins.objects[: len(OBJECT_ROLES)])]
         slots += [(r, m) for r, m in (("tool", ins.tool), ("target", ins.target)) if m is not None]
         for role, mention in slots:
-            if mention.refers_to is not None:
-                same_as.append((role, mention.refers_to, "object"))
+            if mention.refers_to is not None and mention.refers_to in by_index:
+                same_as.append((role, mention.refers_to, _product_role(by_index[mention.refers_to], mention)))
             elif mention.cls is not None:
                 roles.append((role, mention.cls))
             else:
@@ -81,11 +91,30 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
                     f"unknown object '{mention.text}' at {mention.span[0]}-{mention.span[1]} "
                     f"(in '{ins.verb}'); nearest known: {', '.join(near[:3]) or 'none'}. "
                     "Add it as a class with an rdfs:label to the ontology")
-        facts.append(InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params))))
-        text = reading.text[ins.span[0]:ins.sentence[1]] if hasattr(ins, "sentence") else ins.verb
+        fact = InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params)))
+        facts.append(fact)
+        by_index[ins.index] = fact
+        # the unit's text runs from its verb to the next instruction's verb or the sentence's end
+        start = min(ins.span[0], *(m.span[0] for _, m in slots if m.span[1] > m.span[0]))
+        end = ins.sentence[1]
+        if position + 1 < len(starts) and ins.sentence[0] <= starts[position + 1] < end:
+            end = starts[position + 1]
+        text = reading.text[start:end].strip().rstrip(",;").removesuffix(" and").strip()
         sources[ins.index] = TextSource(tuple(sorted(ins.params)),
-                                        SourceSpan(ins.index, ins.span[0], ins.sentence[1], text.strip()))
+                                        SourceSpan(ins.index, start, start + len(text), text))
     return facts, sources
+
+
+def _product_role(antecedent: InstructionFacts, mention) -> str:
+    """Which role of the earlier instruction a pronoun stands for: the one of the same class,
+    else its first ingredient (the product of a step is what it acted on)."""
+    for role, cls in antecedent.roles:
+        if cls == mention.cls:
+            return role
+    for role, _, _ in antecedent.same_as:
+        if role.startswith("object"):
+            return role
+    return "object"
 
 
 def _explain(instructions: Sequence[InstructionFacts]) -> Callable[[list[clingo.Symbol], str, clingo.Control], str]:

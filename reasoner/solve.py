@@ -30,7 +30,7 @@ import clingo.ast
 from clingodl import ClingoDLTheory
 
 from kb.model import PlanningError
-from reasoner.bounds import temporal_lower_bound
+from reasoner.bounds import resource_lower_bound, temporal_lower_bound
 from reasoner.library import UnitLibrary
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
@@ -210,7 +210,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, text_instructions: int
     if status == "unsat":
         raise PlanningError(explain(core, "filled", search.ctl))
     search.settle("filled")
-    relaxed_bound = temporal_lower_bound(search.ctl)
+    relaxed_bound = max(temporal_lower_bound(search.ctl),
+                        resource_lower_bound(search.ctl, options.hands_free_at_end))
 
     min_duration = min((s.symbol.arguments[1].number for s in search.ctl.symbolic_atoms.by_signature("duration", 2)
                         if s.symbol.arguments[1].type == clingo.SymbolType.Number), default=1)

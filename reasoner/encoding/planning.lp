@@ -20,10 +20,10 @@
 % Expects (from the unit library):
 %   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
 %   establishes(M,E)               a unit of motion M may be inserted wherever a unit needs E
-%   and, for sub-motions and implied main motions, action/1, motion/2, acting/2, pre/2, add/2,
-%   del/2, uses/2, duration/2 directly.
+%   and, for sub-motions, action/1, motion/2, acting/2, support/2, pre/2, add/2, del/2, uses/2,
+%   duration/2 and prepares/2 (the unit only brings an object into position) directly.
 % Defines:
-%   after(I,J)                     text instruction J must follow I (I changes what J uses, or back)
+%   after(I,J)                     text instruction J must follow I: they share an object
 %   role(I,R,O)                    the object that fills role R of instruction I
 %   action(A), acting(A,H), support(A,H), motion(A,M), main_of(A,I)
 %   pre(A,F), add(A,F), del(A,F), uses(A,O), duration(A,D)
@@ -102,13 +102,8 @@ wanted(F) :- pre(A,F), action(A).
 % a text instruction that cannot be done is refuted under the assumption check(done(I))
 #external check(done(I)) : text(I).
 
-% the order of the text binds only where one instruction changes an object another one uses
-affects(I,O) :- effect(I,on(R,_)), role(I,R,O).
-affects(I,O) :- effect(I,on(_,R)), role(I,R,O).
-affects(I,O) :- effect(I,state(R,_)), role(I,R,O).
-affects(I,O) :- effect(I,unstate(R,_)), role(I,R,O).
-after(I,J) :- text(I), text(J), I < J, affects(I,O), role(J,_,O).
-after(I,J) :- text(I), text(J), I < J, affects(J,O), role(I,_,O).
+% the order of the text binds only between instructions that share an object (DESIGN.md)
+after(I,J) :- text(I), text(J), I < J, role(I,_,O), role(J,_,O).
 
 % --- generic bookkeeping --------------------------------------------------------------
 motion_kind(M, main) :- main_motion(M).
@@ -156,6 +151,14 @@ unset(O,S,t) :- occ(A,t), del(A,state(O,S)).
 holds(state(O,S),t) :- holds(state(O,S),t-1), not unset(O,S,t).
 holds(done(I),t) :- occ(A,t), main_of(A,I).
 holds(done(I),t) :- holds(done(I),t-1).
+
+% dominance: a unit that only brings an object into position (prepares/2) is pointless when the
+% object was brought into position by the previous such unit and nothing used it since
+holds(prepared(O),t) :- occ(A,t), prepares(A,O).
+holds(prepared(O),t) :- holds(prepared(O),t-1), not touched(O,t).
+touched(O,t) :- occ(A,t), uses(A,O), not prepares(A,O).
+touched(O,t) :- occ(A,t), prepares(A,O).
+:- occ(A,t), prepares(A,O), holds(prepared(O),t-1).
 
 % what a step touches: its objects, its hands, and whatever lies on or in what it moves
 used(R,t) :- occ(A,t), uses(A,R).

@@ -11,3 +11,4 @@ pre(grasp(O,H),loose(O)) :- action(grasp(O,H)).
 add(grasp(O,H),at(O,H)) :- action(grasp(O,H)).
 uses(grasp(O,H),O) :- action(grasp(O,H)).
 duration(grasp(O,H),2) :- action(grasp(O,H)).
+prepares(grasp(O,H),O) :- action(grasp(O,H)).

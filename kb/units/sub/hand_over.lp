@@ -11,3 +11,4 @@ pre(hand_over(O,H1,H2),free(H2)) :- action(hand_over(O,H1,H2)).
 add(hand_over(O,H1,H2),at(O,H2)) :- action(hand_over(O,H1,H2)).
 uses(hand_over(O,H1,H2),O) :- action(hand_over(O,H1,H2)).
 duration(hand_over(O,H1,H2),3) :- action(hand_over(O,H1,H2)).
+prepares(hand_over(O,H1,H2),O) :- action(hand_over(O,H1,H2)).

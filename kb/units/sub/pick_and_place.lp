@@ -22,3 +22,4 @@ add(pick_and_place(O,X,H),at(O,X)) :- action(pick_and_place(O,X,H)).
 uses(pick_and_place(O,X,H),O) :- action(pick_and_place(O,X,H)).
 uses(pick_and_place(O,X,H),X) :- action(pick_and_place(O,X,H)), object(X).
 duration(pick_and_place(O,X,H),4) :- action(pick_and_place(O,X,H)).
+prepares(pick_and_place(O,X,H),O) :- action(pick_and_place(O,X,H)).
