@@ -49,9 +49,7 @@ def main() -> None:
     args = parser.parse_args()
     n_rdflib = args.plans if args.rdflib_plans is None else min(args.rdflib_plans, args.plans)
 
-    t_gen, graphs = timed(
-        lambda: [plan_to_graph(generated_plan(args.units, s), f"gen-{s}") for s in range(args.plans)]
-    )
+    t_gen, graphs = timed(lambda: [plan_to_graph(generated_plan(args.units, s), f"gen-{s}") for s in range(args.plans)])
     quads = sum(len(g) for g in graphs)
     print(f"{args.plans} plans of {args.units} units: {quads} quads, built in {t_gen:.1f} s")
 
@@ -71,10 +69,7 @@ def main() -> None:
             f"rdflib (in memory, {n_rdflib} plans) {t_rdf_load:.1f} s\n"
         )
 
-        header = (
-            f"{'query':<34} {'rows':>6} {'oxigraph s':>11} {'rdflib s':>10} "
-            f"{'rdflib rows':>12} {'speed-up':>9}"
-        )
+        header = f"{'query':<34} {'rows':>6} {'oxigraph s':>11} {'rdflib s':>10} {'rdflib rows':>12} {'speed-up':>9}"
         print(header)
         print("-" * len(header))
         for name, params in QUERIES:
@@ -83,10 +78,7 @@ def main() -> None:
             rows = len(store.query(text).rows)
             t_rdf, result = timed(lambda text=text: files.query(text))
             label = name + "".join(f" {k}={v}" for k, v in params.items())
-            print(
-                f"{label:<34} {rows:>6} {best:>11.3f} {t_rdf:>10.3f} {len(result.rows):>12} "
-                f"{t_rdf / best:>8.0f}x"
-            )
+            print(f"{label:<34} {rows:>6} {best:>11.3f} {t_rdf:>10.3f} {len(result.rows):>12} {t_rdf / best:>8.0f}x")
         store.close()
 
 

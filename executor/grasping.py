@@ -134,6 +134,7 @@ class Skills:
     stats: PlanStats = field(default_factory=PlanStats)
     grasps: dict[str, dict[str, str]] = field(default_factory=dict)
     unit_planning: dict[str, float] = field(default_factory=dict)
+    pours: dict[str, dict[str, Any]] = field(default_factory=dict)
     perceived: dict[str, dict[str, float]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -494,61 +495,83 @@ class Skills:
         rim = tpose[0][2] + tspec.height
         spout = sspec.extra.get("spout")
         (sx, sy, _), sorn = w.pose(source)
-        # pour away from the arm: the source stays between the arm's base and the target (reach)
-        bx, by, _ = w.arms[hand].base
-        d = (
-            np.array([tpose[0][0] - bx, tpose[0][1] - by])
-            if spout
-            else np.array([tpose[0][0] - sx, tpose[0][1] - sy])
-        )
-        d = d / (np.linalg.norm(d) + 1e-9)
         syaw = p.getEulerFromQuaternion(sorn)[2]
-        c, s = math.cos(syaw), math.sin(syaw)
-        dl = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])  # direction in the source frame
-        main = sspec.parts[0]
-        if spout:
-            ang = math.atan2(dl[1], dl[0])
-            r = math.hypot(spout[0], spout[1])
-            edge = (r * math.cos(ang), r * math.sin(ang), spout[2])
-        else:
-            x0, x1, y0, y1 = main.footprint()
-            tx = (x1 if dl[0] > 0 else x0) / dl[0] if abs(dl[0]) > 1e-6 else math.inf
-            ty = (y1 if dl[1] > 0 else y0) / dl[1] if abs(dl[1]) > 1e-6 else math.inf
-            t = min(abs(tx), abs(ty))
-            edge = (dl[0] * t, dl[1] * t, main.top)
         level = ((0.0, 0.0, 0.0), tuple(p.getQuaternionFromEuler((0, 0, syaw))))
-        over = (float(tpose[0][0] - d[0] * 0.02), float(tpose[0][1] - d[1] * 0.02), rim + 0.07)
-        axis = (-d[1], d[0], 0.0)  # tilting about this axis lowers the edge towards d
         checker = CollisionChecker(w, hand, held=source, allow=contents)
-        angles = [tilt_deg] if tilt_deg is not None else ([115.0, 100.0, 90.0] if spout else [55.0, 45.0])
-        found = None
-        for deg in angles:
-            poses = []
-            for k in range(0, 9):
-                rot = tuple(p.getQuaternionFromAxisAngle(axis, math.radians(deg) * k / 8))
-                orn = p.multiplyTransforms((0, 0, 0), rot, (0, 0, 0), level[1])[1]
-                e = p.multiplyTransforms((0, 0, 0), orn, edge, (0, 0, 0, 1))[0]
-                src = ((over[0] - e[0], over[1] - e[1], over[2] - e[2]), tuple(orn))
-                poses.append(compose(src, invert(w.holds[hand].in_ee)))
-            q_level = self._timed(
-                unit, lambda poses=poses: solve_ik(w, hand, poses[0], HOME, checker=checker, rng=self.rng)
-            )
-            if q_level is None:
-                continue
-            try:
-                tilt = self._timed(
-                    unit, lambda q=q_level, poses=poses: cartesian_path(w, hand, q, poses[1:], unit=unit)
-                )
-            except IKUnsolvable:
-                continue
-            found = (q_level, tilt)
-            break
+        # the top of what is already in the target (pork in the pan): the level source must clear it
+        top = rim
+        for n in self._contents(target):
+            for i in w.ids_of(n):
+                top = max(top, p.getAABB(i, physicsClientId=w.sim)[1][2])
+        radius = tspec.inner_radius or 0.05
+        # the side of the target nearer the arm's base (seed 000, 4.2: the arm reaches less far)
+        bx, by, _ = w.arms[hand].base
+        near = np.array([tpose[0][0] - bx, tpose[0][1] - by])
+        near = near / (np.linalg.norm(near) + 1e-9)
+        if spout:
+            # a round source pours over any point of its rim: try pouring away from the arm first,
+            # then sideways, whichever the wrist can tilt to
+            base_ang = math.atan2(near[1], near[0])
+            dirs = [base_ang + math.radians(a) for a in (0.0, 45.0, -45.0, 90.0, -90.0)]
+            angles = [tilt_deg] if tilt_deg is not None else [115.0, 100.0, 90.0]
+        else:
+            away = np.array([tpose[0][0] - sx, tpose[0][1] - sy])
+            dirs = [math.atan2(away[1], away[0])]
+            angles = [tilt_deg] if tilt_deg is not None else [55.0, 45.0]
+        main = sspec.parts[0]
+        found, poses, tried = None, [], 0
+        for over in self._pour_points(hand, tpose, near, radius, rim, top, sspec, bool(spout)):
+            for ang_w in dirs:
+                d = np.array([math.cos(ang_w), math.sin(ang_w)])
+                c, s = math.cos(syaw), math.sin(syaw)
+                dl = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])  # in the source frame
+                if spout:
+                    a_l = math.atan2(dl[1], dl[0])
+                    r = math.hypot(spout[0], spout[1])
+                    edge = (r * math.cos(a_l), r * math.sin(a_l), spout[2])
+                else:
+                    x0, x1, y0, y1 = main.footprint()
+                    tx = (x1 if dl[0] > 0 else x0) / dl[0] if abs(dl[0]) > 1e-6 else math.inf
+                    ty = (y1 if dl[1] > 0 else y0) / dl[1] if abs(dl[1]) > 1e-6 else math.inf
+                    t = min(abs(tx), abs(ty))
+                    edge = (dl[0] * t, dl[1] * t, main.top)
+                axis = (-d[1], d[0], 0.0)  # tilting about this axis lowers the edge towards d
+                for deg in angles:
+                    tried += 1
+                    poses = self._tilt_poses(hand, over, edge, level, axis, deg)
+                    q_level = self._timed(
+                        unit,
+                        lambda poses=poses: solve_ik(
+                            w, hand, poses[0], HOME, checker=checker, rng=self.rng, restarts=3
+                        ),
+                    )
+                    if q_level is None:
+                        break  # the level pose is out of reach: a smaller tilt will not help
+                    try:
+                        tilt = self._timed(
+                            unit,
+                            lambda q=q_level, poses=poses: cartesian_path(
+                                w, hand, q, poses[1:], checker=checker, unit=unit
+                            ),
+                        )
+                    except IKUnsolvable:
+                        continue
+                    found = (q_level, tilt)
+                    break
+                if found is not None:
+                    break
+            if found is not None:
+                break
         if found is None:
-            free = solve_ik(w, hand, poses[0], HOME, rng=self.rng)
-            why = checker.why(free) if free is not None else "unreachable"
+            free = solve_ik(w, hand, poses[0], HOME, rng=self.rng) if poses else None
+            why = checker.why(free) if free is not None else "out of reach"
             raise IKUnsolvable(
-                f"cannot tilt {source} above {target} with the {hand} hand ({why})", unit=unit, obj=source
+                f"cannot tilt {source} above {target} with the {hand} hand ({why or 'the wrist cannot tilt'}; "
+                f"{tried} pour poses tried)",
+                unit=unit,
+                obj=source,
             )
+        self.pours[unit] = {"edge_over": tuple(round(v, 3) for v in over), "tilt_deg": deg}
         q_level, tilt = found
         yield from self.goto(hand, q_level, unit, allow=set(contents))
         vmax = w.arms[hand].max_velocity
@@ -564,6 +587,50 @@ class Skills:
         onto = support_of(w, -1) if False else None
         yield from self.place_at(hand, back, unit, onto=onto)  # type: ignore[arg-type]
         yield from self.go_home(hand, unit)
+
+    def _pour_points(
+        self,
+        hand: str,
+        tpose: Pose,
+        near: np.ndarray,
+        radius: float,
+        rim: float,
+        top: float,
+        sspec: Any,
+        spout: bool,
+    ) -> list[tuple[float, float, float]]:
+        """Where the pouring edge goes, best first (seed 000, 4.2: Pour).
+
+        Over the target's opening on the side nearer the pouring arm's base, from near the centre to
+        near the wall, at the lowest height where the level source clears the target's rim and what is
+        already in it, then higher.
+        """
+        height = sspec.height
+        clear = max(rim, top) + 0.015 + height
+        if not spout:
+            clear = max(clear, rim + 0.07)  # a board: what lies on it must clear the rim too
+        pts = []
+        for lift in (0.0, 0.04):
+            for frac in (0.4, 0.65, 0.15):
+                r = frac * radius
+                pts.append(
+                    (float(tpose[0][0] - near[0] * r), float(tpose[0][1] - near[1] * r), float(clear + lift))
+                )
+        return pts
+
+    def _tilt_poses(
+        self, hand: str, over: tuple[float, float, float], edge: tuple, level: Pose, axis: tuple, deg: float
+    ) -> list[Pose]:
+        """Grasp-point poses tilting the held source about its pouring edge kept at ``over``."""
+        hold = self.world.holds[hand]
+        poses = []
+        for k in range(0, 9):
+            rot = tuple(p.getQuaternionFromAxisAngle(axis, math.radians(deg) * k / 8))
+            orn = p.multiplyTransforms((0, 0, 0), rot, (0, 0, 0), level[1])[1]
+            e = p.multiplyTransforms((0, 0, 0), orn, edge, (0, 0, 0, 1))[0]
+            src = ((over[0] - e[0], over[1] - e[1], over[2] - e[2]), tuple(orn))
+            poses.append(compose(src, invert(hold.in_ee)))  # type: ignore[arg-type]
+        return poses
 
     def _on_or_in(self, name: str, container: str) -> bool:
         w = self.world

@@ -129,8 +129,7 @@ def situations(graph: Graph) -> tuple[Graph, list[tuple[str, str]]]:
                     clashes.append(
                         (
                             who,
-                            f"at {_seconds(t)} {_name(graph, obj)} is in two places at once: "
-                            f"{what} (units {who})",
+                            f"at {_seconds(t)} {_name(graph, obj)} is in two places at once: {what} (units {who})",
                         )
                     )
         objects = sorted({o for o in graph.subjects(SOUS.objectName, None) if isinstance(o, URIRef)})

@@ -103,8 +103,7 @@ def parse_spec(text: str, name: str = "<query>") -> QuerySpec:
             pname, kind, desc = m.groups()
             if kind not in KINDS:
                 raise QueryError(
-                    f"{name}:{number}: parameter {pname!r} has kind {kind!r}; "
-                    f"expected one of {', '.join(KINDS)}"
+                    f"{name}:{number}: parameter {pname!r} has kind {kind!r}; expected one of {', '.join(KINDS)}"
                 )
             params.append(QueryParameter(pname, kind, desc.strip()))
         elif not question:
@@ -398,11 +397,7 @@ def result_from_sparql_json(data: dict) -> QueryResult:
             elif cell["type"] == "bnode":
                 row.append(BNode(cell["value"]))
             else:
-                row.append(
-                    normalise(
-                        Literal(cell["value"], lang=cell.get("xml:lang"), datatype=cell.get("datatype"))
-                    )
-                )
+                row.append(normalise(Literal(cell["value"], lang=cell.get("xml:lang"), datatype=cell.get("datatype"))))
         rows.append(tuple(row))
     return QueryResult(variables, rows)
 

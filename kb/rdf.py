@@ -220,8 +220,7 @@ class _Writer:
         known = self.types.setdefault(node.name, node.type)
         if known != node.type:
             raise PlanRDFError(
-                f"{where}: object {node.name!r} has type {node.type!r} here but {known!r} "
-                "elsewhere in the plan"
+                f"{where}: object {node.name!r} has type {node.type!r} here but {known!r} elsewhere in the plan"
             )
         self.add(obj, RDF.type, _term(node.type, "class", where))
         self.add(iri, RDF.type, SOUS.ObjectNode)
@@ -308,9 +307,7 @@ class _Writer:
             (SOUS.initialNode, SOUS_PLAN.initialOrder, plan.initial),
             (SOUS.finalNode, SOUS_PLAN.finalOrder, plan.final),
         ):
-            iris = [
-                self.node(n, "plan " + ("initial" if prop == SOUS.initialNode else "final")) for n in nodes
-            ]
+            iris = [self.node(n, "plan " + ("initial" if prop == SOUS.initialNode else "final")) for n in nodes]
             for n in iris:
                 g(iri, prop, n)
             self.ordered(iri, order, iris)
@@ -424,9 +421,7 @@ class _Reader:
             obj = self.one(iri, SOUS.ofObject, "object node")
             classes = [t for t in self.graph.objects(obj, RDF.type) if isinstance(t, URIRef)]
             if len(classes) != 1:
-                raise PlanRDFError(
-                    f"object <{obj}> has {len(classes)} rdf:type values; expected its one class"
-                )
+                raise PlanRDFError(f"object <{obj}> has {len(classes)} rdf:type values; expected its one class")
             states = sorted(_local(s, f"object node <{iri}>") for s in self.graph.objects(iri, SOUS.hasState))
             node = ObjectNode(
                 self.object_name(obj, "object"),

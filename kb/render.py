@@ -90,7 +90,7 @@ def _motion_label(unit: FunctionalUnit) -> str:
 
 
 def _kind(node: Node) -> str:
-    return "hand" if isinstance(node, HandNode) else "object"
+    return "object" if isinstance(node, ObjectNode) else "hand"
 
 
 def graph_of(plan: Plan) -> nx.DiGraph:
@@ -346,7 +346,7 @@ def render_task_graph(plan: Plan, path: str | Path) -> Path:
                 linespacing=1.15, zorder=3)
 
     handles = [
-        Patch(facecolor=_OBJECT["face"], edgecolor=_OBJECT["edge"], label="object node (name [place] (state))"),
+        Patch(facecolor=_OBJECT["face"], edgecolor=_OBJECT["edge"], label="object node: name [place] (state)"),
         Patch(facecolor=_HAND["face"], edgecolor=_HAND["edge"], label="hand node"),
         Patch(facecolor=_MAIN["face"], edgecolor=_MAIN["edge"], label="main motion (recipe text)"),
         Patch(facecolor=_SUB["face"], edgecolor=_SUB["edge"], linestyle="--", label="sub-motion (inserted)"),

@@ -97,9 +97,7 @@ def _ontology_graph() -> Graph:
 class PlanFiles:
     """Plans read from ``plan.json`` / ``plan.ttl`` files into an in-memory rdflib dataset."""
 
-    def __init__(
-        self, paths: Sequence[str | Path] = (), plans: Iterable[tuple[str | None, Plan]] = ()
-    ) -> None:
+    def __init__(self, paths: Sequence[str | Path] = (), plans: Iterable[tuple[str | None, Plan]] = ()) -> None:
         from kb.rdf import plan_to_graph
 
         self.dataset = bind_prefixes(Dataset())
@@ -176,15 +174,11 @@ class PlanStore:
             )
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
-            self._store = (
-                ox.Store.read_only(str(self.directory)) if read_only else ox.Store(str(self.directory))
-            )
+            self._store = ox.Store.read_only(str(self.directory)) if read_only else ox.Store(str(self.directory))
         except OSError as exc:
             text = str(exc)
             if "lock" in text.lower():
-                raise StoreError(
-                    f"{self.directory}: the plan store is in use by another process ({text})"
-                ) from exc
+                raise StoreError(f"{self.directory}: the plan store is in use by another process ({text})") from exc
             raise StoreError(f"{self.directory}: cannot open the plan store: {text}") from exc
 
     def __enter__(self) -> PlanStore:
@@ -220,9 +214,7 @@ class PlanStore:
                 self._store.update(_replace_update(graphs))
             self._store.flush()
         except (OSError, SyntaxError, ValueError) as exc:
-            raise StoreError(
-                f"{self.directory}: could not add the plans (nothing was written): {exc}"
-            ) from exc
+            raise StoreError(f"{self.directory}: could not add the plans (nothing was written): {exc}") from exc
         return [str(g.identifier)[len(PLAN_BASE) :] for g in graphs if g.identifier != ONTOLOGY_GRAPH]
 
     def query(self, text: str) -> QueryResult:
@@ -251,9 +243,7 @@ class PlanStore:
         for quad in self._store.quads_for_pattern(None, None, None, ox.NamedNode(str(iri))):
             graph.add((_from_ox(quad.subject), _from_ox(quad.predicate), _from_ox(quad.object)))
         if (iri, RDF.type, SOUS.Plan) not in graph:
-            raise StoreError(
-                f"{self.directory}: no plan {pid!r} in the store (it has {len(self.plan_ids())})"
-            )
+            raise StoreError(f"{self.directory}: no plan {pid!r} in the store (it has {len(self.plan_ids())})")
         return graph
 
     def plan(self, pid: str) -> Plan:
@@ -323,9 +313,7 @@ class SparqlEndpoint:
         try:
             return result_from_sparql_json(json.loads(data))
         except (json.JSONDecodeError, KeyError, TypeError) as exc:
-            raise EndpointError(
-                f"SPARQL endpoint {self.url} did not answer with SPARQL JSON results"
-            ) from exc
+            raise EndpointError(f"SPARQL endpoint {self.url} did not answer with SPARQL JSON results") from exc
 
     def add(self, graphs: Sequence[Graph]) -> list[str]:
         """Publish plan graphs (replacing same-named ones) in one SPARQL Update request."""

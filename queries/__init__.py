@@ -21,9 +21,7 @@ def named_queries() -> dict[str, str]:
     out: dict[str, str] = {}
     for f in sorted(resources.files(__name__).iterdir(), key=lambda f: f.name):
         if f.is_file() and f.name.endswith(".rq"):
-            first = next(
-                (line for line in f.read_text(encoding="utf-8").splitlines() if line.startswith("#")), "#"
-            )
+            first = next((line for line in f.read_text(encoding="utf-8").splitlines() if line.startswith("#")), "#")
             out[f.name[:-3]] = first.lstrip("#").strip()
     return out
 

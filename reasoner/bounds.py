@@ -9,6 +9,7 @@ makespan meets this bound, the optimum is proven without trying longer plans.  I
 
 from __future__ import annotations
 
+import functools
 from collections import defaultdict
 
 import clingo
@@ -171,6 +172,25 @@ def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
                         found |= acts
         return found
 
+    successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
+    for before, later in after:
+        successors[before].add(later)
+    text_duration = {i: min(duration.get(v, 0) for v in variants[i]) for i in texts if variants[i]}
+
+    @functools.cache
+    def reachable(i: clingo.Symbol) -> frozenset[clingo.Symbol]:
+        found: set[clingo.Symbol] = set()
+        for j in successors[i]:
+            found |= {j} | reachable(j)
+        return frozenset(found)
+
+    @functools.cache
+    def tail(i: clingo.Symbol) -> int:
+        """Least time after text unit i ends before the plan can end: its text successors, and
+        the release of the tool it holds when the robot must end with empty hands."""
+        own = release if hands_free_at_end and variants[i] and all(held[v] for v in variants[i]) else 0
+        return max([own] + [text_duration.get(j, 0) + tail(j) for j in successors[i]])
+
     best = 0
     release = min((d for a, d in duration.items() if a.name == "release"), default=0)
     for obj in {o for i in texts for o in roles[i]}:
@@ -198,9 +218,7 @@ def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
             extra += d
         total = sum(d for _, d in units) + extra
         using = {i for i, _ in units}
-        last = [i for i in using if not any((i, j) in after for j in using)]
-        tail = 0
-        if hands_free_at_end and last and all(held[v] for i in last for v in variants[i]):
-            tail = release
-        best = max(best, total + tail)
+        # the last of them is one no other of them must follow; what must follow it still takes time
+        last = [i for i in using if not (reachable(i) & using)]
+        best = max(best, total + min((tail(i) for i in last), default=0))
     return best

@@ -138,8 +138,9 @@ def _explain(instructions: Sequence[InstructionFacts]) -> Callable[[list[clingo.
             inner = sym.arguments[0]
             if inner.name == "filled" and inner.arguments[0].type == clingo.SymbolType.Number:
                 index, role = inner.arguments[0].number, name_of(inner.arguments[1])
-                classes = " and ".join(camel(c) for c in needs.get((index, role), []))
-                reasons.append(f"{describe(index)} needs a {role} of type {classes}; the scene has none")
+                classes = " that is a ".join(camel(c) for c in needs.get((index, role), []))
+                article = "an" if classes[:1] in "AEIOU" else "a"
+                reasons.append(f"{describe(index)} needs {article} {classes} as its {role}; the scene has none")
             elif inner.name == "done":
                 index = inner.arguments[0].number
                 missing = _unreachable(ctl, index)

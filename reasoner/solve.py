@@ -132,8 +132,19 @@ class _Search:
         for symbol, _ in self.assumptions(kind):
             self.ctl.assign_external(symbol, True)
 
+    def minimal_core(self, core: list[clingo.Symbol]) -> list[clingo.Symbol]:
+        """Drop assumptions from an unsatisfiable core while it stays unsatisfiable (a minimal core:
+        the explanation names only what really cannot be had)."""
+        needed = [c for c in core if c.name == "check"]
+        for candidate in list(needed):
+            trial = [c for c in needed if c != candidate]
+            status, _, _ = self.solve([(c, True) for c in trial], minimise_core=False)
+            if status == "unsat":
+                needed = trial
+        return needed
+
     def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = (), optimise: bool = False,
-              ) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
+              minimise_core: bool = False) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
         """Return (status, atoms of the last model, core); status is sat, unsat, optimal or timeout."""
         self.ctl.configuration.solve.opt_mode = "opt" if optimise else "ignore"
         last: list[list[clingo.Symbol]] = []
@@ -145,22 +156,57 @@ class _Search:
         self.solves += 1
         t0 = time.monotonic()
         budget = max(self.remaining(), 0.05)
-        with self.ctl.solve(assumptions=list(assumptions), on_model=on_model,
-                            on_core=lambda c: core.extend(c), async_=True) as handle:
+        with self.ctl.solve(assumptions=list(assumptions), on_model=on_model, async_=True) as handle:
             finished = handle.wait(budget)
             if not finished:
                 handle.cancel()
             result = handle.get()
+            if result.unsatisfiable and assumptions:
+                core.extend(handle.core())
         if self.trace:
             print(f"  solve h={self.horizon} bounds={sorted(self.bounds)} opt={optimise} "
                   f"-> {result} in {time.monotonic() - t0:.3f}s")
         atoms = last[-1] if last else None
         core_symbols = [a.symbol for a in self.ctl.symbolic_atoms if a.literal in set(core)] if core else []
+        if core_symbols and minimise_core:
+            core_symbols = self.minimal_core(core_symbols)
         if not finished and not result.exhausted:
             return ("timeout", atoms, core_symbols)
         if result.satisfiable:
             return ("optimal" if optimise and result.exhausted else "sat", atoms, core_symbols)
         return ("unsat", None, core_symbols)
+
+
+def implied_instructions(library: UnitLibrary, facts: list[str]) -> list[str]:
+    """Facts for the main units the text implies (seed 000, 4.2: heating oil in a pan also pours
+    the oil in and turns the stove on): for every input node of a text unit that some motion
+    ``establishes``, an instruction ``implied(M, ...)`` of that motion with its roles given.
+
+    Found in a first grounding of the text's own units, so that the planning program gets them
+    as facts (implied units answer only the text's needs; they do not chain).
+    """
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], _encoding("planning.lp"))
+    for _, text in library.program():
+        ctl.add("base", [], text)
+    ctl.add("base", [], "\n".join(facts))
+    ctl.ground([("base", [])])
+    establishes = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("establishes", 2)]
+    objects = {a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("object", 1)}
+    wanted = [a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("wanted_by_text", 1)]
+    implied: list[str] = []
+    for motion, effect in establishes:
+        for fluent in wanted:
+            if effect.name == "state" and fluent.name == "state" and effect.arguments[1] == fluent.arguments[1]:
+                obj = fluent.arguments[0]
+                ins = clingo.Function("implied", [motion, obj])
+                implied += [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{obj})."]
+            elif effect.name == "on" and fluent.name == "at" and fluent.arguments[1] in objects:
+                first, second = fluent.arguments
+                ins = clingo.Function("implied", [motion, first, second])
+                implied += [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{first}).",
+                            f"given({ins},{effect.arguments[1]},{second})."]
+    return sorted(set(implied))
 
 
 def _durations(atoms: list[clingo.Symbol]) -> dict[str, int]:
@@ -204,9 +250,9 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, text_instructions: int
     ``explain(core_symbols, kind, atoms_of_base)`` turns an unsatisfiable core into a
     PlanningError message in domain words.
     """
-    search = _Search(library, facts, options)
+    search = _Search(library, facts + implied_instructions(library, facts), options)
     search.ground_base()
-    status, _, core = search.solve(search.assumptions("filled"))
+    status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
     if status == "unsat":
         raise PlanningError(explain(core, "filled", search.ctl))
     search.settle("filled")
@@ -230,6 +276,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, text_instructions: int
         if status == "timeout":
             raise PlanningError(f"no plan found within the time limit of {options.time_limit:.0f} s "
                                 f"({search.horizon} units tried); raise --time-limit")
+        core = search.minimal_core(core)
         raise PlanningError(explain(core, "done", search.ctl) + f" (searched plans of up to {max_steps} units)")
     min_units = search.horizon
     search.settle("done")

@@ -13,9 +13,7 @@ __all__ = ["register", "run_check"]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "check", help="check plans with the OWL reasoner and the SHACL plan shapes"
-    )
+    parser = subparsers.add_parser("check", help="check plans with the OWL reasoner and the SHACL plan shapes")
     parser.add_argument("plans", metavar="PLAN", nargs="*", help="plan.json or plan.ttl files")
     parser.add_argument("--store", metavar="DIR", help="check every plan of a local plan store")
     parser.add_argument("--no-reasoner", action="store_true", help="skip HermiT (SHACL shapes only)")
@@ -54,7 +52,6 @@ def run_check(args: argparse.Namespace) -> int:
         print(f"ok: {n} plan{'s' if n != 1 else ''} agree with {' and '.join(checks) or 'nothing checked'}")
         return 0
     print(
-        f"{len(report.findings)} problem{'s' if len(report.findings) != 1 else ''} in {n} "
-        f"plan{'s' if n != 1 else ''}"
+        f"{len(report.findings)} problem{'s' if len(report.findings) != 1 else ''} in {n} plan{'s' if n != 1 else ''}"
     )
     return 1

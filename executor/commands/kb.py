@@ -13,9 +13,7 @@ __all__ = ["register", "run_add", "run_list"]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "kb", help="keep plans in a local RDF store or publish them to an endpoint"
-    )
+    parser = subparsers.add_parser("kb", help="keep plans in a local RDF store or publish them to an endpoint")
     sub = parser.add_subparsers(dest="kb_command", metavar="ACTION", required=True)
     add = sub.add_parser("add", help="add plan files (plan.json or plan.ttl), all or nothing")
     add.add_argument("plans", metavar="PLAN", nargs="+")

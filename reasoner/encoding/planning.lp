@@ -36,15 +36,11 @@
 
 #program base.
 
-% --- implied main units: a main motion inserted where a unit needs what it establishes --
-% (seed 000, 4.2: "heat oil in a frying pan" also pours the oil and turns the stove on)
-% Only input nodes of the text's own units call for them, so implied units do not chain.
+% --- implied main units (seed 000, 4.2: "heat oil in a frying pan" also pours the oil and
+% turns the stove on) come in as facts instruction(implied(...),M) and given(I,R,O): the driver
+% derives them from wanted_by_text/1 and establishes/2 in a first grounding (see solve.py),
+% so that they are facts here and the roles below ground without recursion through negation.
 wanted_by_text(F) :- pre(main(I,H,S),F), text(I).
-instruction(implied(M,O),M) :- establishes(M,state(R,S)), wanted_by_text(state(O,S)), object(O).
-given(implied(M,O),R,O) :- establishes(M,state(R,S)), wanted_by_text(state(O,S)), object(O).
-instruction(implied(M,O1,O2),M) :- establishes(M,on(R1,R2)), wanted_by_text(at(O1,O2)), object(O1), object(O2).
-given(implied(M,O1,O2),R1,O1) :- establishes(M,on(R1,R2)), wanted_by_text(at(O1,O2)), object(O1), object(O2).
-given(implied(M,O1,O2),R2,O2) :- establishes(M,on(R1,R2)), wanted_by_text(at(O1,O2)), object(O1), object(O2).
 
 % --- roles: which scene object fills each role of each instruction --------------------
 needs(I,R,C) :- mention(I,R,C).

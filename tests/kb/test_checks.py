@@ -73,14 +73,11 @@ def test_situations_find_the_clashing_moment():
     assert clashes == [
         (
             "u5, u8",
-            "at 10 s the right hand holds knife and spatula at once (units u5, u8); "
-            "a hand holds at most one object",
+            "at 10 s the right hand holds knife and spatula at once (units u5, u8); a hand holds at most one object",
         )
     ]
     _, clashes = situations(plan_to_graph(two_places_plan(), "y"))
-    assert clashes == [
-        ("u3, u4", "at 4 s potato is in two places at once: bowl and left_storage (units u3, u4)")
-    ]
+    assert clashes == [("u3, u4", "at 4 s potato is in two places at once: bowl and left_storage (units u3, u4)")]
     for plan in paper_plans().values():
         assert situations(plan_to_graph(plan))[1] == []
 

@@ -33,6 +33,7 @@ def _need_data() -> None:
 
 # -- reading and writing --------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("path", FOON111, ids=[p.stem for p in FOON111])
 def test_foon111_round_trip_is_identity(path: Path) -> None:
     """Every FOON-111 file -> our units -> FOON text -> our units gives equal objects, states, motions."""
@@ -46,7 +47,8 @@ def test_foon111_round_trip_is_identity(path: Path) -> None:
     assert again.comments == graph.comments
     assert [o.states for o in again.objects] == [o.states for o in graph.objects]
     assert [(m.label, m.start, m.end, m.id) for m in again.motions] == [
-        (m.label, m.start, m.end, m.id) for m in graph.motions]
+        (m.label, m.start, m.end, m.id) for m in graph.motions
+    ]
     if not graph.problems:  # every O and M line of a clean file became a record
         lines = path.read_text(encoding="utf-8").splitlines()
         assert len(graph.objects) == sum(line.startswith("O") for line in lines)
@@ -82,8 +84,7 @@ def test_course_dialect_round_trip() -> None:
 
 
 def test_object_key_and_json_form() -> None:
-    text = ("O\tbowl\nS\tempty\nO\tonion\nS\tchopped\nS\tin\t[cup]\nM\tpour\n"
-            "O\tbowl\nS\tcontains\t{onion, salt}\n")
+    text = "O\tbowl\nS\tempty\nO\tonion\nS\tchopped\nS\tin\t[cup]\nM\tpour\nO\tbowl\nS\tcontains\t{onion, salt}\n"
     unit = parse_foon(text).units[0]
     onion = unit.inputs[1]
     assert onion.key == ("onion", ("chopped",), (), "cup")
@@ -129,6 +130,7 @@ def test_cli_malformed_foon_exits_2_without_traceback(tmp_path: Path, capsys: py
 
 # -- mapping onto the ontology ----------------------------------------------------------------------
 
+
 def test_mapping_keeps_every_label_and_extends_the_ontology() -> None:
     _need_data()
     from rdflib import RDFS, Graph, Literal, URIRef
@@ -165,25 +167,43 @@ def test_cli_import_reports_and_writes_extension(tmp_path: Path, capsys: pytest.
     report = json.loads(capsys.readouterr().out)
     assert report["mapped"]["motions"]["pour"] == "Pour"
     assert (tmp_path / "foon-extension.ttl").read_text().count("owl:Class") >= len(
-        [a for a in report["added"] if a["kind"] != "state"])
+        [a for a in report["added"] if a["kind"] != "state"]
+    )
     assert json.loads((tmp_path / "foon-mapping.json").read_text())["added"] == report["added"]
 
 
 # -- plans as FOON ------------------------------------------------------------------------------------
 
+
 def _potato_plan() -> Plan:
     """Seed 000, Fig. 3 / Fig. 4: grasp the knife, then cut the potato in half on the board."""
     knife_store = ObjectNode("knife", "Knife", "right_storage", ("clean",))
     knife_held = ObjectNode("knife", "Knife", "right_hand", ("clean",))
-    grasp = FunctionalUnit("u1", MotionNode("Grasp"), "sub", "right", 0.0, 2.0,
-                           (knife_store, HandNode("right")), (knife_held, HandNode("right", "knife")))
+    grasp = FunctionalUnit(
+        "u1",
+        MotionNode("Grasp"),
+        "sub",
+        "right",
+        0.0,
+        2.0,
+        (knife_store, HandNode("right")),
+        (knife_held, HandNode("right", "knife")),
+    )
     cut = FunctionalUnit(
-        "u2", MotionNode("Cut", (("manner", "half"),)), "main", "right", 2.0, 5.5,
+        "u2",
+        MotionNode("Cut", (("manner", "half"),)),
+        "main",
+        "right",
+        2.0,
+        5.5,
         (ObjectNode("potato", "Potato", "cutting_board", ("whole",)), knife_held, HandNode("right", "knife")),
-        (ObjectNode("potato", "Potato", "cutting_board", ("cut_half",)),
-         ObjectNode("knife", "Knife", "right_hand", ("dirty",)), HandNode("right", "knife")))
-    return Plan((grasp, cut), ("left", "right"), 5.5, True, 5.5, recipe="Cut a potato into half.",
-                scene="paper-potato")
+        (
+            ObjectNode("potato", "Potato", "cutting_board", ("cut_half",)),
+            ObjectNode("knife", "Knife", "right_hand", ("dirty",)),
+            HandNode("right", "knife"),
+        ),
+    )
+    return Plan((grasp, cut), ("left", "right"), 5.5, True, 5.5, recipe="Cut a potato into half.", scene="paper-potato")
 
 
 def test_plan_to_foon_has_hand_nodes_and_reads_back() -> None:
@@ -249,10 +269,10 @@ def test_to_instructions_one_per_main_motion() -> None:
     assert [m.text for m in chop.objects] == ["onion"] and chop.tool.text == "knife"
     assert pour.motion == "Pour" and pour.target.text == "bowl" and pour.objects[0].refers_to == 0
     for ins in instructions:
-        assert text[ins.span[0]:ins.span[1]] == ins.verb
+        assert text[ins.span[0] : ins.span[1]] == ins.verb
         for m in (*ins.objects, ins.tool, ins.target):
             if m is not None:
-                assert text[m.span[0]:m.span[1]] == m.text
+                assert text[m.span[0] : m.span[1]] == m.text
 
 
 def test_scene_for_places_starting_objects() -> None:

@@ -221,12 +221,8 @@ def test_makespan_and_busy_time_per_hand(kb):
 
 
 def test_recipes_needing_a_tool(kb):
-    assert rows(kb, "recipes_needing_tool", tool="Knife") == [
-        (POTATO_RECIPE, "paper-potato", POT, "sous:Knife")
-    ]
-    assert rows(kb, "recipes_needing_tool", tool="sous:Spatula") == [
-        (FRY_RECIPE, "paper-fry", FRY, "sous:Spatula")
-    ]
+    assert rows(kb, "recipes_needing_tool", tool="Knife") == [(POTATO_RECIPE, "paper-potato", POT, "sous:Knife")]
+    assert rows(kb, "recipes_needing_tool", tool="sous:Spatula") == [(FRY_RECIPE, "paper-fry", FRY, "sous:Spatula")]
     assert rows(kb, "recipes_needing_tool", tool="Tool") == [
         (POTATO_RECIPE, "paper-potato", POT, "sous:Knife"),
         (FRY_RECIPE, "paper-fry", FRY, "sous:Spatula"),
@@ -267,9 +263,7 @@ def test_parameters_are_terms_not_text(kb):
     with pytest.raises(QueryError, match="not an absolute IRI"):
         bind_parameters(parse_spec(load_query("plans")), {"plan": "<http://x> } DROP ALL { <y>"})
     with pytest.raises(QueryError, match=r"takes no parameter 'tol' \(its parameters: tool\)"):
-        bind_parameters(
-            parse_spec(load_query("recipes_needing_tool"), "recipes_needing_tool"), {"tol": "Knife"}
-        )
+        bind_parameters(parse_spec(load_query("recipes_needing_tool"), "recipes_needing_tool"), {"tol": "Knife"})
 
 
 def test_update_is_refused():

@@ -98,9 +98,7 @@ def test_killed_writer_leaves_the_store_as_it_was(tmp_path):
     store_dir = tmp_path / "kb"
     with PlanStore(store_dir, create=True) as kb:
         kb.add([plan_to_graph(p, n) for n, p in paper_plans().items()])
-        before = kb.query(
-            "SELECT ?g (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } } GROUP BY ?g ORDER BY ?g"
-        ).values()
+        before = kb.query("SELECT ?g (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } } GROUP BY ?g ORDER BY ?g").values()
     writer = subprocess.Popen(
         [sys.executable, "-c", _WRITER, str(store_dir), "60"], cwd=ROOT, stdout=subprocess.PIPE, text=True
     )
@@ -118,9 +116,7 @@ def test_killed_writer_leaves_the_store_as_it_was(tmp_path):
     with PlanStore(store_dir) as kb:
         assert kb.plan_ids() == ["paper-fry", "paper-potato"]
         assert (
-            kb.query(
-                "SELECT ?g (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } } GROUP BY ?g ORDER BY ?g"
-            ).values()
+            kb.query("SELECT ?g (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } } GROUP BY ?g ORDER BY ?g").values()
             == before
         )
         assert kb.plan("paper-potato") == potato_plan()
@@ -206,9 +202,9 @@ def test_publish_and_query_a_real_endpoint(oxigraph_server, plan_files, capsys):
     for name in named_queries():
         text = parse_spec(load_query(name)).text
         assert remote.query(text).values() == local.query(text).values(), name
-    assert Plan.from_json(potato_plan().to_json()) == __import__(
-        "kb.rdf", fromlist=["graph_to_plan"]
-    ).graph_to_plan(remote.plan_graph("paper-potato"))
+    assert Plan.from_json(potato_plan().to_json()) == __import__("kb.rdf", fromlist=["graph_to_plan"]).graph_to_plan(
+        remote.plan_graph("paper-potato")
+    )
 
 
 def test_update_through_sous_query_is_refused(oxigraph_server, tmp_path, plan_files, capsys):
