@@ -47,6 +47,10 @@ from executor.perception import perceive_object
 from executor.props import GraspPose
 from executor.world import HOME, Pose, World
 
+import os
+
+_DEBUG = bool(os.environ.get("SOUS_DEBUG_POUR"))
+
 __all__ = ["Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
 
 
@@ -243,14 +247,38 @@ class Skills:
             w.detach(hand)
             raise ObjectDropped(f"{name} slipped out of the {hand} hand", unit=unit, obj=name)
 
+    def _other_away(self, hand: str) -> bool:
+        """Whether the other arm is away from its home configuration (so it may be in the way)."""
+        for h in self.world.arms:
+            if h != hand and float(np.max(np.abs(np.subtract(self.world.arm_q(h), HOME)))) > 0.05:
+                return True
+        return False
+
+    def _until_free(self, hand: str, unit: str, fn: Callable[[], Any], timeout: float = 25.0) -> Any:
+        """Solve ``fn`` (grasp choice or IK); while it fails and the other arm is away, wait and retry.
+
+        Seed 000, 3.3: two hands share the work space; a pose blocked by the other arm is free again
+        once that arm has gone on (it is tried every 0.5 s, up to ``timeout`` simulated seconds).
+        """
+        end = self.world.time + timeout
+        while True:
+            try:
+                return self._timed(unit, fn)
+            except (IKUnsolvable, NoCollisionFreeGrasp):
+                if not self._other_away(hand) or self.world.time > end:
+                    raise
+            yield Wait(0.5)
+
     # --- skills --------------------------------------------------------------------------------------
 
     def pick(self, hand: str, name: str, unit: str, *, lift: float = 0.12) -> SkillGen:
         """Perceive, choose a grasp by priority, approach, close, verify both fingers, lift."""
         w = self.world
         pose = self.perceive(name, unit)
-        grasp, q_pre, q_grasp, gpose = self._timed(
-            unit, lambda: choose_grasp(w, hand, name, pose, unit=unit, rng=self.rng, held=self.held(hand))
+        grasp, q_pre, q_grasp, gpose = yield from self._until_free(
+            hand,
+            unit,
+            lambda: choose_grasp(w, hand, name, pose, unit=unit, rng=self.rng, held=self.held(hand)),
         )
         self.grasps.setdefault(unit, {})[hand] = f"{name}:{grasp.label}"
         yield Fingers(hand, 0.08, 0.3)
@@ -283,12 +311,21 @@ class Skills:
         name = hold.name
         ee_goal = compose(obj_pose, invert(hold.in_ee))
         pre = offset(ee_goal, dz=0.12)
-        checker = CollisionChecker(w, hand, held=name)
-        q_pre = self._timed(unit, lambda: solve_ik(w, hand, pre, HOME, checker=checker, rng=self.rng))
-        if q_pre is None:
-            raise IKUnsolvable(
-                f"cannot reach above the spot for {name} with the {hand} hand", unit=unit, obj=name
-            )
+
+        def above() -> tuple[float, ...]:
+            checker = CollisionChecker(w, hand, held=name)
+            q = solve_ik(w, hand, pre, HOME, checker=checker, rng=self.rng)
+            if q is None:
+                free = solve_ik(w, hand, pre, HOME, rng=self.rng, restarts=2)
+                why = checker.why(free) if free is not None else "out of reach"
+                raise IKUnsolvable(
+                    f"cannot reach above the spot for {name} with the {hand} hand ({why})",
+                    unit=unit,
+                    obj=name,
+                )
+            return q
+
+        q_pre = yield from self._until_free(hand, unit, above)
         yield from self.goto(hand, q_pre, unit)
         self.check_held(hand, name, unit)
         allow = {"table"} | ({onto} if onto else set()) | set(self._contents(onto))
@@ -546,6 +583,8 @@ class Skills:
                         ),
                     )
                     if q_level is None:
+                        if _DEBUG:
+                            print("pour level unreachable", over, round(math.degrees(ang_w)), deg)
                         break  # the level pose is out of reach: a smaller tilt will not help
                     try:
                         tilt = self._timed(
@@ -554,8 +593,12 @@ class Skills:
                                 w, hand, q, poses[1:], checker=checker, unit=unit
                             ),
                         )
-                    except IKUnsolvable:
+                    except IKUnsolvable as exc:
+                        if _DEBUG:
+                            print("pour", over, round(math.degrees(ang_w)), deg, exc)
                         continue
+                    if _DEBUG:
+                        print("pour ok", over, round(math.degrees(ang_w)), deg)
                     found = (q_level, tilt)
                     break
                 if found is not None:
@@ -579,6 +622,14 @@ class Skills:
         yield Wait(1.2)
         yield Move(time_parameterise(hand, list(reversed(tilt)), vmax, speed=0.3))
         self.check_held(hand, source, unit)
+        ids = [i for n in contents for i in w.ids_of(n)]
+        poured = sum(in_container(w, i, target) or support_of(w, i) == target for i in ids)
+        if ids and poured * 2 <= len(ids):
+            raise EffectFailed(
+                f"pouring {source} moved {poured} of {len(ids)} parts of its contents into {target}",
+                unit=unit,
+                obj=source,
+            )
         yaw0 = p.getEulerFromQuaternion(start_pose[1])[2]
         back = (
             (start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
@@ -656,11 +707,14 @@ class Skills:
         press = ((top[0][0], top[0][1], top[0][2] + 0.004), down)
         above = offset(press, dz=0.08)
         yield Fingers(hand, 0.0, 0.3)
-        q = self._timed(
-            unit, lambda: solve_ik(w, hand, above, HOME, checker=CollisionChecker(w, hand), rng=self.rng)
-        )
-        if q is None:
-            raise IKUnsolvable(f"cannot reach the switch of {appliance}", unit=unit, obj=appliance)
+
+        def reach() -> tuple[float, ...]:
+            q = solve_ik(w, hand, above, HOME, checker=CollisionChecker(w, hand), rng=self.rng)
+            if q is None:
+                raise IKUnsolvable(f"cannot reach the switch of {appliance}", unit=unit, obj=appliance)
+            return q
+
+        q = yield from self._until_free(hand, unit, reach)
         yield from self.goto(hand, q, unit)
         yield from self.straight(
             hand,
@@ -716,14 +770,16 @@ class Skills:
             src = ((cx - bw[0], cy - bw[1], bottom + 0.03 - bw[2]), orn)
             pts.append(compose(src, invert(w.holds[hand].in_ee)))
         above = offset(pts[0], dz=0.08)
-        q = self._timed(
-            unit,
-            lambda: solve_ik(
-                w, hand, above, HOME, checker=CollisionChecker(w, hand, held=tool), rng=self.rng
-            ),
-        )
-        if q is None:
-            raise IKUnsolvable(f"cannot hold {tool} above {pan} with the {hand} hand", unit=unit, obj=tool)
+
+        def hold_above() -> tuple[float, ...]:
+            q = solve_ik(w, hand, above, HOME, checker=CollisionChecker(w, hand, held=tool), rng=self.rng)
+            if q is None:
+                raise IKUnsolvable(
+                    f"cannot hold {tool} above {pan} with the {hand} hand", unit=unit, obj=tool
+                )
+            return q
+
+        q = yield from self._until_free(hand, unit, hold_above)
         yield from self.goto(hand, q, unit)
         allow = {pan} | set(self._contents(pan))
         stir = interpolate_poses(above, pts[0], 0.01)

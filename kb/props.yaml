@@ -122,7 +122,11 @@ Cup:
   support: {at: [0.0, 0.0], z: 0.006}
   inner_radius: 0.028
   spout: [0.032, 0.0, 0.08]
-  grasps:
+  grasps:   # side grasps first: the wrist's roll then tilts the cup to pour (seed 000, 4.2: Pour)
+    - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 0], priority: 6}
+    - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 90], priority: 5}
+    - {at: [0.0, 0.0, 0.045], rpy: [0, 90, -90], priority: 4}
+    - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 180], priority: 3}
     - {at: [0.0, 0.0, 0.05], rpy: [180, 0, 0], priority: 2}
     - {at: [0.0, 0.0, 0.05], rpy: [180, 0, 180], priority: 1}
 Stove:

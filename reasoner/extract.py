@@ -101,6 +101,23 @@ def _node_for(fluent: clingo.Symbol, world: _World, t: int) -> ObjectNode | Hand
     return world.object_node(args[0], t)
 
 
+_ROLE_ORDER = ("object", "tool", "source", "target", "heater")
+
+
+def _ordered_objects(action: clingo.Symbol, uses: list[clingo.Symbol], roles: dict[str, dict[str, str]],
+                     hands: tuple[str, ...]) -> list[str]:
+    """The unit's objects, what it acts on first: a main unit's roles in the order object(s), tool,
+    source, target; a sub-unit's moved object first."""
+    names = [name_of(o) for o in uses if name_of(o) not in hands]
+    if action.name == "main":
+        bound = roles.get(str(action.arguments[0]), {})
+        rank = {obj: (_ROLE_ORDER.index(role.rstrip("0123456789")) if role.rstrip("0123456789") in _ROLE_ORDER
+                      else len(_ROLE_ORDER), role) for role, obj in bound.items()}
+        return sorted(dict.fromkeys(names), key=lambda o: rank.get(o, (99, o)))
+    first = name_of(action.arguments[0]) if action.arguments else ""
+    return sorted(dict.fromkeys(names), key=lambda o: (o != first, names.index(o)))
+
+
 def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, str],
                sources: dict[int, TextSource], main_motions: frozenset[str], recipe: str,
                scene: str, initial: tuple[ObjectNode, ...], motion_class: Callable[[str], str] = camel,
@@ -118,6 +135,10 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
             if action in step_of:
                 facts_of[action][key].append(s.arguments[1])
 
+    roles: dict[str, dict[str, str]] = defaultdict(dict)
+    for r in by[("role", 3)]:
+        roles[str(r.arguments[0])][name_of(r.arguments[1])] = name_of(r.arguments[2])
+
     # which step first made each fluent true before a later step needed it (Fig. 11 provenance)
     def established_by(fluent: clingo.Symbol, before: int) -> int | None:
         key = str(fluent)
@@ -128,11 +149,15 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
             t -= 1
         return t if t > 0 else None
 
+    # a sub-unit is recorded for the first main unit it serves, else for the first unit it serves
+    is_main = {t: bool(facts_of[a]["main_of"]) for a, t in step_of.items()}
     needed_by: dict[int, tuple[int, clingo.Symbol]] = {}
     for action, t in sorted(step_of.items(), key=lambda p: p[1]):
         for fluent in facts_of[action]["pre"]:
             origin = established_by(fluent, t)
-            if origin is not None and origin not in needed_by:
+            if origin is None:
+                continue
+            if origin not in needed_by or (is_main[t] and not is_main[needed_by[origin][0]]):
                 needed_by[origin] = (t, fluent)
 
     horizon = max(times, default=0)
@@ -143,7 +168,7 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
         motion = name_of(facts["motion"][0])
         acting = name_of(facts["acting"][0])
         unit_hands = (acting, *(name_of(h) for h in facts["support"]))
-        objects = list(dict.fromkeys(name_of(o) for o in facts["uses"] if name_of(o) not in hands))
+        objects = _ordered_objects(steps[sorted(times).index(t)], facts["uses"], roles, hands)
         inputs = tuple([world.object_node(o, t - 1) for o in objects]
                        + [world.hand_node(h, t - 1) for h in unit_hands])
         outputs = tuple([world.object_node(o, t) for o in objects]

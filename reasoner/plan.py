@@ -30,10 +30,27 @@ from reasoner.solve import SolveOptions, solve_plan
 __all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading"]
 
 
-def _vocabulary():
+def _vocabulary(units: Sequence[str | Path] = ()):
+    """The reader's vocabulary: the ontology's labels, plus any Turtle files (new classes and their
+    rdfs:label/skos:altLabel) in the unit directories a domain expert adds."""
     from ontology.vocabulary import Vocabulary
 
-    return Vocabulary.default()
+    extra = sorted(p for d in units for p in Path(d).rglob("*.ttl")) if units else []
+    if not extra:
+        return Vocabulary.default()
+    import rdflib
+
+    from ontology.load import load_graph
+
+    graph = load_graph()
+    for path in extra:
+        try:
+            graph.parse(path, format="turtle")
+        except (OSError, SyntaxError, ValueError) as exc:
+            raise PlanningError(f"{path}: not valid Turtle ({str(exc).splitlines()[0]})") from None
+        except rdflib.exceptions.Error as exc:  # pragma: no cover - rdflib's own parser errors
+            raise PlanningError(f"{path}: not valid Turtle ({exc})") from None
+    return Vocabulary.from_graph(graph)
 
 
 def _superclasses_of(vocabulary) -> Callable[[str], tuple[str, ...]]:
@@ -218,7 +235,7 @@ def plan_reading(reading, scene: Scene | str = "kitchen", robot: Robot | str | N
     if hands is not None:
         robot = robot.with_hands(hands)
     library = load_library(tuple(units))
-    vocabulary = vocabulary or _vocabulary()
+    vocabulary = vocabulary or _vocabulary(units)
     instructions, sources = instructions_from_reading(reading, library, vocabulary)
     return plan_instructions(instructions, scene, robot, library=library, sources=sources,
                              recipe=reading.text, options=options, vocabulary=vocabulary)
@@ -231,8 +248,8 @@ def plan_recipe(text: str, scene: Scene | str = "kitchen", robot: Robot | str | 
     "paper-potato")`` gives the paper's Fig. 17 task graph with its two-hand schedule."""
     from kb.recipe import read_recipe, require_plannable
 
-    vocabulary = _vocabulary()
+    vocabulary = _vocabulary(units)
     reading = read_recipe(text, vocabulary)
-    require_plannable(reading)
+    require_plannable(reading, vocabulary)
     return plan_reading(reading, scene, robot, units=units, hands=hands, options=options,
                         vocabulary=vocabulary)

@@ -1,0 +1,17 @@
+% Rule speech_comments (seed 002, IV.C, convenience): speech comments for high-level nodes.
+%   P (pattern):   a node N mapped from the macro operator whose kind K is annotated with speech
+%                  (the target's setting speech_for)
+%   I (ingress):   N
+%   C (condition): true
+%   A (action):    add say("now" N's name) before N; it comments N (parallelisation runs it
+%                  beside N)
+% Reads: tmo/1, tkind/2, setting/2.
+% Defines: rule/2, activated/2, insert/5, new_command/2, new_kind/2, new_text/3, new_topic/2.
+rule(speech_comments, convenience).
+
+activated(speech_comments, N) :- tmo(N), tkind(N, K), setting(speech_for, K).
+insert(speech_comments, say(N), before, N, 40) :- activated(speech_comments, N).
+new_command(say(N), say) :- activated(speech_comments, N).
+new_kind(say(N), say) :- activated(speech_comments, N).
+new_text(say(N), "now", N) :- activated(speech_comments, N).
+new_topic(say(N), N) :- activated(speech_comments, N).

@@ -1,0 +1,109 @@
+% Generic engine of rule-based tree manipulation (seed 002, IV.C).
+%
+% A rule is a 5-tuple (N, P, I, C, A): name, activation patterns, ingress nodes, condition and a
+% tree-manipulation action that adds or removes nodes relative to the ingress.  Rules live in
+% kb/program_rules/*.lp (one rule a file); this file turns their output into "the tree after all
+% rules", so that a rule's pattern also matches nodes other rules added.  "All potentially
+% applicable rules must be applied": the unique answer set of this stratified program is the
+% fixpoint of applying every rule, in the dependency order the rules declare.
+%
+% Stratification: rules see each other's output only positively (tnode, tkind, tparent, ...);
+% `not` in a rule may only apply to predicates of the preliminary program or the target below.
+%
+% Expected (facts of the preliminary program P^, written by reasoner/program_compile.py):
+%   node(N)            N is a node;  root(N): the program's root;  mo_root(N): the macro operator's root
+%   leaf(N), inner(N)  N is a leaf (holds an action) / an inner node (holds seats)
+%   parent(N, P)       N is a candidate of a seat of P
+%   kind(N, K)         N maps a macro-operator node of kind K (task, segment, pick, grasp, ...)
+%   command(N, C)      leaf N's command (move_arm, close_hand, ...)
+%   mo(N)              N was mapped from the macro operator
+%   has_pre(N)         N has a non-nil precondition
+%   param(N, Key, V)   a parameter of N's action (V a string)
+%   manipulator_of(N, M)  the robot hand (manipulator) N acts with
+%   uses(N, R)         leaf N uses component R;  length_mm(N, L): path length of an arm move
+% Target facts (kb/targets/<robot>.yaml):
+%   manipulator(M, Arm, Hand); exclusive(R): component R must be allocated; mobile
+%   command_uses(C, R)  command C uses component R ("$arm" / "$hand": the node's manipulator's)
+%   setting(Key, V)     a setting of the target's rule set (speech_for, display_for, min_move_mm)
+% Defined by rule files (the actions):
+%   rule(R, Class)                 R is a rule, Class mandatory or convenience
+%   depends_on(R, R2)              R reads R2's output: R2 applies first
+%   activated(R, I)                R's pattern matched with ingress I
+%   uses_output(R, N)              R's condition read node N (besides its ingress)
+%   insert(R, New, Where, I, Rank) R adds node New: Where is before / after I (I's seat), first /
+%                                  last (a seat of inner node I), alternative (a further candidate
+%                                  of I's seat), under (a seat of the new inner node I, at Rank)
+%   new_command(New, C), new_inner(New), new_kind(New, K), new_param(New, Key, V),
+%   new_manipulator(New, M), new_pre(New, Pred, Args), new_guard(New, N) (precondition: the
+%   inverse of N's), new_text(New, Prefix, N) (text: Prefix and N's name), new_topic(New, N)
+%   (the node New comments), new_reads(New, Slot, Var), new_writes(New, Slot, Var)
+%   remove(R, N)                   R removes node N (removal rules read the preliminary program only)
+% Defines (shown): the actions above, origin(New, R), undeclared(R, R2), cyclic(R).
+
+% --- the tree after every rule ------------------------------------------------------------------
+removed(N) :- remove(_, N).
+tnode(N) :- node(N), not removed(N).
+tnode(N) :- insert(_, N, _, _, _).
+origin(N, R) :- insert(R, N, _, _, _).
+
+tleaf(N) :- leaf(N), tnode(N).
+tleaf(N) :- new_command(N, _).
+tinner(N) :- inner(N), tnode(N).
+tinner(N) :- new_inner(N).
+tkind(N, K) :- kind(N, K), tnode(N).
+tkind(N, K) :- new_kind(N, K).
+tcommand(N, C) :- command(N, C), tnode(N).
+tcommand(N, C) :- new_command(N, C).
+tparam(N, K, V) :- param(N, K, V), tnode(N).
+tparam(N, K, V) :- new_param(N, K, V).
+tmanipulator(N, M) :- manipulator_of(N, M), tnode(N).
+tmanipulator(N, M) :- new_manipulator(N, M).
+tmo(N) :- mo(N), tnode(N).
+tpre(N) :- has_pre(N), tnode(N).
+tpre(N) :- new_pre(N, _, _).
+
+% resources of added leaves come from the target's command table
+tuses(N, R) :- uses(N, R), tnode(N).
+tuses(N, R) :- new_command(N, C), command_uses(C, R), R != "$arm", R != "$hand".
+tuses(N, A) :- new_command(N, C), command_uses(C, "$arm"), tmanipulator(N, M), manipulator(M, A, _).
+tuses(N, H) :- new_command(N, C), command_uses(C, "$hand"), tmanipulator(N, M), manipulator(M, _, H).
+
+% where added nodes sit
+tparent(N, P) :- parent(N, P), tnode(N).
+tparent(N, P) :- insert(_, N, before, I, _), tparent(I, P).
+tparent(N, P) :- insert(_, N, after, I, _), tparent(I, P).
+tparent(N, P) :- insert(_, N, alternative, I, _), tparent(I, P).
+tparent(N, I) :- insert(_, N, first, I, _).
+tparent(N, I) :- insert(_, N, last, I, _).
+tparent(N, P) :- insert(_, N, under, P, _).
+
+% --- rule dependencies --------------------------------------------------------------------------
+% a rule consumed another's output when its ingress, or a node its condition read, was added by it
+consumes(R, R2) :- activated(R, I), origin(I, R2), R != R2.
+consumes(R, R2) :- uses_output(R, N), origin(N, R2), R != R2.
+dep(R, R2) :- depends_on(R, R2).
+dep(R, R3) :- dep(R, R2), depends_on(R2, R3).
+undeclared(R, R2) :- consumes(R, R2), not dep(R, R2).
+cyclic(R) :- dep(R, R).
+applied(R) :- activated(R, _).
+
+#show rule/2.
+#show depends_on/2.
+#show applied/1.
+#show consumes/2.
+#show undeclared/2.
+#show cyclic/1.
+#show insert/5.
+#show remove/2.
+#show origin/2.
+#show new_command/2.
+#show new_inner/1.
+#show new_kind/2.
+#show new_param/3.
+#show new_manipulator/2.
+#show new_pre/3.
+#show new_guard/2.
+#show new_text/3.
+#show new_topic/2.
+#show new_reads/3.
+#show new_writes/3.

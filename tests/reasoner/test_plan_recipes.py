@@ -1,0 +1,139 @@
+"""Seed 000's two recipes (section 4.2, Figs. 17 and 19) planned end to end: text -> reader ->
+unit library -> clingo -> optimal two-hand plan."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+
+from kb.model import HandNode, Plan
+from reasoner import plan_recipe
+
+POTATO = "Cut a potato into half, and pour it into a bowl."
+FRY = "Heat oil in a frying pan over high heat, and fry pork."
+
+
+@pytest.fixture(scope="module")
+def potato() -> Plan:
+    return plan_recipe(POTATO, "paper-potato")
+
+
+@pytest.fixture(scope="module")
+def fry() -> Plan:
+    return plan_recipe(FRY, "paper-fry")
+
+
+def _motions(units) -> Counter:
+    return Counter(u.motion.label for u in units)
+
+
+def _overlap(a, b) -> bool:
+    return a.start < b.end and b.start < a.end
+
+
+def test_fig17_potato_main_and_sub_units(potato: Plan) -> None:
+    assert _motions(potato.main_units) == Counter({"Cut(half)": 1, "Pour": 1})
+    assert _motions(potato.sub_units) == Counter({"PickAndPlace": 3, "Grasp": 1, "Release": 1})
+    moved = sorted(u.objects[0] for u in potato.sub_units if u.motion.motion == "PickAndPlace")
+    assert moved == ["bowl", "cutting_board", "potato"]
+
+
+def test_fig17_potato_pick_and_place_parallel_to_knife_grasp(potato: Plan) -> None:
+    (pp_potato,) = [u for u in potato.units if u.motion.motion == "PickAndPlace" and u.objects[0] == "potato"]
+    (grasp,) = [u for u in potato.units if u.motion.motion == "Grasp"]
+    assert grasp.objects == ("knife",)
+    assert pp_potato.hand != grasp.hand
+    assert _overlap(pp_potato, grasp)
+
+
+def test_potato_plan_is_proven_optimal(potato: Plan) -> None:
+    assert potato.optimal
+    assert potato.makespan == potato.lower_bound == 19
+    cut = next(u for u in potato.units if u.motion.motion == "Cut")
+    pour = next(u for u in potato.units if u.motion.motion == "Pour")
+    assert cut.end <= pour.start  # the potato is poured after it is cut
+    assert cut.source is not None and POTATO[cut.source.start:cut.source.end].startswith("Cut a potato")
+
+
+def test_every_inserted_unit_says_which_input_it_satisfies(potato: Plan, fry: Plan) -> None:
+    for plan in (potato, fry):
+        ids = {u.id for u in plan.units}
+        for u in plan.sub_units:
+            assert u.inserted_for is not None
+            assert u.inserted_for.unit in ids | {"end"}
+            if u.inserted_for.unit != "end":
+                later = plan.unit(u.inserted_for.unit)
+                assert later.start >= u.end
+                assert u.inserted_for.input in later.inputs
+    grasp = next(u for u in potato.units if u.motion.motion == "Grasp")
+    cut = next(u for u in potato.units if u.motion.motion == "Cut")
+    assert grasp.inserted_for.unit == cut.id
+    assert grasp.inserted_for.input == HandNode(cut.hand, "knife")
+
+
+def test_fig19_fry_main_units(fry: Plan) -> None:
+    assert _motions(fry.main_units) == Counter({"Pour": 1, "TurnOn": 1, "Heat(high)": 1, "StirFry": 1})
+    pour = next(u for u in fry.main_units if u.motion.motion == "Pour")
+    assert pour.objects[0] == "oil" and "frying_pan" in pour.objects
+    assert pour.inserted_for is not None and fry.unit(pour.inserted_for.unit).motion.motion == "Heat"
+
+
+def test_fig19_fry_inserts_pan_pick_and_place_and_spatula_grasp(fry: Plan) -> None:
+    subs = [(u.motion.motion, u.objects[0]) for u in fry.sub_units]
+    assert ("PickAndPlace", "frying_pan") in subs
+    assert ("Grasp", "spatula") in subs
+    pan = next(u for u in fry.sub_units if u.objects[0] == "frying_pan")
+    assert [n.place for n in pan.outputs if getattr(n, "name", None) == "frying_pan"] == ["stove"]
+
+
+def test_fry_one_hand_holds_the_pan_while_the_other_stirs(fry: Plan) -> None:
+    stir = next(u for u in fry.units if u.motion.motion == "StirFry")
+    assert sorted(stir.hands) == ["left", "right"]
+    before = {n.hand: n.holding for n in stir.inputs if isinstance(n, HandNode)}
+    assert before[stir.hand] == "spatula"
+    (support,) = [h for h in stir.hands if h != stir.hand]
+    assert before[support] is None  # free, so it can hold the pan's handle
+    heat = next(u for u in fry.units if u.motion.motion == "Heat")
+    assert heat.end <= stir.start  # text order binds: they share the pan
+    assert fry.optimal
+
+
+@pytest.mark.parametrize("text,scene", [(POTATO, "paper-potato"), (FRY, "paper-fry")])
+def test_one_hand_gives_a_valid_serial_plan_and_two_hands_are_faster(text: str, scene: str) -> None:
+    two = plan_recipe(text, scene)
+    one = plan_recipe(text, scene, hands=1)
+    assert one.hands == ("right",)
+    assert {h for u in one.units for h in u.hands} == {"right"}
+    ordered = sorted(one.units, key=lambda u: u.start)
+    assert all(a.end <= b.start for a, b in zip(ordered, ordered[1:], strict=False))
+    assert one.makespan == sum(u.duration for u in one.units)
+    assert _motions(one.main_units) == _motions(two.main_units)
+    assert two.makespan < one.makespan
+    assert one.optimal
+
+
+def test_final_nodes_match_the_recipe(potato: Plan, fry: Plan) -> None:
+    final = {n.name: n for n in potato.final}
+    assert final["potato"].place == "bowl" and "cut_half" in final["potato"].state
+    assert final["knife"].place == "right_storage"  # released
+    final = {n.name: n for n in fry.final}
+    assert final["oil"].place == "frying_pan" and final["pork"].place == "frying_pan"
+    assert "fried" in final["pork"].state and "on" in final["stove_burner"].state
+    assert final["frying_pan"].place == "stove"
+
+
+def test_plan_json_round_trip(potato: Plan) -> None:
+    data = potato.to_json()
+    assert data["schema"] == "sous.plan/1"
+    assert set(data) >= {"units", "makespan", "optimal", "hands"}
+    assert set(data["units"][0]) >= {"id", "motion", "kind", "hand", "start", "end", "inputs", "outputs"}
+    assert Plan.from_json(data) == potato
+
+
+def test_steps_that_share_no_object_may_be_reordered() -> None:
+    plan = plan_recipe("Peel the potato. Turn on the stove.", "kitchen")
+    peel = next(u for u in plan.units if u.motion.motion == "Peel")
+    turn_on = next(u for u in plan.units if u.motion.motion == "TurnOn")
+    assert turn_on.start < peel.end  # the second step does not wait for the first
+    assert plan.optimal
