@@ -1,8 +1,11 @@
 """Benchmark of the executor (seed 000, 3.4 and 4.2): both paper recipes over perturbed seeds.
 
-Prints, per recipe, the success rate and failure reasons over N seeds with the objects' start poses
-perturbed (+-3 cm, +-15 degrees), the motion planning time per recipe and the RRT-Connect time per
-query (median and p90).  Usage: python bench/bench_executor.py [--seeds 20]
+Plans each recipe with the real planner (``reasoner.plan.plan_recipe``), then runs the plan over N
+seeds with the objects' start poses perturbed (+-3 cm, +-15 degrees).  Prints, per recipe, the success
+rate and failure reasons, the reasoner's planning time, the motion planning time per run (IK, grasp
+choice and RRT-Connect; median and p90) and the RRT-Connect time per query (median and p90, queries
+that needed the planner; straight-line joint moves are not counted).
+Usage: python bench/bench_executor.py [--seeds 20] [--recipes potato,fry]
 """
 
 from __future__ import annotations
@@ -11,28 +14,19 @@ import argparse
 import collections
 import statistics
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests" / "executor"))
-
-from paper_plans import fry_plan, potato_plan  # noqa: E402
 
 from executor.run import execute  # noqa: E402
 from kb.scene import load_robot, load_scene  # noqa: E402
 
-
-def _plan(name: str):
-    try:
-        import reasoner
-
-        scene = load_scene(f"paper-{name}")
-        text = {"potato": "Cut a potato into half, and pour it into a bowl",
-                "fry": "Heat oil in a frying pan over high heat, and fry pork"}[name]
-        return reasoner.plan_recipe(text, scene, load_robot("dual-panda")), "reasoner"
-    except (ImportError, AttributeError):
-        return (potato_plan() if name == "potato" else fry_plan()), "hand-written"
+RECIPES = {
+    "potato": ("Cut a potato into half, and pour it into a bowl.", "paper-potato"),
+    "fry": ("Heat oil in a frying pan over high heat, and fry pork.", "paper-fry"),
+}
 
 
 def _q(values: list[float], q: float) -> float:
@@ -43,29 +37,50 @@ def _q(values: list[float], q: float) -> float:
 
 
 def main() -> None:
+    from reasoner.plan import plan_recipe
+
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--recipes", default="potato,fry")
+    ap.add_argument("--first-seed", type=int, default=0)
     args = ap.parse_args()
     robot = load_robot("dual-panda")
-    print(f"{'recipe':<8} {'plan':<12} {'ok':>5} {'rate':>6} {'plan med':>9} {'plan p90':>9} "
-          f"{'rrt med':>8} {'rrt p90':>8}  failures")
+    rows = []
     for name in args.recipes.split(","):
-        plan, source = _plan(name)
-        scene = load_scene(f"paper-{name}")
-        ok, totals, queries, reasons = 0, [], [], collections.Counter()
-        for seed in range(args.seeds):
+        text, scene_name = RECIPES[name]
+        t0 = time.perf_counter()
+        plan = plan_recipe(text, scene_name)
+        t_plan = time.perf_counter() - t0
+        scene = load_scene(scene_name)
+        ok, totals, walls, queries, reasons = 0, [], [], [], collections.Counter()
+        for seed in range(args.first_seed, args.first_seed + args.seeds):
             rep = execute(plan, scene, robot, seed=seed, perturb=(0.03, 15.0), time_limit=1.0)
             ok += rep.success
             totals.append(rep.planning_time)
+            walls.append(rep.wall_time)
             queries += [q for q in rep.rrt_queries if q > 0]
             if not rep.success:
                 failure = rep.failure
-                why = f"{failure['type']}:{failure['unit']}" if failure else "final-state mismatch"
+                why = (
+                    f"{failure['type']}:{failure['unit']}" if failure else "mismatch:" + ",".join(
+                        f"{m['object']}.{m['field']}" for m in rep.mismatches
+                    )
+                )
                 reasons[why] += 1
-        print(f"{name:<8} {source:<12} {ok:>2}/{args.seeds:<2} {ok / args.seeds:>6.0%} "
-              f"{statistics.median(totals):>8.2f}s {_q(totals, 0.9):>8.2f}s "
-              f"{_q(queries, 0.5):>7.3f}s {_q(queries, 0.9):>7.3f}s  {dict(reasons) or '-'}")
+                msg = failure["message"] if failure else ""
+                print(f"  {name} seed {seed}: {why} {msg}", flush=True)
+        rows.append((name, len(plan.units), t_plan, ok, args.seeds, totals, walls, queries, reasons))
+    print(
+        f"{'recipe':<8} {'units':>5} {'reasoner':>9} {'ok':>6} {'rate':>5} {'motion med':>10} "
+        f"{'motion p90':>10} {'rrt med':>8} {'rrt p90':>8} {'rrt n':>6} {'wall med':>8}  failures"
+    )
+    for name, n_units, t_plan, ok, n, totals, walls, queries, reasons in rows:
+        print(
+            f"{name:<8} {n_units:>5} {t_plan:>8.2f}s {ok:>3}/{n:<2} {ok / n:>5.0%} "
+            f"{statistics.median(totals):>9.2f}s {_q(totals, 0.9):>9.2f}s "
+            f"{_q(queries, 0.5):>7.3f}s {_q(queries, 0.9):>7.3f}s {len(queries):>6} "
+            f"{statistics.median(walls):>7.1f}s  {dict(reasons) or '-'}"
+        )
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ simulation, interleaving the actions of both arms so that they move at the same 
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from typing import Any
@@ -46,8 +47,6 @@ from executor.observe import support_of
 from executor.perception import perceive_object
 from executor.props import GraspPose
 from executor.world import HOME, Pose, World
-
-import os
 
 _DEBUG = bool(os.environ.get("SOUS_DEBUG_POUR"))
 
@@ -758,34 +757,46 @@ class Skills:
         bottom = ppose[0][2] + (w.bodies[pan].spec.support or (0, 0, 0.006))[2]
         blade = w.bodies[tool].spec.extra.get("blade", {"at": [0.095, 0, 0]})["at"]
         arm_base = w.arms[hand].base
-        yaw = math.atan2(ppose[0][1] - arm_base[1], ppose[0][0] - arm_base[0])
-        pitch = math.radians(35)
-        orn = tuple(p.getQuaternionFromEuler((0, pitch, yaw)))
-        pts = []
-        for k in range(loops * 4 + 1):
-            a = 2 * math.pi * k / 4
-            cx = ppose[0][0] + 0.035 * math.cos(a)
-            cy = ppose[0][1] + 0.035 * math.sin(a)
-            bw = p.multiplyTransforms((0, 0, 0), orn, blade, (0, 0, 0, 1))[0]
-            src = ((cx - bw[0], cy - bw[1], bottom + 0.03 - bw[2]), orn)
-            pts.append(compose(src, invert(w.holds[hand].in_ee)))
-        above = offset(pts[0], dz=0.08)
-
-        def hold_above() -> tuple[float, ...]:
-            q = solve_ik(w, hand, above, HOME, checker=CollisionChecker(w, hand, held=tool), rng=self.rng)
-            if q is None:
-                raise IKUnsolvable(
-                    f"cannot hold {tool} above {pan} with the {hand} hand", unit=unit, obj=tool
-                )
-            return q
-
-        q = yield from self._until_free(hand, unit, hold_above)
-        yield from self.goto(hand, q, unit)
+        yaw0 = math.atan2(ppose[0][1] - arm_base[1], ppose[0][0] - arm_base[0])
+        toward = (-math.cos(yaw0), -math.sin(yaw0))
         allow = {pan} | set(self._contents(pan))
-        stir = interpolate_poses(above, pts[0], 0.01)
-        for a, b in zip(pts, pts[1:], strict=False):
-            stir += interpolate_poses(a, b, 0.01)
-        yield from self.straight(hand, stir, unit, allow=allow, speed=0.2, check=False)
-        yield from self.straight(
-            hand, interpolate_poses(pts[-1], above, 0.02), unit, allow=allow, check=False
-        )
+
+        def stir_poses(shift: float, pitch_deg: float, dyaw: float) -> list[Pose]:
+            orn = tuple(p.getQuaternionFromEuler((0, math.radians(pitch_deg), yaw0 + math.radians(dyaw))))
+            bw = p.multiplyTransforms((0, 0, 0), orn, blade, (0, 0, 0, 1))[0]
+            pts = []
+            for k in range(loops * 4 + 1):
+                a = 2 * math.pi * k / 4
+                cx = ppose[0][0] + toward[0] * shift + 0.035 * math.cos(a)
+                cy = ppose[0][1] + toward[1] * shift + 0.035 * math.sin(a)
+                src = ((cx - bw[0], cy - bw[1], bottom + 0.03 - bw[2]), orn)
+                pts.append(compose(src, invert(w.holds[hand].in_ee)))  # type: ignore[arg-type]
+            return pts
+
+        def plan_stir() -> tuple[tuple[float, ...], list[tuple[float, ...]], list[Pose]]:
+            """The first reachable stirring pose: blade tilted down, near the pan's side nearer the arm."""
+            checker = CollisionChecker(w, hand, held=tool)
+            for shift in (0.0, 0.03):
+                for pitch_deg in (30.0, 15.0, 0.0):
+                    for dyaw in (0.0, 30.0, -30.0):
+                        pts = stir_poses(shift, pitch_deg, dyaw)
+                        above = offset(pts[0], dz=0.08)
+                        q = solve_ik(w, hand, above, HOME, checker=checker, rng=self.rng, restarts=3)
+                        if q is None:
+                            continue
+                        path = interpolate_poses(above, pts[0], 0.01)
+                        for a, b in zip(pts, pts[1:], strict=False):
+                            path += interpolate_poses(a, b, 0.01)
+                        path += interpolate_poses(pts[-1], above, 0.02)
+                        try:
+                            cartesian_path(w, hand, q, path, unit=unit)
+                        except IKUnsolvable:
+                            continue
+                        return q, path, pts
+            raise IKUnsolvable(
+                f"cannot stir in {pan} with {tool} in the {hand} hand (out of reach)", unit=unit, obj=tool
+            )
+
+        q, path, pts = yield from self._until_free(hand, unit, plan_stir)
+        yield from self.goto(hand, q, unit)
+        yield from self.straight(hand, path, unit, allow=allow, speed=0.2, check=False)

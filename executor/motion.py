@@ -314,9 +314,9 @@ def plan_path(
     arm = checker.arm
     limit = time_limit
     ou.setLogLevel(ou.LogLevel.LOG_ERROR)
-    for attempt in range(attempts):
+    for _attempt in range(attempts):
         t0 = time.perf_counter()
-        ou.RNG.setSeed(int(seed * 7919 + attempt * 104729) % (2**31 - 1) + 1)
+        _seed_ompl_once()
         space = ob.RealVectorStateSpace(7)
         bounds = ob.RealVectorBounds(7)
         for i in range(7):
@@ -338,9 +338,9 @@ def plan_path(
         ss.setPlanner(og.RRTConnect(ss.getSpaceInformation()))
         ss.solve(limit)
         if ss.haveExactSolutionPath():
-            ss.simplifySolution(simplify_time)
             path = ss.getSolutionPath()
             out = [tuple(float(path.getState(k)[i]) for i in range(7)) for k in range(path.getStateCount())]
+            out = shortcut_path(checker, out, np.random.default_rng(seed), simplify_time)
             if stats is not None:
                 stats.queries.append(time.perf_counter() - t0)
             return out
@@ -353,6 +353,58 @@ def plan_path(
         f"(up to {limit / 2:.1f} s)",
         unit=unit,
     )
+
+
+_OMPL_SEEDED = False
+
+
+def _seed_ompl_once(seed: int = 1) -> None:
+    """Seed OMPL's global generator once per process (it cannot be re-seeded after first use).
+
+    RRT-Connect's samples then depend on the queries run before in the same process; the
+    simplification below is seeded per query, so a fresh process gives the same run for a seed.
+    """
+    global _OMPL_SEEDED
+    if not _OMPL_SEEDED:
+        from ompl import util as ou
+
+        ou.RNG.setSeed(seed)
+        _OMPL_SEEDED = True
+
+
+def shortcut_path(
+    checker: CollisionChecker,
+    path: list[tuple[float, ...]],
+    rng: np.random.Generator,
+    time_limit: float = 0.2,
+) -> list[tuple[float, ...]]:
+    """Shorten a joint path by random shortcuts within a wall-time bound (seed 000, 3.4).
+
+    Takes two waypoints at random and drops the ones between them when the straight segment is
+    collision free; the bound is checked before every shortcut, so it overruns by one segment check
+    at most.  First the longest shortcuts from the start are tried greedily.
+    """
+    out = list(path)
+    t_end = time.perf_counter() + time_limit
+    # greedy pass: from each kept waypoint, jump to the farthest one reachable in a straight line
+    i = 0
+    while i < len(out) - 2 and time.perf_counter() < t_end:
+        for j in range(len(out) - 1, i + 1, -1):
+            if _segment_valid(checker, out[i], out[j]):
+                out = out[: i + 1] + out[j:]
+                break
+            if time.perf_counter() >= t_end:
+                break
+        i += 1
+    misses = 0
+    while len(out) > 2 and misses < 3 * len(out) and time.perf_counter() < t_end:
+        i, j = sorted(int(v) for v in rng.choice(len(out), 2, replace=False))
+        if j - i > 1 and _segment_valid(checker, out[i], out[j]):
+            out = out[: i + 1] + out[j:]
+            misses = 0
+        else:
+            misses += 1
+    return out
 
 
 def _segment_valid(

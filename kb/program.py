@@ -475,8 +475,7 @@ def _pick_node(pick: Pick, ids: _Ids) -> OperatorNode:
     children.append(_eo_node(pick.grasp, ids))
     if pick.disapproach:
         children.append(_moves("disapproach", f"lift {obj}", pick.disapproach, ids, hand=hand, object=obj))
-    return OperatorNode(node_id, "pick", f"pick {obj}", tuple(children), hand=hand, object=obj,
-                        pre=pick.grasp.pre)
+    return OperatorNode(node_id, "pick", f"pick {obj}", tuple(children), hand=hand, object=obj)
 
 
 def _place_node(place: Place, ids: _Ids, target: str | None) -> OperatorNode:
@@ -495,7 +494,7 @@ def _place_node(place: Place, ids: _Ids, target: str | None) -> OperatorNode:
                    target=target)
         )
     return OperatorNode(node_id, "place", f"place {obj}", tuple(children), hand=hand, object=obj,
-                        target=target, pre=place.release.pre)
+                        target=target)
 
 
 def _segment_node(seg: ManipulationSegment, ids: _Ids) -> OperatorNode:

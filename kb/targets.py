@@ -245,8 +245,11 @@ def _entry(value: Any, where: str, commands: dict[str, CommandSpec]) -> MappingE
     return MappingEntry(command, kind, _params(value.get("params"), f"{where}.params"))
 
 
+_CACHE: dict[tuple[str, float], Target] = {}
+
+
 def load_target(name_or_path: str | Path) -> Target:
-    """Read and validate a target system description by name (``dual-panda``) or path (seed 002, V).
+    """Read (once per file version) and validate a target description by name or path (seed 002, V).
 
     Raises TargetError naming the file and the key for a missing or malformed entry, an unknown
     component, manipulator, command or rule file.
@@ -261,6 +264,18 @@ def load_target(name_or_path: str | Path) -> Target:
             )
         path = Path(str(resource))
     src = str(path)
+    try:
+        key = (str(path.resolve()), path.stat().st_mtime)
+    except OSError as exc:
+        raise TargetError(f"{src}: cannot read ({exc.strerror or exc})") from None
+    if key in _CACHE:
+        return _CACHE[key]
+    target = _read_target(path, src)
+    _CACHE[key] = target
+    return target
+
+
+def _read_target(path: Path, src: str) -> Target:
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except OSError as exc:

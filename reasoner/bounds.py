@@ -114,68 +114,106 @@ def temporal_lower_bound(ctl: clingo.Control) -> int:
     return 0 if bound == _INF else int(bound)
 
 
+class _Landmarks:
+    """What every plan must contain, read off the grounded program: the text's units, and for
+    each input node of theirs that does not hold at first, the units that can make it true."""
+
+    def __init__(self, ctl: clingo.Control) -> None:
+        atoms = ctl.symbolic_atoms
+        actions = {a.symbol.arguments[0] for a in atoms.by_signature("action", 1)}
+        self.duration = {a.symbol.arguments[0]: a.symbol.arguments[1].number
+                         for a in atoms.by_signature("duration", 2) if a.symbol.arguments[0] in actions}
+        self.uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        for a in atoms.by_signature("uses", 2):
+            if a.symbol.arguments[0] in actions:
+                self.uses[a.symbol.arguments[0]].add(str(a.symbol.arguments[1]))
+        self.adders: dict[str, set[clingo.Symbol]] = defaultdict(set)
+        for a in atoms.by_signature("add", 2):
+            if a.symbol.arguments[0] in actions:
+                self.adders[str(a.symbol.arguments[1])].add(a.symbol.arguments[0])
+        self.initial = {str(a.symbol.arguments[0]) for a in atoms.by_signature("init", 1)}
+        self.place_type: dict[str, set[str]] = defaultdict(set)
+        for a in atoms.by_signature("place_type", 2):
+            self.place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
+        hands = {str(a.symbol.arguments[0]) for a in atoms.by_signature("hand", 1)}
+        self.texts = {a.symbol.arguments[0] for a in atoms.by_signature("text", 1)}
+        self.roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        for a in atoms.by_signature("role", 3):
+            if a.is_fact:
+                self.roles[a.symbol.arguments[0]].add(str(a.symbol.arguments[2]))
+        self.after = {(a.symbol.arguments[0], a.symbol.arguments[1])
+                      for a in atoms.by_signature("after", 2) if a.is_fact}
+        self.variants: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
+        for a in atoms.by_signature("main_of", 2):
+            if a.symbol.arguments[1] in self.texts:
+                self.variants[a.symbol.arguments[1]].append(a.symbol.arguments[0])
+        self.pre_facts: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        self.held: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        for a in atoms.by_signature("pre", 2):
+            action, fluent = a.symbol.arguments
+            if action in actions and a.is_fact:
+                self.pre_facts[action].add(str(fluent))
+                if fluent.name == "at" and str(fluent.arguments[1]) in hands:
+                    self.held[action].add(str(fluent.arguments[0]))
+        self.release = min((d for a, d in self.duration.items() if a.name == "release"), default=0)
+        self.text_duration = {i: min(self.duration.get(v, 0) for v in self.variants[i])
+                              for i in self.texts if self.variants[i]}
+
+    def adders_of(self, fluent: str) -> set[clingo.Symbol]:
+        found = set(self.adders.get(fluent, ()))
+        if fluent.startswith("at_type(") or fluent.startswith("accessible("):
+            inner = fluent[fluent.index("(") + 1:-1]
+            obj = inner.split(",")[0]
+            kind = inner.split(",")[1] if "," in inner else None
+            for key, acts in self.adders.items():
+                if key.startswith(f"at({obj},"):
+                    where = key[len(f"at({obj},"):-1]
+                    if (kind is None and "storage" not in self.place_type.get(where, {"storage"}) or
+                            kind is not None and kind in self.place_type.get(where, ())):
+                        found |= acts
+        return found
+
+    def needed(self, i: clingo.Symbol) -> dict[str, set[clingo.Symbol]]:
+        """Input nodes of text unit i (whichever hand does it) that do not hold at first, with the
+        units that can make each true."""
+        if not self.variants[i]:
+            return {}
+        common = set.intersection(*(self.pre_facts[v] for v in self.variants[i]))
+        return {f: self.adders_of(f) for f in common if f not in self.initial}
+
+    @staticmethod
+    def distinct(needs: dict[str, set[clingo.Symbol]], duration) -> list[tuple[set[clingo.Symbol], int]]:
+        """Landmarks that need distinct units: no unit can make two of them true."""
+        chosen: list[tuple[set[clingo.Symbol], int]] = []
+        for fluent, acts in sorted(needs.items(), key=lambda p: -min((duration.get(a, 0) for a in p[1]),
+                                                                     default=0)):
+            if not acts or any(acts & other for other, _ in chosen):
+                continue
+            chosen.append((acts, min(duration.get(a, 0) for a in acts)))
+        return chosen
+
+
+def unit_lower_bound(ctl: clingo.Control) -> int:
+    """Fewer units than this cannot make a plan: one per text instruction, one per landmark."""
+    marks = _Landmarks(ctl)
+    needs: dict[str, set[clingo.Symbol]] = {}
+    for i in marks.texts:
+        needs.update(marks.needed(i))
+    return len(marks.texts) + len(marks.distinct(needs, marks.duration))
+
+
 def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
     """One-object bound: the units every plan must run on one object are done one after another.
 
     For each object, the text's units that use it and, for each input node of those units that
     does not hold at first and that only units using the object can make true, the shortest such
     unit (a landmark, seed 000's inserted sub-unit in every plan), add up; the last of them is
-    followed by the release of the tool it holds when the robot must end with empty hands.
+    followed by what must come after it (later text units, the release of its tool).
     """
-    atoms = ctl.symbolic_atoms
-    actions = {a.symbol.arguments[0] for a in atoms.by_signature("action", 1)}
-    duration = {a.symbol.arguments[0]: a.symbol.arguments[1].number for a in atoms.by_signature("duration", 2)
-                if a.symbol.arguments[0] in actions}
-    uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
-    for a in atoms.by_signature("uses", 2):
-        if a.symbol.arguments[0] in actions:
-            uses[a.symbol.arguments[0]].add(str(a.symbol.arguments[1]))
-    adders: dict[str, set[clingo.Symbol]] = defaultdict(set)
-    for a in atoms.by_signature("add", 2):
-        if a.symbol.arguments[0] in actions:
-            adders[str(a.symbol.arguments[1])].add(a.symbol.arguments[0])
-    initial = {str(a.symbol.arguments[0]) for a in atoms.by_signature("init", 1)}
-    place_type: dict[str, set[str]] = defaultdict(set)
-    for a in atoms.by_signature("place_type", 2):
-        place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
-    hands = {str(a.symbol.arguments[0]) for a in atoms.by_signature("hand", 1)}
-    texts = {a.symbol.arguments[0] for a in atoms.by_signature("text", 1)}
-    roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
-    for a in atoms.by_signature("role", 3):
-        if a.is_fact:
-            roles[a.symbol.arguments[0]].add(str(a.symbol.arguments[2]))
-    after = {(a.symbol.arguments[0], a.symbol.arguments[1]) for a in atoms.by_signature("after", 2) if a.is_fact}
-    variants: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-    for a in atoms.by_signature("main_of", 2):
-        if a.symbol.arguments[1] in texts:
-            variants[a.symbol.arguments[1]].append(a.symbol.arguments[0])
-    pre_facts: dict[clingo.Symbol, set[str]] = defaultdict(set)
-    held: dict[clingo.Symbol, set[str]] = defaultdict(set)
-    for a in atoms.by_signature("pre", 2):
-        action, fluent = a.symbol.arguments
-        if action in actions and a.is_fact:
-            pre_facts[action].add(str(fluent))
-            if fluent.name == "at" and str(fluent.arguments[1]) in hands:
-                held[action].add(str(fluent.arguments[0]))
-
-    def adders_of(fluent: str) -> set[clingo.Symbol]:
-        found = set(adders.get(fluent, ()))
-        if fluent.startswith("at_type(") or fluent.startswith("accessible("):
-            inner = fluent[fluent.index("(") + 1:-1]
-            obj = inner.split(",")[0]
-            kind = inner.split(",")[1] if "," in inner else None
-            for key, acts in adders.items():
-                if key.startswith(f"at({obj},"):
-                    where = key[len(f"at({obj},"):-1]
-                    if (kind is None and "storage" not in place_type.get(where, {"storage"}) or
-                            kind is not None and kind in place_type.get(where, ())):
-                        found |= acts
-        return found
-
+    marks = _Landmarks(ctl)
     successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
-    for before, later in after:
+    for before, later in marks.after:
         successors[before].add(later)
-    text_duration = {i: min(duration.get(v, 0) for v in variants[i]) for i in texts if variants[i]}
 
     @functools.cache
     def reachable(i: clingo.Symbol) -> frozenset[clingo.Symbol]:
@@ -188,36 +226,19 @@ def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
     def tail(i: clingo.Symbol) -> int:
         """Least time after text unit i ends before the plan can end: its text successors, and
         the release of the tool it holds when the robot must end with empty hands."""
-        own = release if hands_free_at_end and variants[i] and all(held[v] for v in variants[i]) else 0
-        return max([own] + [text_duration.get(j, 0) + tail(j) for j in successors[i]])
+        holds = marks.variants[i] and all(marks.held[v] for v in marks.variants[i])
+        own = marks.release if hands_free_at_end and holds else 0
+        return max([own] + [marks.text_duration.get(j, 0) + tail(j) for j in successors[i]])
 
     best = 0
-    release = min((d for a, d in duration.items() if a.name == "release"), default=0)
-    for obj in {o for i in texts for o in roles[i]}:
-        units: list[tuple[clingo.Symbol, int]] = []
-        landmark_fluents: dict[str, int] = {}
-        for i in texts:
-            if obj not in roles[i] or not variants[i]:
-                continue
-            units.append((i, min(duration.get(v, 0) for v in variants[i])))
-            common = set.intersection(*(pre_facts[v] for v in variants[i]))
-            for fluent in common:
-                if fluent in initial:
-                    continue
-                acts = adders_of(fluent)
-                if acts and all(obj in uses[a] for a in acts):
-                    landmark_fluents[fluent] = min(duration.get(a, 0) for a in acts)
-        # distinct landmark fluents need distinct units unless one unit makes several of them
-        chosen: list[set[clingo.Symbol]] = []
-        extra = 0
-        for fluent, d in sorted(landmark_fluents.items(), key=lambda p: -p[1]):
-            acts = adders_of(fluent)
-            if any(acts & other for other in chosen):
-                continue
-            chosen.append(acts)
-            extra += d
-        total = sum(d for _, d in units) + extra
-        using = {i for i, _ in units}
+    for obj in {o for i in marks.texts for o in marks.roles[i]}:
+        using = {i for i in marks.texts if obj in marks.roles[i] and marks.variants[i]}
+        needs: dict[str, set[clingo.Symbol]] = {}
+        for i in using:
+            needs.update({f: acts for f, acts in marks.needed(i).items()
+                          if acts and all(obj in marks.uses[a] for a in acts)})
+        total = sum(marks.text_duration[i] for i in using)
+        total += sum(d for _, d in marks.distinct(needs, marks.duration))
         # the last of them is one no other of them must follow; what must follow it still takes time
         last = [i for i in using if not (reachable(i) & using)]
         best = max(best, total + min((tail(i) for i in last), default=0))

@@ -30,7 +30,7 @@ import clingo.ast
 from clingodl import ClingoDLTheory
 
 from kb.model import PlanningError
-from reasoner.bounds import resource_lower_bound, temporal_lower_bound
+from reasoner.bounds import resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
@@ -144,7 +144,7 @@ class _Search:
         return needed
 
     def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = (), optimise: bool = False,
-              minimise_core: bool = False) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
+              minimise_core: bool = False, budget: float | None = None) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
         """Return (status, atoms of the last model, core); status is sat, unsat, optimal or timeout."""
         self.ctl.configuration.solve.opt_mode = "opt" if optimise else "ignore"
         last: list[list[clingo.Symbol]] = []
@@ -155,7 +155,7 @@ class _Search:
 
         self.solves += 1
         t0 = time.monotonic()
-        budget = max(self.remaining(), 0.05)
+        budget = max(min(self.remaining(), budget or self.remaining()), 0.05)
         with self.ctl.solve(assumptions=list(assumptions), on_model=on_model, async_=True) as handle:
             finished = handle.wait(budget)
             if not finished:
@@ -171,7 +171,7 @@ class _Search:
         if core_symbols and minimise_core:
             core_symbols = self.minimal_core(core_symbols)
         if not finished and not result.exhausted:
-            return ("timeout", atoms, core_symbols)
+            return ("timeout", atoms if not optimise else atoms, core_symbols)
         if result.satisfiable:
             return ("optimal" if optimise and result.exhausted else "sat", atoms, core_symbols)
         return ("unsat", None, core_symbols)
@@ -264,21 +264,31 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, text_instructions: int
     n_objects = sum(1 for _ in search.ctl.symbolic_atoms.by_signature("object", 1))
     max_steps = options.max_steps or (4 * text_instructions + n_objects + 4)
 
-    # 1. the least horizon with a plan
+    # 1. the least horizon with a plan.  Horizons below the landmark count cannot have one; a
+    #    horizon whose refutation takes too long is skipped (plans may end early, so a longer
+    #    horizon still holds every shorter plan), and then the least number of units is unproven.
     best: list[clingo.Symbol] | None = None
     status = "unsat"
-    while search.horizon < max_steps:
+    step_budget = max(0.5, options.time_limit / 20)
+    units_proven = True
+    while search.horizon < min(unit_lower_bound(search.ctl), max_steps) - 1:
         search.add_step()
-        status, best, core = search.solve(search.assumptions("done"))
-        if status != "unsat":
+    while search.horizon < max_steps and search.remaining() > 0:
+        search.add_step()
+        status, best, core = search.solve(search.assumptions("done"), budget=step_budget)
+        if status in ("sat", "optimal"):
             break
-    if best is None:
         if status == "timeout":
+            units_proven = False
+            for _ in range(min(max(1, search.horizon // 4), max_steps - search.horizon - 1)):
+                search.add_step()
+    if best is None:
+        if search.remaining() <= 0 or status == "timeout":
             raise PlanningError(f"no plan found within the time limit of {options.time_limit:.0f} s "
                                 f"({search.horizon} units tried); raise --time-limit")
         core = search.minimal_core(core)
         raise PlanningError(explain(core, "done", search.ctl) + f" (searched plans of up to {max_steps} units)")
-    min_units = search.horizon
+    min_units = search.horizon if units_proven else None
     search.settle("done")
     best_span = _makespan(best)
     best_horizon = search.horizon

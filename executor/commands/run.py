@@ -5,31 +5,53 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import Any
 
-__all__ = ["register"]
+__all__ = ["register", "load_plan_file", "execute_and_print"]
 
 
-def _run(args: argparse.Namespace) -> int:
-    from executor.run import execute
+def load_plan_file(path: Path) -> Any:
+    """A plan from a JSON file (as ``Plan.to_json`` writes it); bad files raise ValueError."""
     from kb.model import Plan
-    from kb.scene import load_robot, load_scene
 
-    path = Path(args.plan)
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot read the plan file ({exc.strerror or exc})") from None
+    try:
+        data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise ValueError(
             f"{path}:{exc.lineno}: not valid JSON ({exc.msg}); give a plan written by `sous plan --json`"
         ) from None
-    plan = Plan.from_json(data)
+    try:
+        return Plan.from_json(data)
+    except (KeyError, TypeError, AttributeError, IndexError) as exc:
+        raise ValueError(
+            f"{path}: not a sous plan ({type(exc).__name__}: {exc}); expected the JSON of kb.model.Plan"
+        ) from None
+
+
+def execute_and_print(plan: Any, args: argparse.Namespace, extra: dict[str, Any] | None = None) -> int:
+    """Run a plan in the scene and robot of ``args`` (or the plan's), print the report, exit code."""
+    from executor.run import execute
+    from kb.scene import load_robot, load_scene
+
     scene = load_scene(args.scene or plan.scene or "kitchen")
-    robot = load_robot(args.robot or scene.robot)
+    robot = load_robot(getattr(args, "robot", None) or scene.robot)
     report = execute(plan, scene, robot, seed=args.seed, video=args.video)
     if args.json:
-        print(json.dumps(report.to_json(), indent=2))
+        data = report.to_json()
+        if extra:
+            data = {**extra, **data}
+        print(json.dumps(data, indent=2))
     else:
         print(report.summary())
     return 0 if report.success else 1
+
+
+def _run(args: argparse.Namespace) -> int:
+    return execute_and_print(load_plan_file(Path(args.plan)), args)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -35,3 +35,6 @@ objects:
   egg:           {type: Egg, place: right_storage, state: [whole], at: [0.56, 0.62]}
   pork:          {type: Pork, place: right_storage, state: [raw], at: [0.50, 0.70]}
   garlic:        {type: Garlic, place: left_storage, state: [whole], at: [-0.44, 0.62]}
+  cucumber:      {type: Cucumber, place: right_storage, state: [whole], at: [0.44, 0.70]}
+  zucchini:      {type: Zucchini, place: left_storage, state: [whole], at: [-0.56, 0.62]}
+  ladle:         {type: Ladle, place: right_storage, state: [clean], at: [0.56, 0.70]}

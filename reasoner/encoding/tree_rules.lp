@@ -18,8 +18,8 @@
 %   command(N, C)      leaf N's command (move_arm, close_hand, ...)
 %   mo(N)              N was mapped from the macro operator
 %   has_pre(N)         N has a non-nil precondition
-%   param(N, Key, V)   a parameter of N's action (V a string)
-%   manipulator_of(N, M)  the robot hand (manipulator) N acts with
+%   param(N, Key, V)   a parameter of N's action (V a string), for the keys the loaded rules read
+%   manipulator_of(N, M)  the robot hand (manipulator) leaf N acts with
 %   uses(N, R)         leaf N uses component R;  length_mm(N, L): path length of an arm move
 % Target facts (kb/targets/<robot>.yaml):
 %   manipulator(M, Arm, Hand); exclusive(R): component R must be allocated; mobile

@@ -1,0 +1,108 @@
+"""Benchmark: recipe text -> optimal two-hand plan (issue 2; seed 000 sections 3.2-3.3).
+
+Prints, for the paper's two recipes and for generated recipes of 5, 10, 20 and 40 main motions
+over the 30-object kitchen: parse+plan time (in-process median), makespan, whether optimal, the
+gap to the proven lower bound, units, and the one-hand makespan (the two-hand speed-up).
+
+    python bench/bench_plan.py [--repeat 5] [--sizes 5 10 20 40] [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from kb.recipe import read_recipe  # noqa: E402
+from ontology.vocabulary import Vocabulary  # noqa: E402
+from reasoner import SolveOptions, plan_recipe  # noqa: E402
+
+PAPER = [
+    ("paper potato", "Cut a potato into half, and pour it into a bowl.", "paper-potato"),
+    ("paper fry", "Heat oil in a frying pan over high heat, and fry pork.", "paper-fry"),
+]
+VEGETABLES = ["potato", "carrot", "onion", "tomato", "garlic", "cucumber", "zucchini"]
+PEELED = {"potato", "carrot", "onion", "garlic", "cucumber"}
+CUTS = ["Cut the {v} into slices.", "Chop the {v}.", "Dice the {v}.", "Cut the {v} into half."]
+CONTAINERS = ["pot", "bowl", "mixing bowl", "plate"]
+LIMITS = {5: 10.0, 10: 10.0, 20: 5.0, 40: 30.0}
+
+
+def generated_recipe(size: int, seed: int = 0) -> str:
+    """A recipe of ``size`` main motions: each vegetable is peeled, cut, put into a container,
+    seasoned and stirred, the pipelines interleaved at random (steps of different vegetables
+    share no object, so the planner may reorder them)."""
+    rng = random.Random(seed)
+    pipelines = []
+    for veg in VEGETABLES:
+        steps = []
+        if veg in PEELED:
+            steps.append(f"Peel the {veg}.")
+        steps.append(rng.choice(CUTS).format(v=veg))
+        container = rng.choice(CONTAINERS)
+        steps.append(f"Put the {veg} in the {container}.")
+        steps.append(f"Season the {veg} with {rng.choice(['salt', 'pepper'])}.")
+        steps.append(f"Stir the {veg} in the {container}.")
+        pipelines.append(steps)
+    recipe: list[str] = []
+    while len(recipe) < size and any(pipelines):
+        steps = rng.choice([p for p in pipelines if p])
+        recipe.append(steps.pop(0))
+    extras = ["Turn on the stove.", "Pour the water into the pot.", "Heat the frying pan over medium heat.",
+              "Pour the oil into the frying pan."]
+    while len(recipe) < size and extras:
+        recipe.insert(rng.randrange(len(recipe) + 1), extras.pop(0))
+    return " ".join(recipe[:size])
+
+
+def measure(text: str, scene: str, limit: float, repeat: int) -> dict:
+    times = []
+    plan = None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        plan = plan_recipe(text, scene, options=SolveOptions(time_limit=limit))
+        times.append(time.perf_counter() - start)
+    one = plan_recipe(text, scene, hands=1, options=SolveOptions(time_limit=limit))
+    gap = (plan.makespan - plan.lower_bound) / plan.lower_bound if plan.lower_bound else 0.0
+    return {"time": statistics.median(times), "plan": plan, "one": one, "gap": gap}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--sizes", type=int, nargs="*", default=[5, 10, 20, 40])
+    args = parser.parse_args()
+
+    vocabulary = Vocabulary.default()  # built once, as in a long-running process
+    read_recipe("Cut a potato.", vocabulary)
+    rows = []
+    for name, text, scene in PAPER:
+        rows.append((name, 2, measure(text, scene, 20.0, args.repeat), 0.3))
+    for size in args.sizes:
+        text = generated_recipe(size)
+        mains = len(read_recipe(text, vocabulary).instructions)
+        rows.append((f"generated {size}", mains, measure(text, "kitchen", LIMITS.get(size, 30.0), 1),
+                     LIMITS.get(size, 30.0)))
+
+    header = (f"{'recipe':<14} {'main':>4} {'units':>5} {'time s':>7} {'limit':>6} {'makespan':>8} "
+              f"{'optimal':>7} {'bound':>6} {'gap':>6} {'1-hand':>7} {'speed-up':>8}")
+    print(header)
+    print("-" * len(header))
+    for name, mains, r, limit in rows:
+        p, one = r["plan"], r["one"]
+        print(f"{name:<14} {mains:>4} {len(p.units):>5} {r['time']:>7.3f} {limit:>6g} {p.makespan:>8g} "
+              f"{str(p.optimal):>7} {p.lower_bound:>6g} {r['gap']:>6.1%} {one.makespan:>7g} "
+              f"{one.makespan / p.makespan:>7.2f}x")
+    print("\nseed 000 reports 1-2 minutes per recipe for its whole pipeline (section 4.2).")
+    print("targets: paper recipes < 0.3 s and optimal; 20 main motions < 5 s, optimal or within 5% of the bound;"
+          " 40 main motions a valid plan < 30 s.")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

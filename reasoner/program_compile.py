@@ -1,0 +1,1328 @@
+"""Compiling a macro operator into a Flexible Program for one target robot (seed 002, IV).
+
+The compilation of Fig. 2, in four steps, each a function here:
+
+1. :func:`map_structure` (IV.A): the macro operator's hierarchy to a preliminary program, recursively,
+   depth first, left to right.  Fully ordered successors become a sequence of seats; partially
+   ordered ones become candidates that keep the precedences (Fig. 3); explicit parallel operations
+   become parallel groups.
+2. :func:`map_elementary` (IV.B): every elementary operator to a leaf or a subtree of the target's
+   mapping table, with its parameters transformed (hands to the robot's manipulators, positions
+   into the robot's frame, grasps by the grasp table, goals and database slots from the context).
+3. :func:`apply_rules` (IV.C): the target's rule set (answer-set rules in ``kb/program_rules``,
+   run by the engine ``reasoner/encoding/tree_rules.lp``; one clingo Control, one model: the
+   stratified program's unique answer set).  Every added node records the rule that added it.
+4. :func:`parallelise` (IV.D): sibling nodes run in parallel when their exclusive resources are
+   disjoint, no kept precedence binds them and a declared parallelism of the target allows it;
+   explicit parallel groups whose resources collide (one arm) are serialised.
+
+:func:`compile_program` runs all four.  :func:`generated_macro` builds the macro operators of the
+paper's Table I (approach, transport, pick, place, pick and place, laying the table) with a given
+number of nodes.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from kb.macro import Condition, ElementaryOperator, MacroOperator, ManipulationSegment, Pick, Place
+from kb.program import (
+    Action,
+    OperatorNode,
+    Precondition,
+    Program,
+    ProgramNode,
+    Rating,
+    Seat,
+    operator_tree,
+)
+from kb.targets import Manipulator, MappingEntry, Target, load_target
+
+__all__ = [
+    "CompileError",
+    "RuleError",
+    "RuleReport",
+    "compile_program",
+    "map_structure",
+    "map_elementary",
+    "apply_rules",
+    "parallelise",
+    "precedence_tree",
+    "generated_macro",
+    "TABLE_I_KINDS",
+]
+
+
+class CompileError(ValueError):
+    """A macro operator cannot be compiled for the target (an EO without mapping, an unknown command)."""
+
+
+class RuleError(ValueError):
+    """A tree-manipulation rule file is wrong; the message gives the file and line."""
+
+
+# --- the mutable tree the steps work on ----------------------------------------------------------
+
+
+@dataclass
+class _Node:
+    id: str
+    name: str
+    kind: str
+    command: str | None = None
+    params: dict[str, str] = field(default_factory=dict)
+    seats: list[list[_Node]] = field(default_factory=list)
+    groups: list[int] = field(default_factory=list)
+    pre: Precondition = Precondition()
+    rating: Rating = Rating()
+    reads: list[tuple[str, str]] = field(default_factory=list)
+    writes: list[tuple[str, str]] = field(default_factory=list)
+    resources: tuple[str, ...] = ()
+    effects: tuple[Condition, ...] = ()
+    origin: str = "structure"
+    source: str | None = None
+    follows: list[str] = field(default_factory=list)
+    wraps: str | None = None
+    manipulator: str | None = None
+    topic: str | None = None
+    length: float | None = None
+    op: OperatorNode | None = None  # the operator node an EO placeholder maps
+    context: dict[str, str] = field(default_factory=dict)
+    before: list[tuple[int, _Node]] = field(default_factory=list)
+    after: list[tuple[int, _Node]] = field(default_factory=list)
+    alternatives: list[_Node] = field(default_factory=list)
+
+    @property
+    def leaf(self) -> bool:
+        return self.command is not None
+
+    def add_seat(self, candidates: list[_Node], group: int | None = None) -> None:
+        self.seats.append(candidates)
+        self.groups.append(len(self.groups) if group is None else group)
+
+    def walk(self) -> Iterable[_Node]:
+        stack = [self]
+        while stack:
+            n = stack.pop()
+            yield n
+            for seat in reversed(n.seats):
+                stack.extend(reversed(seat))
+
+    def freeze(self) -> ProgramNode:
+        # iterative post-order: programs of 10,000+ nodes are deeper than they are wide, but safe anyway
+        done: dict[int, ProgramNode] = {}
+        stack: list[tuple[_Node, bool]] = [(self, False)]
+        while stack:
+            node, expanded = stack.pop()
+            if not expanded:
+                stack.append((node, True))
+                for seat in node.seats:
+                    for c in seat:
+                        stack.append((c, False))
+                continue
+            seats = tuple(
+                Seat(tuple(done[id(c)] for c in seat), group) for seat, group in zip(node.seats, node.groups,
+                                                                                       strict=True)
+            )
+            action = None
+            if node.command is not None:
+                action = Action(node.command, tuple(sorted(node.params.items())),
+                                node.params.get("program") if node.command == "call" else None)
+            done[id(node)] = ProgramNode(
+                id=node.id,
+                name=node.name,
+                kind=node.kind,
+                action=action,
+                seats=seats,
+                pre=node.pre,
+                rating=node.rating,
+                reads=tuple(node.reads),
+                writes=tuple(node.writes),
+                resources=node.resources,
+                effects=node.effects,
+                origin=node.origin,
+                source=node.source,
+                follows=tuple(node.follows),
+                wraps=node.wraps,
+            )
+        return done[id(self)]
+
+
+class _Ids:
+    def __init__(self) -> None:
+        self.n = 0
+
+    def __call__(self) -> str:
+        self.n += 1
+        return f"p{self.n - 1}"
+
+
+# --- IV.A structure mapping -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Single:
+    child: int
+
+
+@dataclass(frozen=True)
+class _Alternatives:
+    candidates: tuple[tuple[int, tuple[Any, ...], frozenset[int]], ...]  # (first, sequence, done before)
+
+
+def _closure(pairs: Iterable[tuple[int, int]], items: Iterable[int]) -> set[tuple[int, int]]:
+    succ: dict[int, set[int]] = {i: set() for i in items}
+    for a, b in pairs:
+        succ.setdefault(a, set()).add(b)
+        succ.setdefault(b, set())
+    closed: set[tuple[int, int]] = set()
+    for a in succ:
+        stack, seen = list(succ[a]), set()
+        while stack:
+            b = stack.pop()
+            if b in seen:
+                continue
+            seen.add(b)
+            closed.add((a, b))
+            stack.extend(succ[b])
+    return closed
+
+
+def _orderings(items: frozenset[int], prec: set[tuple[int, int]], done: frozenset[int], budget: list[int]
+               ) -> tuple[Any, ...]:
+    """The seat structure that keeps precedences ``prec`` over ``items`` (seed 002, Fig. 3).
+
+    A unique first (last) element preceding (following) all others is factored out as a seat of its
+    own; otherwise each possible first element starts one candidate ordering of the rest.
+    """
+    if len(items) == 1:
+        return (_Single(next(iter(items))),)
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise _TooManyOrderings
+    mins = sorted(x for x in items if not any((y, x) in prec for y in items))
+    maxs = sorted(x for x in items if not any((x, y) in prec for y in items))
+    if len(mins) == 1 and all((mins[0], y) in prec for y in items if y != mins[0]):
+        first = mins[0]
+        return (_Single(first), *_orderings(items - {first}, prec, done | {first}, budget))
+    if len(maxs) == 1 and all((y, maxs[0]) in prec for y in items if y != maxs[0]):
+        last = maxs[0]
+        return (*_orderings(items - {last}, prec, done, budget), _Single(last))
+    cands = tuple(
+        (x, (_Single(x), *_orderings(items - {x}, prec, done | {x}, budget)), done) for x in mins
+    )
+    return (_Alternatives(cands),)
+
+
+class _TooManyOrderings(Exception):
+    pass
+
+
+def _covers(spec: Any) -> set[int]:
+    if isinstance(spec, _Single):
+        return {spec.child}
+    out: set[int] = set()
+    for _, seq, _ in spec.candidates:
+        for s in seq:
+            out |= _covers(s)
+    return out
+
+
+class _Structure:
+    """Structure mapping state: fresh ids, and the support function rating ordering candidates."""
+
+    def __init__(self, support: Callable[[OperatorNode, frozenset[int], int], float] | None,
+                 max_orderings: int) -> None:
+        self.ids = _Ids()
+        self.support = support
+        self.max_orderings = max_orderings
+
+    def node(self, op: OperatorNode, context: dict[str, str]) -> _Node:
+        ctx = dict(context)
+        if op.object:
+            ctx["object"] = op.object
+        if op.target:
+            ctx["target"] = op.target
+        if op.hand:
+            ctx["hand"] = op.hand
+        ctx["parent_kind"] = context.get("kind", "")
+        ctx["kind"] = op.kind
+        node = _Node(self.ids(), op.label, op.kind, source=op.id, op=op, context=ctx,
+                     pre=Precondition(op.pre) if op.pre else Precondition())
+        if not op.children:
+            return node  # an EO (or a segment without EOs): mapped in IV.B
+        if op.precedences is None:
+            self._sequence(node, op, ctx)
+        else:
+            self._partial(node, op, ctx)
+        return node
+
+    def _sequence(self, node: _Node, op: OperatorNode, ctx: dict[str, str]) -> None:
+        group_of = {i: g for g, members in enumerate(op.parallel) for i in members}
+        previous: list[_Node] = []
+        group_id = -1
+        last_group: object = object()
+        for i, child in enumerate(op.children):
+            mapped = self.node(child, ctx)
+            g = group_of.get(i)
+            if g is None or g != last_group:
+                group_id += 1
+                earlier = list(previous)
+                previous = []
+            mapped.follows = [n.id for n in earlier]
+            previous.append(mapped)
+            last_group = g if g is not None else object()
+            node.add_seat([mapped], group_id)
+
+    def _partial(self, node: _Node, op: OperatorNode, ctx: dict[str, str]) -> None:
+        items = frozenset(range(len(op.children)))
+        prec = _closure(op.precedences or (), items)
+        try:
+            seq = _orderings(items, prec, frozenset(), [self.max_orderings])
+        except _TooManyOrderings:
+            # too many orderings to enumerate: keep one topological order (the demonstrated one first)
+            order: list[int] = []
+            left = set(items)
+            while left:
+                x = min(i for i in left if not any((j, i) in prec for j in left))
+                order.append(x)
+                left.discard(x)
+            seq = tuple(_Single(i) for i in order)
+        self._emit(node, op, seq, prec, ctx)
+
+    def _emit(self, node: _Node, op: OperatorNode, seq: Sequence[Any], prec: set[tuple[int, int]],
+              ctx: dict[str, str]) -> None:
+        covers = [_covers(s) for s in seq]
+        emitted: list[list[_Node]] = []
+        for k, spec in enumerate(seq):
+            if isinstance(spec, _Single):
+                cands = [self.node(op.children[spec.child], ctx)]
+            else:
+                cands = []
+                for first, sub, done in spec.candidates:
+                    v = _Node(self.ids(), f"order from {op.children[first].label}", "ordering",
+                              origin="structure", source=None)
+                    rating = self.support(op, done, first) if self.support else 1.0
+                    v.rating = Rating("constant", float(rating))
+                    self._emit(v, op, sub, prec, ctx)
+                    cands.append(v)
+            bound = [emitted[j] for j in range(k) if any((a, b) in prec for a in covers[j] for b in covers[k])]
+            for c in cands:
+                c.follows = [n.id for seat in bound for n in seat]
+            emitted.append(cands)
+            node.add_seat(cands)
+
+
+def map_structure(
+    tree: OperatorNode,
+    *,
+    support: Callable[[OperatorNode, frozenset[int], int], float] | None = None,
+    max_orderings: int = 256,
+    name: str | None = None,
+) -> _Node:
+    """Structure mapping (seed 002, IV.A): the preliminary program of an operator tree.
+
+    The program root holds the macro operator's root as its only seat.  ``support(op, done, first)``
+    rates the ordering candidate of ``op`` that starts with child ``first`` after the children
+    ``done`` (e.g. how many demonstrations did so; seed 001, V.B); default 1.  When a partial order
+    has more than ``max_orderings`` inner ordering nodes, one topological order is kept instead.
+    Returns the internal mutable tree (see :func:`compile_program` for a Program).
+    """
+    state = _Structure(support, max_orderings)
+    root = _Node(state.ids(), name or tree.label, "program", source=None)
+    root.add_seat([state.node(tree, {})])
+    return root
+
+
+# --- IV.B EO mapping ------------------------------------------------------------------------------
+
+_IDENT = re.compile(r"^[a-z][A-Za-z0-9_]*$")
+
+
+def _rename_hands(conds: Iterable[Condition], target: Target) -> tuple[Condition, ...]:
+    out = []
+    for c in conds:
+        if c.predicate == "holding" and c.args:
+            man = target.manipulator_for(c.args[0])
+            c = replace(c, args=(man.name, *c.args[1:]))
+        out.append(c)
+    return tuple(sorted(set(out)))
+
+
+def _substitute(value: str, ctx: dict[str, str], man: Manipulator) -> str:
+    if not value.startswith("$"):
+        return value
+    key = value[1:]
+    if key == "hand":
+        return man.name
+    return ctx.get(key, "")
+
+
+def _goal(op: OperatorNode, ctx: dict[str, str], index: int, count: int) -> str | None:
+    """The symbolic location an arm move ends at, from where it sits in the operator hierarchy."""
+    phase, owner = ctx.get("parent_kind", ""), ctx.get("grand_kind", "")
+    obj, target = ctx.get("object"), ctx.get("target")
+    last = index == count - 1
+    if "goal" in dict(op.params):
+        return dict(op.params)["goal"]
+    if phase == "approach" and owner == "pick" and obj:
+        return obj if last else f"above:{obj}"
+    if phase == "disapproach" and owner == "pick" and obj:
+        return f"above:{obj}"
+    if phase == "transport" and target:
+        return f"above:{target}"
+    if phase == "approach" and owner == "place" and target:
+        return target if last else f"above:{target}"
+    if phase == "disapproach" and owner == "place" and target:
+        return f"above:{target}"
+    return f"waypoint:{op.id}"
+
+
+def _leaf_from_entry(entry: MappingEntry, op: OperatorNode, ctx: dict[str, str], man: Manipulator,
+                     target: Target, ids: _Ids, node_id: str | None, source: str | None) -> _Node:
+    assert entry.command is not None
+    params = {k: _substitute(v, ctx, man) for k, v in entry.params}
+    params.setdefault("hand", man.name)
+    kind = entry.kind or (op.kind if node_id is not None else entry.command)
+    name = f"{entry.command.replace('_', ' ')}"
+    leaf = _Node(node_id or ids(), name, kind, command=entry.command, params=params, origin="eo_mapping",
+                 source=source, manipulator=man.name)
+    obj = ctx.get("object")
+    if entry.command in ("close_hand", "open_hand") and obj:
+        leaf.params.setdefault("object", obj)
+    if entry.command == "move_arm" and "goal" not in leaf.params:
+        leaf.params["goal"] = ctx.get("goal") or f"waypoint:{op.id}"
+    if entry.command == "move_arm":
+        goal = leaf.params["goal"]
+        if goal and ":" not in goal and goal != "safe":
+            leaf.reads.append(("target", f"pose_{goal}"))
+    if entry.command == "drive" and leaf.params.get("to"):
+        leaf.reads.append(("to", f"pose_{leaf.params['to']}"))
+    leaf.resources = target.resources_of(entry.command, man)
+    leaf.name = _leaf_name(leaf)
+    return leaf
+
+
+def _leaf_name(leaf: _Node) -> str:
+    p = leaf.params
+    c = leaf.command or leaf.kind
+    if c == "move_arm":
+        return f"move {p.get('hand', '')} arm to {p.get('goal', '?')}"
+    if c in ("open_hand", "close_hand"):
+        what = f" on {p['object']}" if c == "close_hand" and p.get("object") else ""
+        return f"{c.split('_')[0]} {p.get('hand', '')} hand{what}"
+    if c == "drive":
+        return f"drive to {p.get('to', '?')}"
+    if c == "localise":
+        return f"localise {p.get('object', '?')}"
+    if c in ("say", "display"):
+        return f"{c} '{p.get('text', '')}'"
+    if c in ("allocate", "release"):
+        return f"{c} {p.get('resource', '')}"
+    if c == "locking":
+        return "automatic resource locking off"
+    if c == "stop":
+        return "safe termination"
+    return c.replace("_", " ")
+
+
+def map_elementary(root: _Node, target: Target) -> _Node:
+    """EO mapping (seed 002, IV.B): replace every elementary operator by its leaf or subtree.
+
+    The mapping table is the target's ``mapping.elementary`` (by EO kind); a segment without EOs
+    (a segment list's) uses ``mapping.segment``; ``mapping.operators`` adds leading leaves to
+    operator kinds (``approach@pick``: a mobile robot drives first).  Parameters are transformed:
+    the demonstrating hand to the robot's manipulator, ``position`` into the robot's frame, the grasp
+    type through ``mapping.grasps``, the goal of each move from its place in the hierarchy, and moves
+    to an object read its pose from the database slot ``pose_<object>``.
+    Raises CompileError for an EO kind the table does not map.
+    """
+    ids = _Ids()
+    ids.n = 1 + max(int(n.id[1:]) for n in root.walk() if n.id[1:].isdigit())
+    stack: list[tuple[_Node, dict[str, str]]] = [(root, {})]
+    while stack:
+        node, parent_ctx = stack.pop()
+        op = node.op
+        ctx = dict(node.context)
+        if parent_ctx:
+            ctx["grand_kind"] = parent_ctx.get("parent_kind", "")
+        if op is not None:
+            man = target.manipulator_for(ctx.get("hand"))
+            node.manipulator = man.name
+            if node.pre.conditions:
+                node.pre = Precondition(_rename_hands(node.pre.conditions, target), node.pre.inverse)
+            prefix = target.operators.get(f"{op.kind}@{ctx.get('parent_kind', '')}") or target.operators.get(
+                op.kind
+            )
+            if prefix and node.seats:
+                leaves = [_leaf_from_entry(e, op, ctx, man, target, ids, None, op.id) for e in prefix]
+                for leaf in leaves:
+                    leaf.origin = "eo_mapping"
+                first_group = min(node.groups) - len(leaves)
+                node.seats[:0] = [[leaf] for leaf in leaves]
+                node.groups[:0] = [first_group + i for i in range(len(leaves))]
+                if len(node.seats) > len(leaves):
+                    node.seats[len(leaves)][0].follows.append(leaves[-1].id)
+            if not node.seats:
+                _map_leaf(node, op, ctx, man, target, ids)
+        for seat in node.seats:
+            for c in seat:
+                if c.op is not None:
+                    stack.append((c, ctx))
+    return root
+
+
+def _map_leaf(node: _Node, op: OperatorNode, ctx: dict[str, str], man: Manipulator, target: Target,
+              ids: _Ids) -> None:
+    if op.kind in ("segment", "task", "branch", "pick", "place", "approach", "disapproach", "transport"):
+        entry = target.segment if op.kind == "segment" else None
+        if entry is None:
+            raise CompileError(
+                f"{target.source}: mapping: the {op.kind} {op.label!r} has no elementary operators and "
+                f"the target maps none for it (add mapping.segment)"
+            )
+    else:
+        entry = target.elementary.get(f"{op.kind}@{ctx.get('parent_kind', '')}") or target.elementary.get(op.kind)
+        if entry is None:
+            raise CompileError(
+                f"{target.source}: mapping.elementary: no entry for the elementary operator {op.kind!r} "
+                f"(known: {', '.join(sorted(target.elementary))})"
+            )
+    params = dict(op.params)
+    siblings = ctx.get("siblings", "1"), ctx.get("index", "0")
+    goal = _goal(op, ctx, int(siblings[1]), int(siblings[0]))
+    leaf_ctx = dict(ctx)
+    if goal:
+        leaf_ctx["goal"] = goal
+    effects = tuple(
+        c for c in _rename_hands(op.post, target) if c.predicate not in ("holding", "at", "on")
+    ) if op.kind in ("pour", "tool_use", "device") else ()
+    if entry.subtree:
+        node.origin = "eo_mapping"
+        for k, sub in enumerate(entry.subtree):
+            sub_ctx = dict(leaf_ctx)
+            if sub.command == "move_arm" and op.kind == "segment":
+                sub_ctx["goal"] = ""
+            leaf = _leaf_from_entry(sub, op, sub_ctx, man, target, ids, None, op.id)
+            if sub.kind:
+                leaf.kind = sub.kind
+            if k:
+                leaf.follows = [node.seats[-1][0].id]
+            if k == len(entry.subtree) - 1:
+                leaf.effects = effects
+            node.add_seat([leaf])
+        return
+    leaf = _leaf_from_entry(entry, op, leaf_ctx, man, target, ids, node.id, op.id)
+    node.command, node.params, node.resources = leaf.command, leaf.params, leaf.resources
+    node.reads, node.name, node.origin = leaf.reads, leaf.name, "eo_mapping"
+    node.kind = entry.kind or op.kind
+    node.effects = effects
+    for key in ("length", "radius"):
+        if key in params:
+            node.params[key] = params[key]
+    if "length" in params:
+        try:
+            node.length = float(params["length"])
+        except ValueError:
+            node.length = None
+    if "position" in params:
+        xyz = tuple(float(v) for v in params["position"].replace(",", " ").split())
+        if len(xyz) == 3:
+            x, y, z = target.to_frame(xyz)  # type: ignore[arg-type]
+            node.params["position"] = f"{x:.4f} {y:.4f} {z:.4f}"
+    if op.kind in ("grasp",):
+        node.params["grasp"] = target.grasps.get(params.get("grasp", "default"), target.grasps.get("default",
+                                                                                                     "default"))
+
+
+def _annotate_positions(root: _Node) -> None:
+    """Give each operator placeholder its index among its siblings (for move goals)."""
+    for node in root.walk():
+        if node.op is None:
+            continue
+        children = [seat[0] for seat in node.seats if seat and seat[0].op is not None]
+        for i, c in enumerate(children):
+            c.context["index"] = str(i)
+            c.context["siblings"] = str(len(children))
+
+
+# --- IV.C rule-based tree manipulation --------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RuleReport:
+    """What the rule engine did: rules loaded and applied (in dependency order), nodes each added or
+    removed, the dependency graph, and which rule's output activated which other rule."""
+
+    loaded: tuple[str, ...]
+    classes: dict[str, str]
+    order: tuple[str, ...]
+    applied: tuple[str, ...]
+    added: dict[str, int]
+    removed: dict[str, int]
+    depends_on: tuple[tuple[str, str], ...]
+    consumes: tuple[tuple[str, str], ...]
+    seconds: float = 0.0
+
+
+def _q(value: str) -> str:
+    return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _term(value: str) -> str:
+    if _IDENT.match(value):
+        return value
+    if re.fullmatch(r"-?\d+", value):
+        return value
+    return _q(value)
+
+
+_PARAM_KEY = re.compile(r"\bt?param\(\s*[A-Z_][A-Za-z0-9_]*\s*,\s*([a-z][A-Za-z0-9_]*)")
+
+
+def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> str:
+    """The preliminary program as facts (tree_rules.lp lists them); ``param/3`` only for ``keys``."""
+    out: list[str] = [f"root({root.id}).", f"node({root.id}).", f"inner({root.id})."]
+    mo_root = root.seats[0][0]
+    out.append(f"mo_root({mo_root.id}).")
+    stack = [root]
+    while stack:
+        n = stack.pop()
+        for seat in n.seats:
+            for c in seat:
+                stack.append(c)
+                i = c.id
+                out.append(f"node({i}). parent({i},{n.id}).")
+                out.append(f"leaf({i}). command({i},{c.command})." if c.leaf else f"inner({i}).")
+                if _IDENT.match(c.kind):
+                    out.append(f"kind({i},{c.kind}).")
+                if c.source is not None:
+                    out.append(f"mo({i}).")
+                if c.pre.conditions:
+                    out.append(f"has_pre({i}).")
+                if c.manipulator and c.leaf:
+                    out.append(f"manipulator_of({i},{_q(c.manipulator)}).")
+                for k, v in c.params.items():
+                    if (keys is None or k in keys) and _IDENT.match(k):
+                        out.append(f"param({i},{k},{_q(v)}).")
+                for r in c.resources:
+                    out.append(f"uses({i},{_q(r)}).")
+                if c.command == "move_arm" and c.length is not None:
+                    out.append(f"length_mm({i},{int(round(c.length * 1000))}).")
+    for m in target.manipulators.values():
+        out.append(f"manipulator({_q(m.name)},{_q(m.arm)},{_q(m.hand)}).")
+    for r in sorted(target.exclusive):
+        out.append(f"exclusive({_q(r)}).")
+    for c in target.commands.values():
+        for use in c.uses:
+            out.append(f"command_uses({c.name},{_q(use)}).")
+    for key, values in target.settings.items():
+        for v in values:
+            out.append(f"setting({key},{_term(v)}).")
+    if target.mobile:
+        out.append("mobile.")
+    return "\n".join(out)
+
+
+_LOCATION = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$", re.S)
+
+
+def _load_rules(ctl: Any, target: Target, rule_files: dict[str, Path]) -> frozenset[str]:
+    """Load the rule files, checking their heads; returns the parameter keys the rules read."""
+    keys: set[str] = set()
+    for name, path in rule_files.items():
+        text = path.read_text(encoding="utf-8")
+        if not text.lstrip().startswith("%"):
+            raise RuleError(f"{path}:1: a rule file opens with a comment block documenting its predicates")
+        if not re.search(rf"^\s*rule\(\s*{re.escape(name)}\s*,\s*(mandatory|convenience)\s*\)\s*\.", text, re.M):
+            raise RuleError(f"{path}:1: the file must declare rule({name}, mandatory) or rule({name}, convenience)")
+        keys.update(_PARAM_KEY.findall(text))
+        ctl.load(str(path))
+    return frozenset(keys)
+
+
+def _term_args(text: str) -> tuple[str, list[str]]:
+    """``name(a,f(b,c),"x,y")`` -> ``("name", ["a", "f(b,c)", '"x,y"'])`` (a printed clingo term)."""
+    open_at = text.find("(")
+    if open_at < 0:
+        return text, []
+    name, body = text[:open_at], text[open_at + 1 : -1]
+    args: list[str] = []
+    depth, start, quoted, k = 0, 0, False, 0
+    while k < len(body):
+        ch = body[k]
+        if quoted:
+            if ch == "\\":
+                k += 1
+            elif ch == '"':
+                quoted = False
+        elif ch == '"':
+            quoted = True
+        elif ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            args.append(body[start:k])
+            start = k + 1
+        k += 1
+    if start < len(body):
+        args.append(body[start:])
+    return name, args
+
+
+def _text(term: str) -> str:
+    """A printed term as plain text: strings unquoted, ``pose(X)`` as the slot name ``pose_X``."""
+    if term.startswith('"'):
+        return term[1:-1].replace('\\"', '"').replace("\\\\", "\\")
+    if term.startswith("pose("):
+        return f"pose_{_text(term[5:-1])}"
+    return term
+
+
+def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None = None) -> RuleReport:
+    """Rule-based tree manipulation (seed 002, IV.C), in place, with clingo.
+
+    The target's rule files (``kb/program_rules/<rule>.lp``, or ``rule_files``) and the engine
+    ``reasoner/encoding/tree_rules.lp`` are grounded with the preliminary program as facts; the one
+    model of this stratified program lists every insertion and removal, which are then made in the
+    tree: ``before``/``after`` an ingress (inside a wrapper when the ingress shares its seat or group),
+    ``first``/``last`` in it, as an ``alternative`` candidate, or ``under`` a new inner node.  Rule
+    dependencies must be declared (``depends_on``) and acyclic; the application order reported is a
+    topological order of them.  Raises RuleError with the file and line of a rule file that clingo
+    rejects, and for an undeclared or cyclic dependency.
+    """
+    import clingo
+
+    t0 = time.perf_counter()
+    files = dict(rule_files if rule_files is not None else target.rule_paths)
+    messages: list[str] = []
+
+    def logger(code: Any, message: str) -> None:
+        messages.append(message)
+
+    ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
+    try:
+        ctl.load(str(resources.files("reasoner").joinpath("encoding", "tree_rules.lp")))
+        keys = _load_rules(ctl, target, files)
+        ctl.add("base", [], _facts(root, target, keys))
+        ctl.ground([("base", [])])
+    except RuntimeError as exc:
+        raise RuleError(_clingo_message(messages, exc)) from None
+    model: list[Any] = []
+    ctl.solve(on_model=lambda m: model.extend(m.symbols(shown=True)))
+    by: dict[str, list[Any]] = {}
+    for sym in model:
+        name, args = _term_args(str(sym))
+        by.setdefault(name, []).append(args)
+    classes = {a[0]: a[1] for a in by.get("rule", [])}
+    deps = tuple(sorted((a[0], a[1]) for a in by.get("depends_on", [])))
+    consumes = tuple(sorted((a[0], a[1]) for a in by.get("consumes", [])))
+    for a in by.get("cyclic", []):
+        raise RuleError(f"{files.get(str(a[0]), str(a[0]))}:1: rule {a[0]} depends on itself "
+                        "through depends_on: rule dependencies must be acyclic")
+    for a in by.get("undeclared", []):
+        r, r2 = a[0], a[1]
+        raise RuleError(f"{files.get(r, r)}:1: rule {r} matches nodes that rule {r2} adds; declare "
+                        f"depends_on({r}, {r2}).")
+    order = _dependency_order(tuple(files), deps)
+    applied = {a[0] for a in by.get("applied", [])}
+    _assemble(root, target, by)
+    added: dict[str, int] = {}
+    for a in by.get("origin", []):
+        added[a[1]] = added.get(a[1], 0) + 1
+    removed: dict[str, int] = {}
+    for a in by.get("remove", []):
+        removed[a[0]] = removed.get(a[0], 0) + 1
+    return RuleReport(
+        loaded=tuple(files),
+        classes=classes,
+        order=order,
+        applied=tuple(r for r in order if r in applied),
+        added=added,
+        removed=removed,
+        depends_on=deps,
+        consumes=consumes,
+        seconds=time.perf_counter() - t0,
+    )
+
+
+def _clingo_message(messages: list[str], exc: Exception) -> str:
+    for m in messages:
+        first = m.strip().splitlines()[0] if m.strip() else m
+        match = _LOCATION.match(first)
+        if match:
+            return f"{match['file']}:{match['line']}: {match['msg'].strip()}"
+    return f"rule files: {messages[0].strip() if messages else exc}"
+
+
+def _dependency_order(rules: Sequence[str], deps: Sequence[tuple[str, str]]) -> tuple[str, ...]:
+    """Rules in dependency order: a rule after every rule it depends on (ties: as the target lists them)."""
+    import networkx as nx
+
+    g = nx.DiGraph()
+    g.add_nodes_from(rules)
+    g.add_edges_from((b, a) for a, b in deps if a in g and b in g)
+    rank = {r: i for i, r in enumerate(rules)}
+    return tuple(nx.lexicographical_topological_sort(g, key=lambda r: rank[r]))
+
+
+def _assemble(root: _Node, target: Target, by: dict[str, list[Any]]) -> None:
+    index = {n.id: n for n in root.walk()}
+    new: dict[str, _Node] = {}
+
+    def get(key: str) -> _Node:
+        if key in index:
+            return index[key]
+        if key not in new:
+            new[key] = _Node(key, key, "", origin="")
+        return new[key]
+
+    for rule, sym, *_ in by.get("insert", []):
+        get(sym).origin = rule
+    for sym, c in by.get("new_command", []):
+        get(sym).command = c
+    for sym, k in by.get("new_kind", []):
+        get(sym).kind = k
+    for sym, m in by.get("new_manipulator", []):
+        n = get(sym)
+        n.manipulator = _text(m)
+        n.params.setdefault("hand", n.manipulator)
+    multi: dict[tuple[str, str], list[str]] = {}
+    for sym, k, v in by.get("new_param", []):
+        multi.setdefault((sym, k), []).append(_text(v))
+    for (key, k), values in multi.items():
+        new[key].params[k] = ",".join(sorted(values))
+    pres: dict[str, list[Condition]] = {}
+    for sym, pred, args in by.get("new_pre", []):
+        parts = _term_args(args)[1] if args.startswith("(") else [args]
+        pres.setdefault(sym, []).append(Condition(pred, tuple(_text(a) for a in parts)))
+    for key, conds in pres.items():
+        new[key].pre = Precondition(tuple(sorted(conds)))
+    for sym, slot, var in by.get("new_reads", []):
+        get(sym).reads.append((_text(slot), _text(var)))
+    for sym, slot, var in by.get("new_writes", []):
+        get(sym).writes.append((_text(slot), _text(var)))
+    for n in new.values():
+        if n.command is not None:
+            if n.command not in target.commands:
+                raise RuleError(
+                    f"{target.rule_paths.get(n.origin, n.origin)}:1: rule {n.origin} adds a {n.command} "
+                    f"leaf, a command the robot {target.name} does not have "
+                    f"(known: {', '.join(sorted(target.commands))})"
+                )
+            man = target.manipulators.get(n.manipulator or "")
+            n.resources = target.resources_of(n.command, man)
+    for n in new.values():
+        if n.command is not None:
+            n.name = _leaf_name(n)
+        elif n.kind == "handler":
+            n.name = f"exception handling for {str(n.id)[len('handler('):-1]}"
+    # texts and guards refer to nodes by id: resolve after all nodes exist
+    for sym, prefix, about in by.get("new_text", []):
+        n, topic = get(sym), get(about)
+        n.params["text"] = f"{_text(prefix)} {topic.name.replace('_', ' ')}"
+    for sym, about in by.get("new_topic", []):
+        get(sym).topic = about
+    for sym, about in by.get("new_guard", []):
+        guarded = get(about)
+        get(sym).pre = Precondition(guarded.pre.conditions, inverse=True)
+        get(sym).rating = Rating("constant", -1.0)
+    for n in new.values():
+        if n.command in ("say", "display"):
+            n.name = _leaf_name(n)
+        elif n.kind == "handler":
+            n.name = f"exception handling for {index[str(n.id)[len('handler('):-1]].name}" if str(
+                n.id)[len("handler("):-1] in index else n.name
+    # removals
+    removed = {a[1] for a in by.get("remove", [])}
+    if removed:
+        for n in list(index.values()):
+            if n.seats:
+                seats, groups = [], []
+                for seat, g in zip(n.seats, n.groups, strict=True):
+                    kept = [c for c in seat if c.id not in removed]
+                    if kept:
+                        seats.append(kept)
+                        groups.append(g)
+                n.seats, n.groups = seats, groups
+                for seat in seats:
+                    for c in seat:
+                        c.follows = [f for f in c.follows if f not in removed]
+    # placements, ordered by rank then id so that the result is deterministic
+    inserts = sorted(by.get("insert", []), key=lambda a: (int(a[4]), a[1]))
+    unders: dict[str, list[tuple[int, _Node]]] = {}
+    firsts: dict[str, list[tuple[int, _Node]]] = {}
+    lasts: dict[str, list[tuple[int, _Node]]] = {}
+    for _rule, sym, where, ingress, rank in inserts:
+        node, at, r = get(sym), get(ingress), int(rank)
+        w = where
+        if w == "before":
+            at.before.append((r, node))
+        elif w == "after":
+            at.after.append((r, node))
+        elif w == "alternative":
+            at.alternatives.append(node)
+        elif w == "first":
+            firsts.setdefault(at.id, []).append((r, node))
+        elif w == "last":
+            lasts.setdefault(at.id, []).append((r, node))
+        elif w == "under":
+            unders.setdefault(at.id, []).append((r, node))
+        else:
+            raise RuleError(f"{target.rule_paths.get(str(_rule), _rule)}:1: insert position {w!r} is not "
+                            "before, after, first, last, alternative or under")
+    everything = {**index, **{n.id: n for n in new.values()}}
+    for key, items in unders.items():
+        parent = everything[key]
+        for _, child in sorted(items, key=lambda x: x[0]):
+            parent.add_seat([child])
+    for key, items in firsts.items():
+        parent = everything[key]
+        items = sorted(items, key=lambda x: x[0])
+        low = min(parent.groups, default=0)
+        parent.seats[:0] = [[c] for _, c in items]
+        parent.groups[:0] = [low - len(items) + i for i in range(len(items))]
+    for key, items in lasts.items():
+        parent = everything[key]
+        for _, c in sorted(items, key=lambda x: x[0]):
+            parent.add_seat([c], max(parent.groups, default=0) + 1)
+    for n in new.values():
+        if n.command is None and not n.seats:
+            raise RuleError(f"{target.rule_paths.get(n.origin, n.origin)}:1: rule {n.origin} adds the inner "
+                            f"node {n.id} without children (insert(..., under, {n.id}, K))")
+
+
+# --- IV.D parallelisation ------------------------------------------------------------------------------
+
+
+def _allowed_kinds(target: Target) -> tuple[set[tuple[str, str]], set[str], set[str]]:
+    pairs: set[tuple[str, str]] = set()
+    anything: set[str] = set()
+    commenters: set[str] = set()
+    for p in target.parallelisms:
+        if p.with_ == "any":
+            anything.add(p.kind)
+        elif p.with_ == "topic":
+            commenters.add(p.kind)
+        else:
+            pairs.add((p.kind, p.with_))
+            pairs.add((p.with_, p.kind))
+    return pairs, anything, commenters
+
+
+@dataclass
+class _Unit:
+    seats: list[list[_Node]]
+    core: _Node
+    explicit: int | None
+    resources: frozenset[str] = frozenset()
+
+
+def parallelise(root: _Node, target: Target) -> int:
+    """Parallelisation (seed 002, IV.D), in place; returns how many parallel groups were formed.
+
+    In every inner node: an ingress and the nodes rules put before and after it form a unit; units
+    of an explicit parallel group (from the macro operator) stay together while their exclusive
+    resources are disjoint, else they are serialised (a robot with one manipulator); adjacent units
+    are joined when every pair across them has disjoint exclusive resources, neither follows the
+    other, and a declared parallelism allows their kinds.  A unit of several nodes inside a parallel
+    group (or beside other candidates) becomes a wrapper node.  Commenting nodes (``with: topic``)
+    then join their topic's group.
+    """
+    pairs, anything, commenters = _allowed_kinds(target)
+    exclusive = target.exclusive
+    formed = 0
+    ids = _Ids()
+    ids.n = 1 + max((int(n.id[1:]) for n in root.walk() if n.id[1:].isdigit()), default=0)
+    stack = [root]
+    seen: set[int] = set()
+    res_cache: dict[int, frozenset[str]] = {}
+
+    def res(n: _Node) -> frozenset[str]:
+        key = id(n)
+        if key not in res_cache:
+            out = set(r for r in n.resources if r in exclusive)
+            for seat in n.seats:
+                for c in seat:
+                    out |= res(c)
+            for _, b in n.before + n.after:
+                out |= res(b)
+            for a in n.alternatives:
+                out |= res(a)
+            res_cache[key] = frozenset(out)
+        return res_cache[key]
+
+    def kind_of(n: _Node) -> str:
+        return n.command if (n.command and n.origin not in ("structure", "eo_mapping")) else n.kind
+
+    def allowed(a: _Unit, b: _Unit) -> bool:
+        if a.resources & b.resources:
+            return False
+        if a.core.id in b.core.follows or b.core.id in a.core.follows:
+            return False
+        ka, kb = kind_of(a.core), kind_of(b.core)
+        return ka in anything or kb in anything or (ka, kb) in pairs
+
+    def wrap(unit: _Unit) -> _Node:
+        core = unit.core
+        w = _Node(ids(), core.name, "block", origin="parallelisation", wraps=core.id, pre=core.pre,
+                  rating=core.rating, follows=list(core.follows), source=None)
+        for seat in unit.seats:
+            w.add_seat(seat)
+        core.follows = []
+        return w
+
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if node.seats:
+            units: list[_Unit] = []
+            for seat, g in zip(node.seats, node.groups, strict=True):
+                core = seat[0]
+                core_seat = [core, *seat[1:], *core.alternatives]
+                chunk = [[b, *b.alternatives] for _, b in sorted(core.before, key=lambda x: x[0])]
+                chunk.append(core_seat)
+                chunk += [[a, *a.alternatives] for _, a in sorted(core.after, key=lambda x: -x[0])]
+                for s in chunk:
+                    for c in s:
+                        if c is not core:
+                            c.alternatives = []
+                core.before, core.after, core.alternatives = [], [], []
+                if len(chunk) > 1 and len(core_seat) > 1:
+                    # the ingress shares its seat with other candidates: its unit becomes one candidate
+                    inner = [[core] if s is core_seat else s for s in chunk]
+                    w = wrap(_Unit(inner, core, g))
+                    unit = _Unit([[w, *core_seat[1:]]], w, g)
+                else:
+                    unit = _Unit(chunk, core, g)
+                unit.resources = frozenset().union(*(res(c) for s in unit.seats for c in s))
+                units.append(unit)
+            # explicit groups: consecutive units with the same group number, serialised on conflicts
+            groups: list[list[_Unit]] = []
+            last_g: int | None = None
+            for u in units:
+                if groups and u.explicit == last_g and not any(u.resources & v.resources for v in groups[-1]):
+                    groups[-1].append(u)
+                else:
+                    groups.append([u])
+                last_g = u.explicit
+            # declared parallelisms: greedy joining of adjacent groups
+            merged: list[list[_Unit]] = []
+            for grp in groups:
+                if merged and all(allowed(a, b) for a in merged[-1] for b in grp) and not any(
+                    kind_of(u.core) in commenters for u in grp + merged[-1]
+                ):
+                    merged[-1].extend(grp)
+                else:
+                    merged.append(grp)
+            seats: list[list[_Node]] = []
+            gids: list[int] = []
+            gid = 0
+            for grp in merged:
+                if len(grp) > 1:
+                    for u in grp:
+                        seats.append([wrap(u)] if len(u.seats) > 1 else u.seats[0])
+                        gids.append(gid)
+                    gid += 1
+                else:
+                    for s in grp[0].seats:
+                        seats.append(s)
+                        gids.append(gid)
+                        gid += 1
+            # commenters join their topic's group
+            position = {s[0].id: k for k, s in enumerate(seats)}
+            busy: dict[int, set[str]] = {}
+            for s, g in zip(seats, gids, strict=True):
+                busy.setdefault(g, set()).update(res(s[0]))
+            for k, s in enumerate(seats):
+                c = s[0]
+                if len(s) == 1 and c.topic and kind_of(c) in commenters and c.topic in position:
+                    g = gids[position[c.topic]]
+                    if not res(c) & busy[g]:
+                        gids[k] = g
+                        busy[g] |= res(c)
+            # keep the seats of a group consecutive, groups in order of their first seat
+            first_pos: dict[int, int] = {}
+            for k, g in enumerate(gids):
+                first_pos.setdefault(g, k)
+            order = sorted(range(len(seats)), key=lambda k: (first_pos[gids[k]], k))
+            renumber: dict[int, int] = {}
+            node.seats = [seats[k] for k in order]
+            node.groups = [renumber.setdefault(gids[k], len(renumber)) for k in order]
+            sizes: dict[int, int] = {}
+            for g in node.groups:
+                sizes[g] = sizes.get(g, 0) + 1
+            formed += sum(1 for v in sizes.values() if v > 1)
+        for seat in node.seats:
+            for c in seat:
+                stack.append(c)
+    return formed
+
+
+# --- the whole compilation -----------------------------------------------------------------------------
+
+
+def precedence_tree(graph: Any) -> tuple[OperatorNode, Callable[[OperatorNode, frozenset[int], int], float]]:
+    """The operator tree of a task precedence graph (seed 001, V) and a rating of orderings.
+
+    Each graph node becomes a segment (the first demonstration's instance of it, so its EOs and hand
+    come along); the root keeps the graph's precedences as a partial order.  The rating of an
+    ordering candidate that does segment x after the set D is the number of demonstrated instances
+    of x done right after exactly D (seed 001, V.B, Table II: the alternatives available).
+    """
+    chosen: dict[str, ManipulationSegment] = {}
+    for inst in sorted(graph.instances, key=lambda i: (i.demo_index, i.start)):
+        chosen.setdefault(inst.node, inst.segment)
+    names = list(graph.nodes)
+    # lay the chosen segments end to end in a topological order so they never look simultaneous
+    import networkx as nx
+
+    order = list(nx.lexicographical_topological_sort(graph.to_networkx(reduced=False)))
+    segments, t = [], 0.0
+    for name in order:
+        seg = chosen[name]
+        segments.append(replace(seg, label=name, start=t, end=t + max(seg.duration, 1e-3)))
+        t += max(seg.duration, 1e-3) + 1.0
+    macro = MacroOperator.from_segments(graph.task, "precedence graph", segments)
+    tree = operator_tree(macro)
+    position = {c.label: i for i, c in enumerate(tree.children)}
+    prec = tuple(sorted((position[a], position[b]) for a, b in graph.precedences))
+    tree = replace(tree, precedences=prec, parallel=())
+    instances: dict[str, list[frozenset[str]]] = {}
+    for inst in graph.instances:
+        instances.setdefault(inst.node, []).append(inst.before)
+    labels = [c.label for c in tree.children]
+
+    def support(op: OperatorNode, done: frozenset[int], first: int) -> float:
+        if op is not tree:
+            return 1.0
+        before = frozenset(labels[i] for i in done)
+        return float(sum(1 for b in instances.get(labels[first], ()) if b == before))
+
+    del names
+    return tree, support
+
+
+def compile_program(
+    source: MacroOperator | OperatorNode | ManipulationSegment | Pick | Place | Any,
+    target: Target | str,
+    *,
+    rules: bool = True,
+    parallel: bool = True,
+    rule_files: dict[str, Path] | None = None,
+    max_orderings: int = 256,
+) -> Program:
+    """Compile a macro operator into a Flexible Program for a target robot (seed 002, IV, Fig. 2).
+
+    source: a macro operator, one of its parts (segment, pick, place), an operator tree, or a task
+        precedence graph (:class:`reasoner.precedence.PrecedenceGraph`; partially ordered).
+    target: a :class:`kb.targets.Target` or its name (``dual-panda``, ``panda``, ``albert``).
+    rules, parallel: switch off IV.C / IV.D (to inspect the preliminary program).
+    Returns the program; ``stats`` holds node counts, the time of each step and the rule report.
+    Raises CompileError for an operator the target cannot map, RuleError for a broken rule file.
+
+    >>> from reasoner.program_compile import generated_macro
+    >>> program = compile_program(generated_macro("approach", 5), "dual-panda")
+    >>> program.root.kind, program.stats["mo_nodes"]
+    ('program', 5)
+    """
+    t0 = time.perf_counter()
+    tgt = load_target(target) if isinstance(target, str) else target
+    support = None
+    if hasattr(source, "precedences") and hasattr(source, "instances"):
+        tree, support = precedence_tree(source)
+    else:
+        tree = operator_tree(source)
+    name = tree.label
+    times: dict[str, float] = {}
+    root = map_structure(tree, support=support, max_orderings=max_orderings, name=name)
+    _annotate_positions(root)
+    t1 = time.perf_counter()
+    times["structure"] = t1 - t0
+    map_elementary(root, tgt)
+    t2 = time.perf_counter()
+    times["eo_mapping"] = t2 - t1
+    report = None
+    if rules:
+        report = apply_rules(root, tgt, rule_files)
+    t3 = time.perf_counter()
+    times["rules"] = t3 - t2
+    groups = parallelise(root, tgt) if parallel else 0
+    if not parallel:
+        _flatten_inserts(root)
+    t4 = time.perf_counter()
+    times["parallelisation"] = t4 - t3
+    frozen = root.freeze()
+    t5 = time.perf_counter()
+    times["total"] = t5 - t0
+    man_names = {m.name for m in tgt.manipulators.values()}
+    post = tuple(c for c in _rename_hands(tree.post, tgt) if c.predicate != "holding")
+    pre = tuple(c for c in _rename_hands(tree.pre, tgt) if c.predicate != "holding")
+    # the environment model knows the places (objects must be localised): their slots start filled
+    places = sorted({c.args[1] for n in tree.walk() for c in (*n.pre, *n.post) if c.predicate == "at"
+                     and len(c.args) == 2} | {n.target for n in tree.walk() if n.kind == "transport" and n.target})
+    program = Program(
+        name=name,
+        robot=tgt.name,
+        root=frozen,
+        database=tuple((f"pose_{p}", f"place:{p}") for p in places),
+        pre=pre,
+        post=post,
+        stats={
+            "mo_nodes": tree.size,
+            "fp_nodes": sum(1 for _ in frozen.walk()),
+            "seconds": times,
+            "parallel_groups": groups,
+            "manipulators": sorted(man_names),
+            "rules": None if report is None else {
+                "order": list(report.order),
+                "applied": list(report.applied),
+                "added": report.added,
+                "removed": report.removed,
+                "classes": report.classes,
+                "consumes": [list(p) for p in report.consumes],
+            },
+        },
+    )
+    return program
+
+
+def _flatten_inserts(root: _Node) -> None:
+    """Place rule insertions without parallelisation: befores/afters as plain seats beside the ingress."""
+    for node in list(root.walk()):
+        if not node.seats:
+            continue
+        seats, groups = [], []
+        g = 0
+        for seat in node.seats:
+            core = seat[0]
+            for _, b in sorted(core.before, key=lambda x: x[0]):
+                seats.append([b, *b.alternatives])
+                groups.append(g)
+                g += 1
+            seats.append(seat + core.alternatives)
+            groups.append(g)
+            g += 1
+            for _, a in sorted(core.after, key=lambda x: -x[0]):
+                seats.append([a, *a.alternatives])
+                groups.append(g)
+                g += 1
+        node.seats, node.groups = seats, groups
+
+
+# --- generated macro operators of Table I ------------------------------------------------------------
+
+TABLE_I_KINDS = ("approach", "transport", "retreat", "pick", "place", "pick and place", "lay table")
+
+
+def _eo(kind: str, hand: str, t: float, obj: str | None = None, **kw: Any) -> ElementaryOperator:
+    length = kw.pop("length", 0.12)
+    return ElementaryOperator(kind, hand, t, t + 0.5, obj, params=(("length", f"{length:.3f}"),), **kw)  # type: ignore[arg-type]
+
+
+def _moves(n: int, hand: str, t: float, obj: str | None) -> tuple[ElementaryOperator, ...]:
+    kinds = ("linear_move", "circular_move")
+    return tuple(_eo(kinds[i % 2], hand, t + 0.5 * i, obj) for i in range(n))
+
+
+def _pick(obj: str, place: str, hand: str, a: int, d: int, t: float) -> Pick:
+    grasp = ElementaryOperator("grasp", hand, t + a * 0.5, t + a * 0.5 + 0.3, obj,
+                               pre=(Condition("at", (obj, place)),),
+                               post=(Condition("holding", (hand, obj)), Condition("at", (obj, place), False)))
+    return Pick(_moves(a, hand, t, None), grasp, _moves(d, hand, t + a * 0.5 + 0.3, obj))
+
+
+def _place(obj: str, goal: str, hand: str, a: int, d: int, t: float) -> Place:
+    release = ElementaryOperator("release", hand, t + a * 0.5, t + a * 0.5 + 0.3, obj,
+                                 pre=(Condition("holding", (hand, obj)),),
+                                 post=(Condition("holding", (hand, obj), False), Condition("at", (obj, goal))))
+    return Place(_moves(a, hand, t, obj), release, _moves(d, hand, t + a * 0.5 + 0.3, None))
+
+
+def _split(total: int, parts: int) -> list[int]:
+    base, extra = divmod(total, parts)
+    return [base + (1 if i < extra else 0) for i in range(parts)]
+
+
+def _segment(obj: str, place: str, goal: str, hand: str, moves: int, t: float) -> ManipulationSegment:
+    """A pick and place of ``obj`` with ``moves`` move EOs in all (at least 5: a, d, t, a, d >= 1)."""
+    a1, d1, tr, a2, d2 = _split(moves, 5)
+    pick = _pick(obj, place, hand, a1, d1, t)
+    ops = _moves(tr, hand, pick.end, obj)
+    place_ = _place(obj, goal, hand, a2, d2, ops[-1].end if ops else pick.end)
+    return ManipulationSegment(
+        f"place_{obj}_at_{goal}", "place", obj, None, "transport", pick.start, place_.end, hand, pick, ops,
+        place_, pre=(Condition("at", (obj, place)),), post=(Condition("at", (obj, goal)),
+                                                              Condition("at", (obj, place), False)),
+    )
+
+
+def generated_macro(
+    kind: str, nodes: int, *, hands: Sequence[str] = ("right",), objects: int | None = None
+) -> OperatorNode:
+    """A macro operator of one of Table I's kinds with exactly ``nodes`` operator nodes (seed 002, VI.A).
+
+    kind: ``approach``, ``transport``, ``retreat`` (a dis-approach), ``pick``, ``place``,
+    ``pick and place`` or ``lay table`` (several pick and place segments; with two ``hands`` they
+    alternate).  The node count is met by the number of move EOs; a ``lay table`` MO gets
+    ``objects`` pick and place segments (default: one per 45 nodes, at least 3).  Raises ValueError
+    when ``nodes`` is too small.
+    """
+    hand = hands[0]
+    if kind in ("approach", "transport", "retreat"):
+        if nodes < 2:
+            raise ValueError(f"an {kind} needs at least 2 nodes")
+        op_kind = {"approach": "approach", "transport": "transport", "retreat": "disapproach"}[kind]
+        obj = "cup" if kind != "approach" else None
+        moves = _moves(nodes - 1, hand, 0.0, obj)
+        from kb.program import OperatorNode as _Op
+
+        children = tuple(
+            _Op(f"o{i + 1}", e.kind, f"{e.kind.replace('_', ' ')}", hand=hand, object=e.object, params=e.params)
+            for i, e in enumerate(moves)
+        )
+        return _Op("o0", op_kind, kind, children, hand=hand, object="cup" if kind == "approach" else obj,
+                   target="setting" if kind == "transport" else None)
+    if kind == "pick":
+        if nodes < 6:
+            raise ValueError("a pick needs at least 6 nodes")
+        a, d = _split(nodes - 4, 2)
+        return operator_tree(_pick("cup", "storage", hand, a, d, 0.0))
+    if kind == "place":
+        if nodes < 6:
+            raise ValueError("a place needs at least 6 nodes")
+        a, d = _split(nodes - 4, 2)
+        return operator_tree(_place("cup", "setting", hand, a, d, 0.0))
+    if kind == "pick and place":
+        if nodes < 16:
+            raise ValueError("a pick and place needs at least 16 nodes")
+        return operator_tree(_segment("cup", "storage", "setting", hand, nodes - 10, 0.0))
+    if kind == "lay table":
+        count = objects if objects is not None else max(3, (nodes - 1) // 45)
+        if count < 1 or nodes - 1 < 15 * count:
+            raise ValueError(f"laying the table with {count} objects needs at least {1 + 15 * count} nodes")
+        per = _split(nodes - 1 - 10 * count, count)
+        segments, t = [], 0.0
+        for i in range(count):
+            seg = _segment(f"object{i}", "storage", f"setting{i}", hands[i % len(hands)], per[i], t)
+            segments.append(seg)
+            t = seg.end + 0.1 if len(hands) == 1 else t + (seg.end - seg.start + 0.1) * (i % len(hands))
+        mo = MacroOperator.from_segments("lay table", f"generated-{nodes}", segments)
+        tree = operator_tree(mo)
+        if tree.size != nodes:  # parallel clusters add branch nodes: then lay them end to end
+            segments2, t = [], 0.0
+            for s in segments:
+                segments2.append(replace(s, start=t, end=t + s.duration))
+                t += s.duration + 0.1
+            tree = operator_tree(MacroOperator.from_segments("lay table", f"generated-{nodes}", segments2))
+        return tree
+    raise ValueError(f"unknown macro operator kind {kind!r}; known: {', '.join(TABLE_I_KINDS)}")
