@@ -94,12 +94,15 @@ def choose_grasp(
     rng: np.random.Generator | None = None,
     held: str | None = None,
     approach: float = 0.1,
+    rejected: list[str] | None = None,
 ) -> tuple[GraspPose, tuple[float, ...], tuple[float, ...], Pose]:
     """Highest-priority grasp pose whose IK solves and is collision free (seed 000, 3.4).
 
     Returns the grasp, the pre-grasp and grasp configurations and the grasp pose.  Raises
-    NoCollisionFreeGrasp (some IK solved, all collided) or IKUnsolvable (no IK at all).
+    NoCollisionFreeGrasp (some IK solved, all collided) or IKUnsolvable (no IK at all).  The poses
+    passed over are appended to ``rejected`` with the reason (``bowl:g0(p5): pre-grasp: arm touches x``).
     """
+    rejected = rejected if rejected is not None else []
     spec = world.bodies[name].spec
     support = support_of(world, world.bodies[name].id)
     allow = {name} | ({support} if support else set()) | {"table"}
@@ -111,11 +114,15 @@ def choose_grasp(
         pre = offset(pose, dz=approach)
         q_pre = solve_ik(world, hand, pre, HOME, checker=free, rng=rng)
         if q_pre is None:
-            any_ik = any_ik or solve_ik(world, hand, pre, HOME, rng=rng, restarts=2) is not None
+            free_q = solve_ik(world, hand, pre, HOME, rng=rng, restarts=2)
+            any_ik = any_ik or free_q is not None
+            why = free.why(free_q) if free_q is not None else "out of reach"
+            rejected.append(f"{name}:{g.label}: pre-grasp: {why}")
             continue
         any_ik = True
         q_grasp = solve_ik(world, hand, pose, q_pre, checker=touch, restarts=2, rng=rng)
         if q_grasp is None or float(np.max(np.abs(np.subtract(q_grasp, q_pre)))) > 0.8:
+            rejected.append(f"{name}:{g.label}: grasp: no collision-free IK near the pre-grasp")
             continue
         return g, q_pre, q_grasp, pose
     if any_ik:
@@ -138,6 +145,7 @@ class Skills:
     grasps: dict[str, dict[str, str]] = field(default_factory=dict)
     unit_planning: dict[str, float] = field(default_factory=dict)
     pours: dict[str, dict[str, Any]] = field(default_factory=dict)
+    rejected: dict[str, list[str]] = field(default_factory=dict)
     perceived: dict[str, dict[str, float]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -274,12 +282,16 @@ class Skills:
         """Perceive, choose a grasp by priority, approach, close, verify both fingers, lift."""
         w = self.world
         pose = self.perceive(name, unit)
+        rejected: list[str] = []
         grasp, q_pre, q_grasp, gpose = yield from self._until_free(
             hand,
             unit,
-            lambda: choose_grasp(w, hand, name, pose, unit=unit, rng=self.rng, held=self.held(hand)),
+            lambda: choose_grasp(
+                w, hand, name, pose, unit=unit, rng=self.rng, held=self.held(hand), rejected=rejected
+            ),
         )
         self.grasps.setdefault(unit, {})[hand] = f"{name}:{grasp.label}"
+        self.rejected.setdefault(unit, []).extend(rejected)
         yield Fingers(hand, 0.08, 0.3)
         yield from self.goto(hand, q_pre, unit)
         support = support_of(w, w.bodies[name].id)
@@ -309,20 +321,23 @@ class Skills:
         hold = w.holds[hand]
         name = hold.name
         ee_goal = compose(obj_pose, invert(hold.in_ee))
-        pre = offset(ee_goal, dz=0.12)
 
         def above() -> tuple[float, ...]:
             checker = CollisionChecker(w, hand, held=name)
-            q = solve_ik(w, hand, pre, HOME, checker=checker, rng=self.rng)
-            if q is None:
-                free = solve_ik(w, hand, pre, HOME, rng=self.rng, restarts=2)
-                why = checker.why(free) if free is not None else "out of reach"
-                raise IKUnsolvable(
-                    f"cannot reach above the spot for {name} with the {hand} hand ({why})",
-                    unit=unit,
-                    obj=name,
-                )
-            return q
+            why = "out of reach"
+            for dz in (0.12, 0.08, 0.05):  # lower when the arm cannot reach that high so far out
+                pre_dz = offset(ee_goal, dz=dz)
+                q = solve_ik(w, hand, pre_dz, HOME, checker=checker, rng=self.rng)
+                if q is not None:
+                    return q
+                free = solve_ik(w, hand, pre_dz, HOME, rng=self.rng, restarts=4)
+                if free is not None and checker.valid(free):
+                    return free
+                if free is not None:
+                    why = checker.why(free)
+            raise IKUnsolvable(
+                f"cannot reach above the spot for {name} with the {hand} hand ({why})", unit=unit, obj=name
+            )
 
         q_pre = yield from self._until_free(hand, unit, above)
         yield from self.goto(hand, q_pre, unit)

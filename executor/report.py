@@ -21,6 +21,7 @@ class UnitReport:
     actual_end: float | None = None
     planning_time: float = 0.0
     grasps: dict[str, str] = field(default_factory=dict)
+    grasps_rejected: list[str] = field(default_factory=list)
     status: str = "pending"
     error: dict[str, Any] | None = None
 
@@ -35,6 +36,7 @@ class UnitReport:
             "actual_end": _r(self.actual_end),
             "planning_time": round(self.planning_time, 4),
             "grasps": self.grasps,
+            "grasps_rejected": self.grasps_rejected,
             "status": self.status,
             "error": self.error,
         }

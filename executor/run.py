@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -41,6 +42,8 @@ class Executor:
 
     time_limit/attempts: RRT-Connect's time per query and retries (each retry: new seed, twice the time).
     perturb: (metres, degrees) perturbation of the objects' start poses.
+    on_world / on_step: called with the world once it is built / after every physics step (to set up
+    obstacles or inject faults in tests).
     """
 
     scene: Scene
@@ -53,6 +56,8 @@ class Executor:
     max_sim_time: float = 400.0
     video_every: float = 0.25
     frames: list[Any] = field(default_factory=list)
+    on_world: Callable[[Any], None] | None = None
+    on_step: Callable[[Any], None] | None = None
 
     def execute(self, plan: Plan, *, video: str | None = None) -> ExecutionReport:
         """Carry out a plan and return the report; failures are recorded in it, never raised."""
@@ -73,6 +78,8 @@ class Executor:
             report.failure = {"type": type(exc).__name__, "unit": None, "object": None, "message": str(exc)}
             return report
         try:
+            if self.on_world is not None:
+                self.on_world(world)
             self._run(world, plan, report, video is not None)
             self._check(world, plan, report)
             if video is not None:
@@ -176,6 +183,8 @@ class Executor:
                     q, qd = act.traj.sample(world.time - a.t0)
                     world.set_arm_target(act.traj.hand, tuple(q), tuple(qd))
             world.step()
+            if self.on_step is not None:
+                self.on_step(world)
             steps += 1
             if steps % heat_every == 0:
                 update_heat(world, heat_every * (1 / 240))
@@ -205,6 +214,7 @@ class Executor:
         for u in report.units:
             u.planning_time = skills.unit_planning.get(u.id, 0.0)
             u.grasps = skills.grasps.get(u.id, {})
+            u.grasps_rejected = skills.rejected.get(u.id, [])
             if u.status in ("pending", "running") and failure is not None:
                 u.status = "skipped" if u.status == "pending" else "failed"
         if failure is not None:

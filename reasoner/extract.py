@@ -23,7 +23,8 @@ from kb.model import (
     SourceSpan,
 )
 from reasoner.facts import camel, name_of
-from reasoner.solve import Solution, schedule
+from reasoner.search import schedule
+from reasoner.solve import Solution
 
 __all__ = ["TextSource", "build_plan"]
 

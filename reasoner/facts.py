@@ -93,6 +93,7 @@ def scene_facts(scene: Scene, robot: Robot, superclasses) -> list[str]:
         facts.append(_fact("object", obj.name))
         for cls in dict.fromkeys((obj.type, *superclasses(obj.type))):
             facts.append(_fact("isa", obj.name, snake(cls)))
+        facts.append(_fact("origin", obj.name, obj.place))
         facts.append(f"init({_fact('at', obj.name, obj.place)[:-1]}).")
         for state in obj.state:
             facts.append(f"init({_fact('state', obj.name, state)[:-1]}).")

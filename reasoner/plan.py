@@ -173,7 +173,8 @@ def _unreachable(ctl: clingo.Control, index: int) -> str:
     wanted = []
     for atom in ctl.symbolic_atoms.by_signature("pre", 2):
         action, fluent = atom.symbol.arguments
-        if action.name == "main" and action.arguments[0] == clingo.Number(index):
+        if (action.type == clingo.SymbolType.Function and action.name == "main"
+                and action.arguments[0] == clingo.Number(index)):
             wanted.append(fluent)
     addable = {str(a.symbol.arguments[1]) for a in ctl.symbolic_atoms.by_signature("add", 2)}
     initial = {str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature("init", 1)}
@@ -204,7 +205,7 @@ def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, ro
         raise PlanningError("nothing to plan: the text has no instruction with a known motion")
     facts = scene_facts(scene, robot, superclasses) + instruction_facts(instructions)
     durations = _text_durations(library, facts, instructions)
-    solution = solve_plan(library, facts, text_instructions=len(instructions), main_work=sum(durations),
+    solution = solve_plan(library, facts, instructions=instructions, main_work=sum(durations),
                           hands=len(robot.hands), options=options, explain=_explain(instructions))
     types = {o.name: o.type for o in scene.objects}
     initial = tuple(ObjectNode(o.name, o.type, o.place, tuple(sorted(o.state))) for o in scene.objects)

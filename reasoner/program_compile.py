@@ -473,8 +473,8 @@ def map_elementary(root: _Node, target: Target) -> _Node:
                 _map_leaf(node, op, ctx, man, target, ids)
         for seat in node.seats:
             for c in seat:
-                if c.op is not None:
-                    stack.append((c, ctx))
+                if c.origin == "structure":
+                    stack.append((c, ctx if op is not None else parent_ctx))
     return root
 
 
@@ -505,6 +505,7 @@ def _map_leaf(node: _Node, op: OperatorNode, ctx: dict[str, str], man: Manipulat
     ) if op.kind in ("pour", "tool_use", "device") else ()
     if entry.subtree:
         node.origin = "eo_mapping"
+        group: _Node | None = None
         for k, sub in enumerate(entry.subtree):
             sub_ctx = dict(leaf_ctx)
             if sub.command == "move_arm" and op.kind == "segment":
@@ -512,10 +513,23 @@ def _map_leaf(node: _Node, op: OperatorNode, ctx: dict[str, str], man: Manipulat
             leaf = _leaf_from_entry(sub, op, sub_ctx, man, target, ids, None, op.id)
             if sub.kind:
                 leaf.kind = sub.kind
-            if k:
-                leaf.follows = [node.seats[-1][0].id]
             if k == len(entry.subtree) - 1:
                 leaf.effects = effects
+            if sub.kind in ("approach", "transport"):
+                # consecutive approach (transport) leaves form one approach (transport) node
+                if group is None or group.kind != sub.kind:
+                    group = _Node(ids(), f"{sub.kind} {ctx.get('object', '')}".strip(), sub.kind,
+                                  origin="eo_mapping", source=op.id, manipulator=man.name)
+                    if node.seats:
+                        group.follows = [node.seats[-1][0].id]
+                    node.add_seat([group])
+                elif group.seats:
+                    leaf.follows = [group.seats[-1][0].id]
+                group.add_seat([leaf])
+                continue
+            group = None
+            if node.seats:
+                leaf.follows = [node.seats[-1][0].id]
             node.add_seat([leaf])
         return
     leaf = _leaf_from_entry(entry, op, leaf_ctx, man, target, ids, node.id, op.id)
@@ -1165,8 +1179,9 @@ def compile_program(
     t5 = time.perf_counter()
     times["total"] = t5 - t0
     man_names = {m.name for m in tgt.manipulators.values()}
-    post = tuple(c for c in _rename_hands(tree.post, tgt) if c.predicate != "holding")
-    pre = tuple(c for c in _rename_hands(tree.pre, tgt) if c.predicate != "holding")
+    tree_pre, tree_post = _context(tree)
+    post = tuple(c for c in _rename_hands(tree_post, tgt) if c.predicate != "holding")
+    pre = tuple(c for c in _rename_hands(tree_pre, tgt) if c.predicate != "holding")
     # the environment model knows the places (objects must be localised): their slots start filled
     places = sorted({c.args[1] for n in tree.walk() for c in (*n.pre, *n.post) if c.predicate == "at"
                      and len(c.args) == 2} | {n.target for n in tree.walk() if n.kind == "transport" and n.target})
@@ -1194,6 +1209,22 @@ def compile_program(
         },
     )
     return program
+
+
+def _context(tree: OperatorNode) -> tuple[tuple[Condition, ...], tuple[Condition, ...]]:
+    """The tree's context and effect: its own, else propagated from its nodes in depth-first order
+    (seed 001, IV; a pick or an approach alone has no conditions of its own)."""
+    if tree.pre or tree.post:
+        return tree.pre, tree.post
+    established: dict[Condition, bool] = {}
+    pre: set[Condition] = set()
+    for node in tree.walk():
+        for c in node.pre:
+            if c.atom not in established:
+                pre.add(c)
+        for c in node.post:
+            established[c.atom] = c.holds
+    return tuple(sorted(pre)), tuple(sorted(a if v else a.negated() for a, v in established.items()))
 
 
 def _flatten_inserts(root: _Node) -> None:
@@ -1274,8 +1305,9 @@ def generated_macro(
     kind: ``approach``, ``transport``, ``retreat`` (a dis-approach), ``pick``, ``place``,
     ``pick and place`` or ``lay table`` (several pick and place segments; with two ``hands`` they
     alternate).  The node count is met by the number of move EOs; a ``lay table`` MO gets
-    ``objects`` pick and place segments (default: one per 45 nodes, at least 3).  Raises ValueError
-    when ``nodes`` is too small.
+    ``objects`` pick and place segments (default: one per 45 nodes, at least 3); with several
+    ``hands`` they are demonstrated in parallel, whose ``branch`` nodes come on top of ``nodes``.
+    Raises ValueError when ``nodes`` is too small.
     """
     hand = hands[0]
     if kind in ("approach", "transport", "retreat"):
@@ -1311,18 +1343,10 @@ def generated_macro(
         if count < 1 or nodes - 1 < 15 * count:
             raise ValueError(f"laying the table with {count} objects needs at least {1 + 15 * count} nodes")
         per = _split(nodes - 1 - 10 * count, count)
-        segments, t = [], 0.0
+        segments = []
         for i in range(count):
-            seg = _segment(f"object{i}", "storage", f"setting{i}", hands[i % len(hands)], per[i], t)
-            segments.append(seg)
-            t = seg.end + 0.1 if len(hands) == 1 else t + (seg.end - seg.start + 0.1) * (i % len(hands))
-        mo = MacroOperator.from_segments("lay table", f"generated-{nodes}", segments)
-        tree = operator_tree(mo)
-        if tree.size != nodes:  # parallel clusters add branch nodes: then lay them end to end
-            segments2, t = [], 0.0
-            for s in segments:
-                segments2.append(replace(s, start=t, end=t + s.duration))
-                t += s.duration + 0.1
-            tree = operator_tree(MacroOperator.from_segments("lay table", f"generated-{nodes}", segments2))
-        return tree
+            # with k hands, k segments at a time: they overlap and form explicit parallel branches
+            start = (i // len(hands)) * 100.0
+            segments.append(_segment(f"object{i}", "storage", f"setting{i}", hands[i % len(hands)], per[i], start))
+        return operator_tree(MacroOperator.from_segments("lay table", f"generated-{nodes}", segments))
     raise ValueError(f"unknown macro operator kind {kind!r}; known: {', '.join(TABLE_I_KINDS)}")

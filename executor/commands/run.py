@@ -26,6 +26,8 @@ def load_plan_file(path: Path) -> Any:
         ) from None
     try:
         return Plan.from_json(data)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
     except (KeyError, TypeError, AttributeError, IndexError) as exc:
         raise ValueError(
             f"{path}: not a sous plan ({type(exc).__name__}: {exc}); expected the JSON of kb.model.Plan"

@@ -11,12 +11,14 @@
 %   place(P), place_type(P,PT)     P is a place of the table of type PT (storage, work_space, stove)
 %   hand(H), hands(N)              the robot's hands and how many there are
 %   init(F)                        fluent F holds before the first step
+%   origin(O,X)                    object O stood at X in the scene, before any plan
 %   instruction(I,M), text(I)      instruction I of the text asks for main motion M
 %   mention(I,R,C)                 the text names an object of class C in role R of instruction I
 %   same_object(I,R,J,R2)          role R of I is the object of role R2 of J (a pronoun, "it")
 %   param(I,K,V)                   parameter K of instruction I is V ("manner","half")
 %   object_role(R)                 R is a role for an ingredient (object, object2, ...)
-%   place_cost(H,P,C)              cost C of hand H working at place P (distance, cm)
+%   place_cost(H,P,C), object_cost(H,O,C)  cost C of hand H working at place P / on object O (cm)
+%   hint(A,T) (optional)           a known plan runs unit A at step T (a search heuristic only)
 % Expects (from the unit library):
 %   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
 %   establishes(M,E)               a unit of motion M may be inserted wherever a unit needs E
@@ -118,7 +120,7 @@ in_storage(O,t) :- loc(O,P,t), place_type(P,storage).
 holds(accessible(O),t) :- object(O), not in_storage(O,t).
 held_obj(O,t) :- holds(at(O,H),t), hand(H).
 holds(loose(O),t) :- object(O), not held_obj(O,t).
-at_home(O,t) :- init(at(O,X)), holds(at(O,X),t).
+at_home(O,t) :- origin(O,X), holds(at(O,X),t).
 inside(O2,O,t) :- holds(at(O2,O),t), object(O).
 inside(O3,O,t) :- holds(at(O3,O2),t), inside(O2,O,t), object(O2).
 
@@ -129,6 +131,9 @@ holds(F,0) :- init(F).
 % guess: at most one unit a step; once a step is empty, so are all later ones
 { occ(A,t) : action(A) } 1.
 busy(t) :- occ(_,t).
+% a plan found before (hint/2, from the stage-by-stage construction) guides the search when the
+% solver runs with --heuristic=Domain
+#heuristic occ(A,t) : hint(A,t). [10,true]
 :- busy(t), t > 1, not busy(t-1).
 
 % check: every input node of the unit matches the configuration before it

@@ -3,7 +3,8 @@
 % Steps order units only where they must be ordered: two units that share an object or a hand
 % run one after the other, in step order; all others may run at the same time, one on each hand.
 %
-% Expects: occ(A,T), duration(A,D), used(R,T) from planning.lp; key(A,K) from the driver.
+% Expects: occ(A,T), duration(A,D), used(R,T) from planning.lp; key(A,K) from the driver;
+%   ready(R,V) (optional): resource R (object or hand) is busy until second V.
 % Defines (difference-logic variables):
 %   s(T), e(T)        start and end, in seconds, of the unit of step T
 %   makespan          the end of the last unit
@@ -12,6 +13,8 @@
 
 #program step(t).
 &diff{ 0 - s(t) } <= 0 :- busy(t).
+% a resource still busy from earlier work (a plan built stage by stage) is free from time V on
+&diff{ 0 - s(t) } <= -V :- used(R,t), ready(R,V).
 &diff{ s(t) - e(t) } <= -D :- occ(A,t), duration(A,D).
 &diff{ e(t) - s(t) } <= D :- occ(A,t), duration(A,D).
 &diff{ e(t) - makespan } <= 0 :- busy(t).

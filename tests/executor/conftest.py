@@ -1,22 +1,25 @@
-"""Fixtures: the paper's two plans (seed 000, Figs. 17 and 19), written by hand in paper_plans.py."""
+"""Fixtures: the paper's two plans (seed 000, Figs. 17 and 19) from the real planner, planned once."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+POTATO = "Cut a potato into half, and pour it into a bowl."
+FRY = "Heat oil in a frying pan over high heat, and fry pork."
 
-from paper_plans import fry_plan, potato_plan  # noqa: E402
+
+def _plan(text: str, scene: str):
+    from reasoner.plan import plan_recipe
+    from reasoner.solve import SolveOptions
+
+    return plan_recipe(text, scene, options=SolveOptions(time_limit=10.0))
 
 
-@pytest.fixture()
+@pytest.fixture(scope="session")
 def paper_potato_plan():
-    return potato_plan()
+    return _plan(POTATO, "paper-potato")
 
 
-@pytest.fixture()
+@pytest.fixture(scope="session")
 def paper_fry_plan():
-    return fry_plan()
+    return _plan(FRY, "paper-fry")

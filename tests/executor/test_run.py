@@ -1,5 +1,5 @@
-"""Executing plans (seed 000, 3.4 and 4.2): the paper's potato recipe end to end, the API example,
-the command line and typed failures."""
+"""Executing plans (seed 000, 3.4 and 4.2): the paper's recipes end to end from the real planner's
+plans, `sous cook` / `sous run`, the API example, grasp fallback, drop detection and typed failures."""
 
 from __future__ import annotations
 
@@ -9,13 +9,18 @@ from pathlib import Path
 
 from executor import execute
 from executor.cli import main
+from executor.run import Executor
 from kb.model import FunctionalUnit, HandNode, MotionNode, ObjectNode, Plan
 from kb.scene import load_robot, load_scene
+
+from .conftest import FRY
 
 
 def test_paper_potato_recipe_end_to_end(paper_potato_plan) -> None:
     """Fig. 17/18: cut the potato in half and pour it into the bowl; both halves end in the bowl."""
     plan = paper_potato_plan
+    motions = [u.motion.motion for u in plan.units]
+    assert motions.count("PickAndPlace") == 3 and {"Cut", "Pour", "Grasp", "Release"} <= set(motions)
     report = execute(plan, load_scene("paper-potato"), load_robot("dual-panda"), seed=0, time_limit=0.5)
     assert report.failure is None, report.summary()
     assert report.mismatches == []
@@ -26,13 +31,42 @@ def test_paper_potato_recipe_end_to_end(paper_potato_plan) -> None:
     assert observed["cutting_board"]["place"] == "work_space"
     assert observed["knife"]["place"] == "right_storage"
     units = {u.id: u for u in report.units}
-    # the two pick-and-places of the schedule's first step ran at the same time with two hands
-    assert units["u1"].actual_start == units["u2"].actual_start
-    assert units["u1"].grasps["left"].startswith("cutting_board:")
-    assert units["u4"].grasps["right"] == "knife:g0(p1)"  # the knife's single grasp pose (4.1)
+    # the two pick-and-places the schedule puts first ran at the same time, one per hand
+    first = [u for u in plan.units if u.start == 0.0]
+    assert {u.hand for u in first} == {"left", "right"}
+    assert len({units[u.id].actual_start for u in first}) == 1
+    grasp = next(u for u in plan.units if u.motion.motion == "Grasp")
+    assert units[grasp.id].grasps[grasp.hand] == "knife:g0(p1)"  # the knife's single grasp pose (4.1)
     assert len(report.rrt_queries) >= 5
     seen = [v for v in report.perception.values() if v["marker"] >= 0]  # food is symmetric: no yaw check
     assert seen and all(v["error_cm"] < 1.0 and v["error_deg"] < 5.0 for v in seen)
+
+
+def test_cook_fry_recipe_end_to_end_with_video(tmp_path, capsys) -> None:
+    """Fig. 19/20 through `sous cook --json --video`: oil and pork in the pan on the stove, the
+    stove on, the pork fried, the spatula put back; the GIF has many frames."""
+    from PIL import Image
+
+    gif = tmp_path / "fry.gif"
+    code = main(["cook", FRY, "--scene", "paper-fry", "--json", "--video", str(gif), "--seed", "0"])
+    data = json.loads(capsys.readouterr().out)
+    assert data["failure"] is None, data["failure"]
+    assert code == 0 and data["success"] is True
+    assert data["mismatches"] == []
+    motions = [u["motion"]["motion"] for u in data["plan"]["units"]]
+    assert {"PickAndPlace", "Pour", "TurnOn", "Heat", "StirFry", "Release"} <= set(motions)
+    assert [u["status"] for u in data["units"]] == ["done"] * len(motions)
+    observed = {n["name"]: n for n in data["observed"]}
+    assert observed["oil"]["place"] == "frying_pan"
+    assert observed["pork"]["place"] == "frying_pan" and "fried" in observed["pork"]["state"]
+    assert observed["frying_pan"]["place"] == "stove_burner"  # on the stove standing in `stove`
+    assert observed["stove_burner"]["state"] == ["on"]
+    assert observed["spatula"]["place"] == "right_storage"
+    assert observed["oil_cup"]["place"] == "left_storage"
+    stir = next(u for u in data["units"] if u["motion"] == "StirFry")
+    assert len(stir["hands"]) == 2 and stir["grasps"]  # the second hand held the pan
+    with Image.open(gif) as im:
+        assert im.n_frames > 1
 
 
 def _example_code() -> str:
@@ -47,28 +81,77 @@ def test_readme_api_example_runs(capsys) -> None:
     assert "bowl:g" in out
 
 
-def _bowl_plan() -> Plan:
+def _bowl_plan(extra: bool = False) -> Plan:
     a, b = ObjectNode("bowl", "Bowl", "right_storage"), ObjectNode("bowl", "Bowl", "work_space")
     unit = FunctionalUnit(
-        "u1",
-        MotionNode("PickAndPlace"),
-        "sub",
-        "right",
-        0.0,
-        10.0,
-        (a, HandNode("right")),
-        (b, HandNode("right")),
+        "u1", MotionNode("PickAndPlace"), "sub", "right", 0.0, 10.0, (a, HandNode("right")), (b, HandNode("right"))
     )
-    stir = FunctionalUnit("u2", MotionNode("Season"), "main", "right", 10.0, 12.0, (b,), (b,))
-    return Plan(
-        (unit, stir), ("left", "right"), 12.0, True, 12.0, initial=(a,), final=(b,), scene="paper-potato"
-    )
+    units = (unit,)
+    if extra:
+        units += (FunctionalUnit("u2", MotionNode("Season"), "main", "right", 10.0, 12.0, (b,), (b,)),)
+    return Plan(units, ("left", "right"), 12.0, True, 12.0, initial=(a,), final=(b,), scene="paper-potato")
 
 
-def test_cli_run_json_reports_typed_failure(tmp_path, capsys) -> None:
-    """`sous run --json`: the first unit runs, the unsupported one fails with a typed error; exit 1."""
+def test_grasp_falls_back_to_next_priority_when_blocked() -> None:
+    """Seed 000, 3.4: an obstacle over the bowl's top-priority grasp pose; the next pose is used and
+    the passed-over one is reported with its reason."""
+    from dataclasses import replace
+
+    from executor.grasping import grasp_world_pose
+    from executor.props import Part, load_props
+
+    def block(world) -> None:
+        bowl = world.bodies["bowl"].spec
+        top = bowl.grasps_by_priority()[0]
+        (x, y, z), _ = grasp_world_pose(world.pose("bowl"), top)
+        spec = replace(
+            load_props()["_tool"],
+            type="Obstacle",
+            fixed=True,
+            grasps=(),
+            marker=None,
+            parts=(Part("box", (0.04, 0.04, 0.04), (0.0, 0.0, 0.02)),),
+        )
+        world.build_body("obstacle", spec, (x, y, z + 0.06), (0, 0, 0, 1))
+
+    ex = Executor(load_scene("paper-potato"), load_robot("dual-panda"), seed=0, time_limit=0.5, on_world=block)
+    report = ex.execute(_bowl_plan())
+    assert report.success, report.summary()
+    unit = report.units[0]
+    assert unit.grasps["right"] == "bowl:g1(p4)"
+    assert unit.grasps_rejected and unit.grasps_rejected[0].startswith("bowl:g0(p5): pre-grasp:")
+    assert "obstacle" in unit.grasps_rejected[0]
+
+
+def test_drop_mid_transport_is_reported() -> None:
+    """Releasing the hand's hold while the bowl is carried: ObjectDropped naming the bowl and unit."""
+    import pybullet as p
+
+    state: dict[str, float] = {}
+
+    def slip(world) -> None:
+        hold = world.holds.get("right")
+        if hold is None or "done" in state:
+            return
+        state.setdefault("t", world.time)
+        if world.time - state["t"] > 1.5:  # lifted and on its way
+            p.removeConstraint(hold.constraint, physicsClientId=world.sim)
+            world.set_fingers("right", 0.08, 40.0)
+            state["done"] = world.time
+
+    ex = Executor(load_scene("paper-potato"), load_robot("dual-panda"), seed=0, time_limit=0.5, on_step=slip)
+    report = ex.execute(_bowl_plan())
+    assert "done" in state
+    assert not report.success
+    assert report.failure["type"] == "ObjectDropped"
+    assert report.failure["unit"] == "u1" and report.failure["object"] == "bowl"
+    assert report.units[0].status == "failed"
+
+
+def test_cli_run_real_plan_file_reports_typed_failure(tmp_path, capsys) -> None:
+    """`sous run --json` on a plan file: the first unit runs, the unsupported one fails typed; exit 1."""
     path = tmp_path / "plan.json"
-    path.write_text(json.dumps(_bowl_plan().to_json()))
+    path.write_text(json.dumps(_bowl_plan(extra=True).to_json()))
     code = main(["run", str(path), "--json", "--seed", "1"])
     data = json.loads(capsys.readouterr().out)
     assert code == 1
@@ -79,8 +162,27 @@ def test_cli_run_json_reports_typed_failure(tmp_path, capsys) -> None:
     assert data["units"][0]["grasps"]["right"].startswith("bowl:")
 
 
-def test_cli_rejects_bad_plan_file(tmp_path, capsys) -> None:
+def test_real_plan_round_trips_through_a_plan_file(paper_fry_plan, tmp_path) -> None:
+    """The planner's plan written as JSON loads back as the same plan for `sous run`."""
+    from executor.commands.run import load_plan_file
+
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(paper_fry_plan.to_json()))
+    assert load_plan_file(path) == paper_fry_plan
+
+
+def test_cli_rejects_bad_input(tmp_path, capsys) -> None:
     path = tmp_path / "plan.json"
     path.write_text("{not json")
     assert main(["run", str(path)]) == 2
     assert "not valid JSON" in capsys.readouterr().err
+    path.write_text('{"units": 3}')
+    assert main(["run", str(path)]) == 2
+    assert f"{path}: plan schema" in capsys.readouterr().err
+    path.write_text('{"schema": "sous.plan/1", "units": 3}')
+    assert main(["run", str(path)]) == 2
+    assert "not a sous plan" in capsys.readouterr().err
+    assert main(["run", str(tmp_path / "missing.json")]) == 2
+    assert "cannot read" in capsys.readouterr().err
+    assert main(["cook", "Cut a potato into half.", "--scene", "no-such-scene"]) == 2
+    assert capsys.readouterr().err.startswith("sous: ")

@@ -1,0 +1,67 @@
+"""Mapping macro operators to Flexible Programs: Table I of seed 002 reproduced in kind (VI.A).
+
+For 20 generated macro operators of the paper's kinds and node counts, prints the macro-operator
+nodes, the program nodes and the mapping time for each target robot beside the paper's columns
+(Knoop, Pardowitz, Dillmann, "Automatic robot programming from learned abstract task knowledge",
+IROS 2007, Table I: #nodes MO, #nodes FP, mapping time in seconds on their system), then the time
+per node for laying the table with up to 10,000 macro-operator nodes (linear growth).
+Times are the best of ``REPEAT`` runs.  Run: ``python bench/bench_programs.py``.
+"""
+
+from __future__ import annotations
+
+import time
+
+from reasoner.program_compile import compile_program, generated_macro
+
+# Table I of seed 002: (MO name, #nodes MO, #nodes FP, MO mapping time / s)
+TABLE_I = [
+    ("approach", 4, 19, 0.36), ("transport", 5, 30, 0.48), ("approach", 6, 21, 0.45),
+    ("retreat", 9, 26, 0.62), ("pick", 19, 39, 1.06), ("place", 21, 42, 1.07), ("place", 24, 45, 1.16),
+    ("pick", 27, 47, 1.25), ("pick and place", 38, 106, 2.48), ("pick and place", 39, 117, 2.63),
+    ("pick and place", 40, 118, 2.64), ("pick", 42, 62, 1.84), ("place", 54, 75, 2.25),
+    ("pick and place", 56, 124, 2.96), ("pick and place", 57, 135, 3.16), ("pick and place", 58, 126, 3.01),
+    ("lay table", 136, 389, 9.26), ("lay table", 139, 392, 8.95), ("lay table", 149, 402, 9.62),
+    ("lay table", 228, 721, 19.52),
+]
+REPEAT = 5
+ROBOTS = ("albert", "dual-panda")
+
+
+def best(mo, robot: str, repeat: int = REPEAT) -> tuple[float, int]:
+    times, size = [], 0
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        program = compile_program(mo, robot)
+        times.append(time.perf_counter() - t0)
+        size = program.size
+    return min(times), size
+
+
+def main() -> None:
+    compile_program(generated_macro("approach", 5), "albert")  # warm up imports and caches
+    print("Table I (seed 002) in kind: paper's columns | ours per robot (nodes, best-of-5 ms)")
+    head = f"{'MO name':<16}{'MO':>5}{'FP':>6}{'t/s':>7} |{'MO':>5}"
+    for r in ROBOTS:
+        head += f"{r + ' FP':>16}{'ms':>8}"
+    print(head)
+    print("-" * len(head))
+    for name, mo_nodes, fp_nodes, seconds in TABLE_I:
+        objects = 6 if name == "lay table" and mo_nodes > 200 else 3 if name == "lay table" else None
+        mo = generated_macro(name, mo_nodes, objects=objects)
+        row = f"{name:<16}{mo_nodes:>5}{fp_nodes:>6}{seconds:>7.2f} |{mo.size:>5}"
+        for r in ROBOTS:
+            t, size = best(mo, r)
+            row += f"{size:>16}{t * 1000:>8.1f}"
+        print(row)
+    print("\nLinear growth: laying the table with N macro-operator nodes (dual-panda)")
+    print(f"{'MO nodes':>9}{'objects':>9}{'FP nodes':>10}{'ms':>10}{'us/MO node':>12}")
+    for nodes in (228, 500, 1000, 2500, 5000, 10000):
+        objects = max(6, nodes // 38)
+        mo = generated_macro("lay table", nodes, objects=objects)
+        t, size = best(mo, "dual-panda", repeat=3 if nodes <= 2500 else 1)
+        print(f"{mo.size:>9}{objects:>9}{size:>10}{t * 1000:>10.1f}{t / mo.size * 1e6:>12.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,217 @@
+"""One clingo ``Control`` with the clingo-dl theory, grounded step by step (multi-shot): the
+search that :mod:`reasoner.solve` and :mod:`reasoner.staged` drive.
+
+The planning encoding (``encoding/planning.lp``), the timing encoding (``encoding/timing.lp``),
+the unit library and the problem's facts are grounded once (``base``); steps, bounds and goal
+checks are added as program parts.  Clingo symbols stay inside the reasoner.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Sequence
+from importlib import resources
+
+import clingo
+import clingo.ast
+from clingodl import ClingoDLTheory
+
+from reasoner.library import UnitLibrary
+
+__all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions"]
+
+
+def _encoding(name: str) -> str:
+    return (resources.files("reasoner") / "encoding" / name).read_text(encoding="utf-8")
+
+
+class Search:
+    def __init__(self, library: UnitLibrary, facts: list[str], *, time_limit: float, hands_free_at_end: bool = True,
+                 heuristic: bool = False) -> None:
+        self.time_limit = time_limit
+        args = ["--opt-mode=ignore", f"-c hands_free_at_end={int(hands_free_at_end)}"]
+        if heuristic:
+            args.append("--heuristic=Domain")
+        self.ctl = clingo.Control(args, logger=lambda code, msg: None)
+        self.theory = ClingoDLTheory()
+        self.theory.register(self.ctl)
+        with clingo.ast.ProgramBuilder(self.ctl) as builder:
+            for text in [_encoding("planning.lp"), _encoding("timing.lp"),
+                         *(t for _, t in library.program()), "\n".join(facts)]:
+                clingo.ast.parse_string(text, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+        self.horizon = 0
+        self.started = time.monotonic()
+        self.solves = 0
+        self.bounds: set[int] = set()
+        self.trace = bool(os.environ.get("SOUS_TRACE_SOLVER"))
+
+    # -- time ---------------------------------------------------------------------------
+    def remaining(self) -> float:
+        return self.time_limit - (time.monotonic() - self.started)
+
+    # -- grounding ----------------------------------------------------------------------
+    def ground_base(self) -> None:
+        self.ctl.ground([("base", []), ("initial", []), ("derive", [clingo.Number(0)])])
+        actions = sorted((a.symbol.arguments[0] for a in self.ctl.symbolic_atoms.by_signature("action", 1)),
+                         key=str)
+        self.actions = actions
+        keys = "".join(f"key({a},{k})." for k, a in enumerate(actions))
+        self.ctl.add("keys", [], keys)
+        self.ctl.ground([("keys", [])])
+        self.theory.prepare(self.ctl)
+
+    def add_step(self) -> None:
+        if self.horizon > 0:
+            self.ctl.assign_external(clingo.Function("query", [clingo.Number(self.horizon)]), False)
+        self.horizon += 1
+        t = clingo.Number(self.horizon)
+        self.ctl.ground([("step", [t]), ("derive", [t]), ("check", [t])])
+        self.ctl.assign_external(clingo.Function("query", [t]), True)
+        self.theory.prepare(self.ctl)
+
+    def set_bound(self, bound: int | None) -> None:
+        for b in self.bounds:
+            self.ctl.assign_external(clingo.Function("bounded", [clingo.Number(b)]), b == bound)
+        if bound is not None and bound not in self.bounds:
+            self.ctl.ground([("bound", [clingo.Number(bound)])])
+            self.theory.prepare(self.ctl)
+            self.bounds.add(bound)
+            self.ctl.assign_external(clingo.Function("bounded", [clingo.Number(bound)]), True)
+
+    # -- solving ------------------------------------------------------------------------
+    def assumptions(self, kind: str) -> list[tuple[clingo.Symbol, bool]]:
+        """The check/1 externals of one kind, left free so that assuming them can yield a core."""
+        found = [a.symbol for a in self.ctl.symbolic_atoms.by_signature("check", 1)
+                 if a.symbol.arguments[0].name == kind]
+        for symbol in found:
+            self.ctl.assign_external(symbol, None)
+        return [(symbol, True) for symbol in found]
+
+    def settle(self, kind: str) -> None:
+        """From now on require the check/1 externals of one kind (they were assumptions so far)."""
+        for symbol, _ in self.assumptions(kind):
+            self.ctl.assign_external(symbol, True)
+
+    def minimal_core(self, core: list[clingo.Symbol]) -> list[clingo.Symbol]:
+        """Drop assumptions from an unsatisfiable core while it stays unsatisfiable (a minimal core:
+        the explanation names only what really cannot be had)."""
+        needed = [c for c in core if c.name == "check"]
+        for candidate in list(needed):
+            trial = [c for c in needed if c != candidate]
+            status, _, _ = self.solve([(c, True) for c in trial], minimise_core=False)
+            if status == "unsat":
+                needed = trial
+        return needed
+
+    def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = (), optimise: bool = False,
+              minimise_core: bool = False, budget: float | None = None) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
+        """Return (status, atoms of the last model, core); status is sat, unsat, optimal or timeout."""
+        self.ctl.configuration.solve.opt_mode = "opt" if optimise else "ignore"
+        last: list[list[clingo.Symbol]] = []
+        core: list[int] = []
+
+        def on_model(model: clingo.Model) -> None:
+            last.append(list(model.symbols(atoms=True)))
+
+        self.solves += 1
+        t0 = time.monotonic()
+        budget = max(min(self.remaining(), budget or self.remaining()), 0.05)
+        with self.ctl.solve(assumptions=list(assumptions), on_model=on_model, async_=True) as handle:
+            finished = handle.wait(budget)
+            if not finished:
+                handle.cancel()
+            result = handle.get()
+            if result.unsatisfiable and assumptions:
+                core.extend(handle.core())
+        if self.trace:
+            print(f"  solve h={self.horizon} bounds={sorted(self.bounds)} opt={optimise} "
+                  f"-> {result} in {time.monotonic() - t0:.3f}s")
+        atoms = last[-1] if last else None
+        core_symbols = [a.symbol for a in self.ctl.symbolic_atoms if a.literal in set(core)] if core else []
+        if core_symbols and minimise_core:
+            core_symbols = self.minimal_core(core_symbols)
+        if not finished and not result.exhausted:
+            return ("timeout", atoms if not optimise else atoms, core_symbols)
+        if result.satisfiable:
+            return ("optimal" if optimise and result.exhausted else "sat", atoms, core_symbols)
+        return ("unsat", None, core_symbols)
+
+
+def implied_instructions(library: UnitLibrary, facts: list[str]) -> list[str]:
+    """Facts for the main units the text implies (seed 000, 4.2: heating oil in a pan also pours
+    the oil in and turns the stove on): for every input node of a text unit that some motion
+    ``establishes``, an instruction ``implied(M, ...)`` of that motion with its roles given.
+
+    Found in a first grounding of the text's own units, so that the planning program gets them
+    as facts (implied units answer only the text's needs; they do not chain).
+    """
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], _encoding("planning.lp"))
+    for _, text in library.program():
+        ctl.add("base", [], text)
+    ctl.add("base", [], "\n".join(facts))
+    ctl.ground([("base", [])])
+    establishes = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("establishes", 2)]
+    objects = {a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("object", 1)}
+    wanted = [a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("wanted_by_text", 1)]
+    implied: list[str] = []
+    for motion, effect in establishes:
+        for fluent in wanted:
+            if effect.name == "state" and fluent.name == "state" and effect.arguments[1] == fluent.arguments[1]:
+                obj = fluent.arguments[0]
+                ins = clingo.Function("implied", [motion, obj])
+                implied += [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{obj})."]
+            elif effect.name == "on" and fluent.name == "at" and fluent.arguments[1] in objects:
+                first, second = fluent.arguments
+                ins = clingo.Function("implied", [motion, first, second])
+                implied += [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{first}).",
+                            f"given({ins},{effect.arguments[1]},{second})."]
+    return sorted(set(implied))
+
+
+def _durations(atoms: list[clingo.Symbol]) -> dict[str, int]:
+    return {str(s.arguments[0]): s.arguments[1].number for s in atoms
+            if s.name == "duration" and len(s.arguments) == 2
+            and s.arguments[0].type == clingo.SymbolType.Function
+            and s.arguments[1].type == clingo.SymbolType.Number}
+
+
+def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
+             ) -> tuple[list[clingo.Symbol], dict[int, tuple[int, int]]]:
+    """Earliest start and end of every step: a unit starts when every earlier unit that shares an
+    object or a hand with it has ended (the difference constraints of timing.lp, solved exactly),
+    and not before a resource's ``ready`` time."""
+    occ = sorted(((s.arguments[1].number, s.arguments[0]) for s in atoms if s.name == "occ"),
+                 key=lambda p: p[0])
+    used: dict[int, set[str]] = {}
+    for s in atoms:
+        if s.name == "used" and len(s.arguments) == 2:
+            used.setdefault(s.arguments[1].number, set()).add(str(s.arguments[0]))
+    durations = _durations(atoms)
+    last_end: dict[str, int] = dict(ready or {})
+    times: dict[int, tuple[int, int]] = {}
+    for t, action in occ:
+        resources_ = used.get(t, set())
+        start = max((last_end.get(r, 0) for r in resources_), default=0)
+        end = start + durations[str(action)]
+        for r in resources_:
+            last_end[r] = end
+        times[t] = (start, end)
+    return [a for _, a in occ], times
+
+
+def makespan_of(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None) -> int:
+    _, times = schedule(atoms, ready)
+    return max([e for _, e in times.values()] + list((ready or {}).values()) + [0])
+
+
+def used_by_step(atoms: list[clingo.Symbol]) -> dict[int, frozenset[str]]:
+    """What each step touches (objects, hands, and what lies on or in what it moves)."""
+    used: dict[int, set[str]] = {}
+    for s in atoms:
+        if s.name == "used" and len(s.arguments) == 2:
+            used.setdefault(s.arguments[1].number, set()).add(str(s.arguments[0]))
+    return {t: frozenset(r) for t, r in used.items()}
+
+

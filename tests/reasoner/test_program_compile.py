@@ -1,0 +1,151 @@
+"""Compiling macro operators into Flexible Programs (seed 002, IV; Fig. 3, Figs. 4/5, Table I)."""
+
+from __future__ import annotations
+
+import pytest
+
+from executor.commands.compile import example_source
+from kb.program import Program, ProgramNode
+from reasoner.program_compile import RuleError, compile_program, generated_macro
+
+
+def _shape(node: ProgramNode):
+    """A node as (name, [seat: [candidate shapes]]), leaves as their name."""
+    if not node.seats:
+        return node.name
+    return (node.name, [[_shape(c) for c in seat.candidates] for seat in node.seats])
+
+
+def _order(node: ProgramNode) -> str:
+    return "".join(c.candidates[0].name for c in node.seats)
+
+
+def test_fig3_partially_ordered_macro_operator_gives_the_figures_tree():
+    # Fig. 3: successors a, b, c, d with precedences (a, b), (b, d), (c, d)
+    program = compile_program(example_source("fig3"), "dual-panda", rules=False, parallel=False)
+    v = program.root.seats[0].candidates[0]
+    assert v.name == "v" and len(v.seats) == 2
+    first, last = v.seats
+    assert [c.name for c in last.candidates] == ["d"]  # d must occur at the end
+    v1, v2 = first.candidates  # two candidates for ordering {a, b, c}
+    assert v1.kind == v2.kind == "ordering"
+    assert v1.seats[0].candidates[0].name == "a"  # v1: a factored out ...
+    v11, v12 = v1.seats[1].candidates  # ... then two alternatives for b and c
+    assert (_order(v11), _order(v12)) == ("bc", "cb")
+    assert _order(v2) == "cab"  # v2: the remaining order c, a, b
+    # the kept precedences: in v2, b follows a but a does not follow c
+    c, a, b = (s.candidates[0] for s in v2.seats)
+    assert a.id in b.follows and c.id not in a.follows
+
+
+def _origins(program: Program) -> dict[str, list[str]]:
+    out: dict[str, list[str]] = {}
+    for n in program.nodes():
+        out.setdefault(n.origin, []).append(n.command or n.kind)
+    return out
+
+
+def test_fig4_approach_maps_to_a_program_with_mandatory_and_convenience_nodes():
+    # Fig. 4: an approach of 4 sequential arm moves, 5 nodes; Fig. 5: its Flexible Program
+    mo = generated_macro("approach", 5)
+    assert mo.size == 5 and [c.kind for c in mo.children] == ["linear_move", "circular_move"] * 2
+    program = compile_program(mo, "albert")
+    origins = _origins(program)
+    assert sorted(origins["eo_mapping"]) == ["move_arm"] * 4
+    assert origins["resource_allocation"] == ["locking", "allocate", "release"]  # global switch first
+    assert origins["speech_comments"] == ["say"] and origins["display_output"] == ["display"]
+    root = program.root
+    assert root.seats[0].candidates[0].command == "locking"  # the first tree leaf
+    # the speech and display comments run in parallel with the approach they comment
+    kinds = [[s.candidates[0].command or s.candidates[0].kind for s in g] for g in root.groups]
+    assert kinds == [["locking"], ["allocate"], ["say", "display", "approach"], ["release"]]
+    assert program.stats["rules"]["applied"] == ["resource_allocation", "speech_comments", "display_output"]
+
+
+def test_rules_apply_in_dependency_order_and_one_activates_another():
+    program = compile_program(generated_macro("pick", 19), "dual-panda")
+    rules = program.stats["rules"]
+    order = rules["order"]
+    assert order.index("localise_before_grasp") < order.index("exception_handling") < order.index(
+        "resource_allocation")
+    # exception handling matched the localisation that localise_before_grasp added
+    assert ["exception_handling", "localise_before_grasp"] in rules["consumes"]
+    localise = next(n for n in program.nodes() if n.command == "localise")
+    handler = next(n for n in program.nodes() if n.id == f"handler({localise.id})")
+    assert handler.origin == "exception_handling" and handler.pre.inverse
+    assert str(handler.pre) == "not (visible(cup))"
+    assert [s.candidates[0].command for s in handler.seats] == ["say", "stop"]
+    # open the hand before the approach; allocation covers the hand, arm of the pick
+    pick = next(n for n in program.nodes() if n.kind == "pick")
+    names = [s.candidates[0].kind for s in pick.seats]
+    assert names.index("open_hand") < names.index("approach") < names.index("grasp")
+    allocate = next(n for n in program.nodes() if n.command == "allocate")
+    assert allocate.param("resource") == "right_arm,right_hand"
+
+
+@pytest.mark.parametrize("kind,nodes", [("approach", 4), ("transport", 5), ("retreat", 9), ("pick", 19),
+                                        ("place", 21), ("pick and place", 38), ("lay table", 136),
+                                        ("lay table", 228)])
+def test_table_i_macro_operators_have_the_papers_node_counts(kind, nodes):
+    mo = generated_macro(kind, nodes, objects=6 if nodes == 228 else 3 if nodes > 100 else None)
+    assert mo.size == nodes
+    program = compile_program(mo, "albert")
+    assert program.stats["mo_nodes"] == nodes and program.size == program.stats["fp_nodes"] > nodes
+
+
+def test_two_pick_and_places_in_parallel_on_two_arms_serialised_on_one():
+    mo = generated_macro("lay table", 40, hands=("left", "right"), objects=2)
+    assert [c.kind for c in mo.children] == ["branch", "branch"] and mo.parallel == ((0, 1),)
+    dual = compile_program(mo, "dual-panda")
+    single = compile_program(mo, "panda")
+    task_dual = next(n for n in dual.nodes() if n.kind == "task")
+    task_single = next(n for n in single.nodes() if n.kind == "task")
+    assert [[s.candidates[0].kind for s in g] for g in task_dual.groups] == [["branch", "branch"]]
+    assert [[s.candidates[0].kind for s in g] for g in task_single.groups] == [["branch"], ["branch"]]
+    arms = [frozenset(r for r in s.candidates[0].resource_set() if r.endswith("arm")) for s in task_dual.seats]
+    assert arms == [frozenset({"left_arm"}), frozenset({"right_arm"})]
+
+
+def test_drop_idle_moves_removes_nodes():
+    from dataclasses import replace
+
+    mo = generated_macro("approach", 5)
+    tiny = replace(mo.children[1], params=(("length", "0.002"),))
+    mo = replace(mo, children=(mo.children[0], tiny, *mo.children[2:]))
+    program = compile_program(mo, "dual-panda")
+    assert program.stats["rules"]["removed"] == {"drop_idle_moves": 1}
+    assert sum(1 for n in program.nodes() if n.command == "move_arm") == 3
+
+
+def test_a_rule_file_with_an_error_names_file_and_line(tmp_path):
+    from kb.targets import load_target, rule_file
+
+    target = load_target("dual-panda")
+    files = {r: rule_file(r) for r in target.rules}
+    broken = tmp_path / "speech_comments.lp"
+    good = "new_kind(say(N), say) :- activated(speech_comments, N)."
+    broken.write_text(rule_file("speech_comments").read_text().replace(good, good.replace(", N)", " N)")))
+    files["speech_comments"] = broken
+    with pytest.raises(RuleError, match=rf"{broken}:\d+: .*syntax error"):
+        compile_program(generated_macro("approach", 5), target, rule_files=files)
+    sneaky = tmp_path / "resource_allocation.lp"
+    sneaky.write_text(rule_file("resource_allocation").read_text().replace(
+        "depends_on(resource_allocation, open_hand_before_grasp).\n", ""))
+    files = {r: rule_file(r) for r in target.rules} | {"resource_allocation": sneaky}
+    with pytest.raises(RuleError, match="declare depends_on\\(resource_allocation, open_hand_before_grasp\\)"):
+        compile_program(generated_macro("pick", 19), target, rule_files=files)
+
+
+def test_cli_compile_reports_rule_file_errors_with_exit_2(tmp_path, capsys):
+    from executor.cli import main
+
+    (tmp_path / "display_output.lp").write_text("% broken\nrule(display_output, convenience).\nfoo(X) :- .\n")
+    code = main(["compile", "approach", "--robot", "dual-panda", "--rules", str(tmp_path),
+                 "--out", str(tmp_path), "--no-image"])
+    assert code == 2
+    assert f"{tmp_path / 'display_output.lp'}:3:" in capsys.readouterr().err
+    code = main(["compile", "fig3", "--robot", "panda", "--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert code == 0 and "(1/2) p2 [ordering]: order from a" in out
+    assert (tmp_path / "fig3-panda.png").stat().st_size > 1000
+    assert Program.from_json(__import__("json").loads((tmp_path / "fig3-panda.json").read_text())).robot == "panda"
