@@ -45,6 +45,15 @@ __all__ = [
     "read_foon",
     "write_foon",
     "object_from_json",
+    "Dropped",
+    "FoonTranslation",
+    "translate",
+    "foon_unit_dir",
+    "to_instructions",
+    "instruction_text",
+    "scene_for",
+    "map_to_ontology",
+    "plan_to_foon",
 ]
 
 CONTAINMENT = ("in", "on", "under", "below", "inside", "into", "onto")
@@ -757,80 +766,321 @@ def _is(mapping: FoonMapping, label: str, *ancestors: str) -> bool:
     return cls is not None and any(vocabulary.is_a(cls, a) for a in ancestors)
 
 
-def _build_instructions(graph: FoonGraph, mapping: FoonMapping) -> tuple[str, list[Any]]:
+FOON_UNITS = "foon_units"
+"""Package directory (in ``kb``) of the units for FOON motions the shipped library lacks
+(``kb/foon_units/main/*.lp``): pass it to the planner as a unit directory (:func:`foon_unit_dir`)."""
+
+_MAIN_MOTION_FACT = re.compile(r"^\s*main_motion\(\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.", re.MULTILINE)
+
+
+def foon_unit_dir() -> Path:
+    """The directory of FOON's extra main units, for ``plan_reading(..., units=[foon_unit_dir()])``."""
+    from importlib import resources
+
+    return Path(str(resources.files("kb") / FOON_UNITS))
+
+
+@functools.lru_cache(maxsize=1)
+def _unit_motions() -> frozenset[str]:
+    """Snake-case main motions with a unit: the shipped library's and FOON's extra units."""
+    from importlib import resources
+
+    found: set[str] = set()
+    for folder in (resources.files("kb") / "units" / "main", resources.files("kb") / FOON_UNITS / "main"):
+        if not folder.is_dir():
+            continue
+        for entry in folder.iterdir():
+            if entry.name.endswith(".lp"):
+                found.update(_MAIN_MOTION_FACT.findall(entry.read_text(encoding="utf-8")))
+    return frozenset(found)
+
+
+_GENERIC = {"physical_object", "container", "food", "seasoning", "appliance"}
+
+
+@functools.lru_cache(maxsize=1)
+def _default_needs() -> dict[str, tuple[tuple[str, str], ...]]:
+    """Main motion -> (role, class) the units fill by default (``default_needs/3``), for the
+    concrete classes only (a whisk, a knife; not "a container"): what a scene must offer."""
+    from importlib import resources
+
+    texts = []
+    for folder in (resources.files("kb") / "units" / "main", resources.files("kb") / FOON_UNITS / "main"):
+        if folder.is_dir():
+            texts += [e.read_text(encoding="utf-8") for e in folder.iterdir() if e.name.endswith(".lp")]
+    text = "\n".join(texts)
+    helpers: dict[str, set[str]] = {}
+    for pred, motion in re.findall(r"^(\w+)\(I\)\s*:-\s*instruction\(I,(\w+)\)\s*\.", text, re.MULTILINE):
+        helpers.setdefault(pred, set()).add(motion)
+    needs: dict[str, list[tuple[str, str]]] = {}
+    pattern = r"^default_needs\(I,(\w+),(\w+)\)\s*:-\s*(?:instruction\(I,(\w+)\)|(\w+)\(I\))\s*\."
+    for role, cls, motion, pred in re.findall(pattern, text, re.MULTILINE):
+        if cls in _GENERIC:
+            continue
+        for m in ([motion] if motion else sorted(helpers.get(pred, ()))):
+            needs.setdefault(m, []).append((role, cls))
+    return {m: tuple(v) for m, v in needs.items()}
+
+
+def _unit_of(cls: str) -> str | None:
+    """The snake-case unit motion an instruction of class ``cls`` is done by (itself or a superclass)."""
+    vocabulary = _terms().vocabulary
+    try:
+        chain = (cls, *vocabulary.superclasses(cls))
+    except KeyError:
+        chain = (cls,)
+    for c in chain:
+        name = re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", c).lower()
+        if name in _unit_motions():
+            return name
+    return None
+
+
+def _has_unit(cls: str) -> bool:
+    vocabulary = _terms().vocabulary
+    try:
+        chain = (cls, *vocabulary.superclasses(cls))
+    except KeyError:
+        chain = (cls,)
+    snake_case = (re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", c).lower() for c in chain)
+    return any(s in _unit_motions() for s in snake_case)
+
+
+@dataclass(frozen=True)
+class Dropped:
+    """A FOON unit that became no instruction, and why (in domain words)."""
+
+    line: int
+    motion: str
+    reason: str
+
+    def __str__(self) -> str:
+        return f"line {self.line}: {self.motion}: {self.reason}"
+
+
+@dataclass(frozen=True)
+class FoonTranslation:
+    """A FOON graph as planner input (seed 000, 3.2): the generated text, one instruction per
+    FOON unit with a main motion (several for a unit that moves several ingredients one by one),
+    the units that became none (with the reason), and the notes on units realised by another
+    motion than their own.  ``unit_of[i]`` is the file line of the FOON unit instruction ``i``
+    came from.  ``needed``: labels an instruction names that neither the graph's starting objects
+    nor an earlier instruction provide (the scene must hold them)."""
+
+    text: str
+    instructions: tuple[Any, ...]
+    dropped: tuple[Dropped, ...]
+    notes: tuple[str, ...]
+    unit_of: tuple[int, ...]
+    needed: tuple[FoonObject, ...]
+
+
+def _result_states(mapping: FoonMapping, before: FoonObject | None, after: FoonObject) -> list[str]:
+    """States ``after`` has that ``before`` lacks, as sous state names (valid constants only)."""
+    had = set(before.state_labels) if before is not None else set()
+    out = []
+    for s in after.state_labels:
+        if s in had or (" " in s and s not in mapping.states):
+            continue
+        name = mapping.states.get(s) or _snake(s)
+        if re.fullmatch(r"[a-z][a-z0-9_]*", name):
+            out.append(name)
+    return out
+
+
+def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTranslation:
+    """Translate a FOON graph into recipe instructions for the sous planner (seed 000, 3.2: the
+    main motions of the text become main units; FOON's own units are the recipe's steps).
+
+    Per FOON unit: the motion label maps to an ontology MainMotion class; a class with no unit in
+    the library (nor in FOON's extra units, :func:`foon_unit_dir`), is realised by the closest
+    motion its effect names (an ingredient that lands in another container: Place) or dropped
+    with the reason; pick-and-place is a sub-motion, which the planner inserts itself.  Roles:
+    ``object``, ``object2``... the unit's input foods (or, when it names only a container, what the
+    container holds; or what the unit changes, such as a jar it opens), ``tool`` its utensil,
+    ``target`` the container the food lands in or is worked in; an appliance is the object of
+    turning on and off.  A food an earlier instruction made refers to it (``refers_to``).  Pour,
+    place and season move one ingredient each: a unit moving several becomes one per ingredient.
+    The states a unit gives its objects are its ``result`` parameters.
+    """
     from kb.recipe import Instruction, Mention
 
+    mapping = _mapping(graph, mapping)
+    vocabulary = _terms().vocabulary
     text = ""
     out: list[Any] = []
-    made: dict[ObjectKey, int] = {}
+    unit_of: list[int] = []
+    dropped: list[Dropped] = []
+    notes: list[str] = []
+    made: dict[str, int] = {}
+    starting = {o.label for o in graph.starting_objects}
+    known = set(starting)
+    for o in graph.starting_objects:
+        known.update(o.ingredients)
+    needed: dict[str, FoonObject] = {}
 
-    def mention(obj: FoonObject, start: int) -> Mention:
-        words = _norm(obj.label).split(" ")
-        return Mention(obj.label, (start, start + len(obj.label)), mapping.ontology_class(obj.label),
-                       words[-1] if words else obj.label, None, made.get(obj.key))
+    def cls_of(label: str) -> str:
+        return mapping.ontology_class(label) or "PhysicalObject"
+
+    def mention(label: str, start: int, product: bool) -> Mention:
+        words = _norm(label).split(" ")
+        refers = made.get(label) if product else None
+        if refers is None and label not in known:
+            needed.setdefault(label, FoonObject(label))
+            known.add(label)
+        return Mention(label, (start, start + len(label)), cls_of(label), words[-1] if words else label,
+                       None, refers)
+
+    def emit(verb: str, motion: str, params: tuple[tuple[str, str], ...], objects: list[str],
+             tool: str | None, target: str | None, unit: FoonUnit) -> None:
+        nonlocal text
+        start = len(text)
+        text += verb
+        objs = []
+        for k, label in enumerate(objects):
+            text += " and " if k else " "
+            objs.append(mention(label, len(text), True))
+            text += label
+        tool_m = target_m = None
+        if tool:
+            text += " with "
+            tool_m = mention(tool, len(text), False)
+            text += tool
+        if target:
+            text += " into " if motion not in ("TurnOn", "TurnOff") else " on "
+            target_m = mention(target, len(text), False)
+            text += target
+        text += "."
+        out.append(Instruction(index=len(out), motion=motion, verb=verb, span=(start, start + len(verb)),
+                               objects=tuple(objs), tool=tool_m, target=target_m,
+                               params=tuple(sorted(set(params))), sentence=(start, len(text))))
+        unit_of.append(unit.line)
+        text += "\n"
 
     for unit in graph.units:
-        motion = _main_motion(mapping, unit.motion.label)
-        if motion is None:  # a unit the planner inserts itself: its outputs carry their makers over
-            makers = [made[o.key] for o in unit.inputs if o.key in made]
+        label = unit.motion.label.rstrip("*").strip()
+        after = {}
+        for o in unit.outputs:
+            after.setdefault(o.label, o)
+        inputs = list(dict((o.label, o) for o in unit.inputs).values())
+        appliances = [o for o in inputs if _is(mapping, o.label, "Appliance")]
+        tools = [o for o in inputs if _is(mapping, o.label, "Tool")]
+        foods = [o for o in inputs if _is(mapping, o.label, "Food", "Seasoning")]
+        moved = [o for o in foods if after.get(o.label) is not None and after[o.label].container
+                 and after[o.label].container != o.container]
+        into: dict[str, str] = {}  # food -> the output container that now holds it (contains {...})
+        for o in foods:
+            if o.label not in after:
+                into.update((o.label, c.label) for c in unit.outputs
+                            if o.label in c.ingredients and c.label not in (o.label, o.container))
+        moved += [o for o in foods if o.label in into and o not in moved]
+        if not moved:  # a container-less unit: what went into which container (contains {...})
+            moved = [o for o in inputs if o not in tools and o not in appliances
+                     and after.get(o.label) is not None and after[o.label].container
+                     and after[o.label].container != o.container and after[o.label].container != o.label]
+        cls = mapping.ontology_class(unit.motion.label, "motion")
+        resolved = _main_motion(mapping, unit.motion.label)
+        makers = [made[o.label] for o in unit.inputs if o.label in made]
+
+        def carry(unit: FoonUnit = unit, makers: list[int] = makers) -> None:
             for o in unit.outputs:
                 if makers:
-                    made.setdefault(o.key, max(makers))
+                    made[o.label] = max(makers)
+
+        if cls is not None and vocabulary.is_a(cls, "SubMotion"):
+            dropped.append(Dropped(unit.line, label, f"{cls} is a sub-motion: the planner inserts it "
+                                                     "wherever an object must be somewhere"))
+            carry()
             continue
-        foods = [o for o in unit.inputs if _is(mapping, o.label, "Food", "Seasoning")]
-        tools = [o for o in unit.inputs if _is(mapping, o.label, "Tool")]
-        moved = {o.label for o in foods}
-        landing = [o.container for o in unit.outputs if o.label in moved and o.container]
-        if not landing:
-            landing = [o.label for o in unit.outputs
-                       if set(o.ingredients) & moved and o.label not in moved]
-        tools = [o for o in tools if o.label not in landing[:1]]  # the strainer the food lands in
-        sentence_start = len(text)
-        verb = unit.motion.label.rstrip("*")
-        text += verb
-        objects = []
-        for k, obj in enumerate(dict((o.label, o) for o in foods).values()):
-            text += " and " if k else " "
-            objects.append(mention(obj, len(text)))
-            text += obj.label
-        tool = None
-        if tools:
-            text += " with "
-            tool = mention(tools[0], len(text))
-            text += tools[0].label
-        target = None
-        if landing:
-            text += " into "
-            holder = next((o for o in unit.outputs if o.label == landing[0]), None)
-            target = (mention(holder, len(text)) if holder is not None else
-                      Mention(landing[0], (len(text), len(text) + len(landing[0])),
-                              mapping.ontology_class(landing[0]), _norm(landing[0]).split(" ")[-1]))
-            text += landing[0]
-        text += "."
-        out.append(Instruction(index=len(out), motion=motion[0], verb=verb, span=(sentence_start,
-                               sentence_start + len(verb)), objects=tuple(objects), tool=tool,
-                               target=target, params=motion[1], sentence=(sentence_start, len(text))))
-        text += "\n"
+        motion, params = resolved if resolved is not None else (None, ())
+        if motion is not None and not _has_unit(motion):
+            if moved:
+                notes.append(f"line {unit.line}: {label}: no unit for {motion}; realised as Place (it "
+                             f"moves {moved[0].label})")
+                params = (*params, ("variant", _snake(motion)))
+                motion = "Place"
+            else:
+                dropped.append(Dropped(unit.line, label, f"no functional unit for {motion} (nor for a "
+                                                         "superclass) and it moves no ingredient"))
+                carry()
+                continue
+        if motion is None:
+            if moved:
+                notes.append(f"line {unit.line}: {label}: not an ontology motion; realised as Place "
+                             f"(it moves {moved[0].label})")
+                motion, params = "Place", (("variant", _snake(label)),)
+            else:
+                what = ", ".join(f"{o.label} {' '.join(o.state_labels)}".strip() for o in unit.outputs)
+                dropped.append(Dropped(unit.line, label, "the ontology has no main motion for it and it "
+                                       f"moves no ingredient (its outputs: {what})"))
+                carry()
+                continue
+        # --- roles
+        if motion in ("TurnOn", "TurnOff"):
+            device = appliances[0].label if appliances else "stove"
+            if not appliances:
+                notes.append(f"line {unit.line}: {label}: no appliance named; the stove assumed")
+            emit(label, motion, params, [device], None, None, unit)
+            made[device] = len(out) - 1
+            continue
+        landing = [into.get(o.label) or after[o.label].container for o in moved]
+        target = landing[0] if landing else None
+        if target is None:  # worked in place: the container the foods are in
+            holders = [o.container for o in foods if o.container]
+            holders += [o.label for o in inputs if o.ingredients and o not in foods]
+            target = holders[0] if holders else None
+        objects = [o.label for o in (moved or foods)]
+        if not objects:  # the unit names only a container: what it holds
+            objects = [i for o in inputs for i in o.ingredients if i in known or i in made]
+        if not objects:  # what the unit changes (a jar it opens, a pan it heats)
+            objects = [o.label for o in inputs if o not in tools and o not in appliances
+                       and after.get(o.label) is not None and after[o.label] != o]
+        if not objects:
+            objects = [o.label for o in inputs if o not in tools and o not in appliances][:1]
+        if target in objects:
+            target = None
+        sources = {o.container for o in moved}
+        tool = next((o.label for o in tools if o.label != target and o.label not in sources), None)
+        results = []
+        for name in objects:
+            before = next((o for o in inputs if o.label == name), None)
+            if name in after:
+                results += _result_states(mapping, before, after[name])
+        params = (*params, *(("result", r) for r in dict.fromkeys(results)))
+        if landing and target == landing[0]:
+            params = (*params, ("foon", "moves"))
+        if not objects:
+            dropped.append(Dropped(unit.line, label, "it acts on no object the planner can name "
+                                                     f"(inputs: {', '.join(o.label for o in inputs)})"))
+            carry()
+            continue
+        one_each = motion in ("Pour", "Place", "Season") and len(objects) > 1
+        groups = [[o] for o in objects] if one_each else [objects]
+        for group in groups:
+            m = motion
+            source = next((o.container for o in foods if o.label == group[0]), None)
+            if m in ("Pour", "Season") and not (source and _is(mapping, source, "Container")):
+                notes.append(f"line {unit.line}: {label}: {group[0]} is not in a container "
+                             f"({source or 'loose'}); realised as Place")
+                m = "Place"
+            emit(label, m, params if m == motion else (*params, ("variant", _snake(motion))),
+                 group, tool, target, unit)
+            for name in group:
+                made[name] = len(out) - 1
         for o in unit.outputs:
-            made[o.key] = len(out) - 1
-    return text, out
+            made[o.label] = len(out) - 1
+    return FoonTranslation(text, tuple(out), tuple(dropped), tuple(notes), tuple(unit_of),
+                           tuple(needed.values()))
 
 
 def to_instructions(graph: FoonGraph, mapping: FoonMapping | None = None) -> list[Any]:
-    """The FOON graph as recipe instructions for the sous planner (seed 000, 3.2: text -> units).
-
-    One :class:`kb.recipe.Instruction` per unit whose motion maps to a MainMotion (FOON's
-    pick-and-place and motions the ontology lacks are left to the planner's sub-motions):
-    objects are the unit's input foods, tool its utensil input, target the container its output
-    lands in; an object made by an earlier instruction refers to it (``refers_to``).  Spans index
-    the text :func:`instruction_text` returns (one generated sentence per instruction).
-    """
-    return _build_instructions(graph, _mapping(graph, mapping))[1]
+    """The FOON graph as recipe instructions for the sous planner (see :func:`translate`)."""
+    return list(translate(graph, mapping).instructions)
 
 
 def instruction_text(graph: FoonGraph, mapping: FoonMapping | None = None) -> str:
     """The generated sentences the spans of :func:`to_instructions` point into."""
-    return _build_instructions(graph, _mapping(graph, mapping))[0]
+    return translate(graph, mapping).text
 
 
 _PLACES = {
@@ -859,10 +1109,12 @@ def _snake(label: str) -> str:
 def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     """A generated :class:`kb.scene.Scene` holding the graph's starting objects (seed 000, Fig. 15).
 
-    The starting objects are the inputs no unit produces, one per label.  An object that starts in
-    or on another starting object stays there (cream in its carton); the others are placed
+    The starting objects are the inputs no unit produces, one per label, plus what a starting
+    container holds (``contains {...}``) without a node of its own, and any object an instruction
+    names that nothing provides (:attr:`FoonTranslation.needed`).  An object that starts in or on
+    another object of the scene stays there (cream in its carton); the others are placed
     alternately in the left and right storage spaces at distinct positions.  A stove stands on the
-    stove place; the work space is free.
+    stove place (one is added, switched off, when the graph names none); the work space is free.
     """
     from kb.scene import Place, Scene, SceneObject
 
@@ -870,6 +1122,30 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     firsts: dict[str, FoonObject] = {}
     for obj in graph.starting_objects:
         firsts.setdefault(obj.label, obj)
+    for obj in list(firsts.values()):
+        for item in obj.ingredients:
+            if item not in firsts and item != obj.label:
+                firsts[item] = FoonObject(item, (FoonState("in", related=obj.label),))
+    for obj in translate(graph, mapping).needed:
+        firsts.setdefault(obj.label, obj)
+    if not any(_is(mapping, label, "Stove") for label in firsts):
+        firsts["stove"] = FoonObject("stove", (FoonState("off"),))
+    vocabulary = _terms().vocabulary
+    classes = {label: mapping.ontology_class(label) or "PhysicalObject" for label in firsts}
+    extra: dict[str, str] = {}  # label -> class: utensils the units use by default
+    for ins in translate(graph, mapping).instructions:
+        unit = _unit_of(ins.motion)
+        named = {"tool": ins.tool, "target": ins.target, "object": ins.objects[0] if ins.objects else None}
+        for role, snake_cls in _default_needs().get(unit or "", ()):
+            cls = "".join(w[:1].upper() + w[1:] for w in snake_cls.split("_"))
+            if named.get(role) is not None or role == "heater":
+                continue
+            if not any(vocabulary.is_a(c, cls) for c in (*classes.values(), *extra.values())):
+                extra[snake_cls.replace("_", " ")] = cls
+    for label, cls in extra.items():
+        if label not in firsts:
+            firsts[label] = FoonObject(label)
+            classes[label] = cls
     names: dict[str, str] = {}
     for label in firsts:
         base = _snake(label)
@@ -886,28 +1162,30 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
                 up = inside[up]
             if up != label:  # no cycle of objects in each other
                 inside[label] = holder
+
+    def states_of(obj: FoonObject) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(mapping.states.get(s, _snake(s)) for s in obj.state_labels
+                                   if " " not in s or s in mapping.states))
+
     storage: list[str] = []
     objects: list[SceneObject] = []
     for label, obj in firsts.items():
-        cls = mapping.ontology_class(label) or "PhysicalObject"
-        states = tuple(dict.fromkeys(mapping.states.get(s, _snake(s)) for s in obj.state_labels
-                                     if " " not in s or s in mapping.states))
+        cls = classes.get(label) or mapping.ontology_class(label) or "PhysicalObject"
         if label in inside:
-            objects.append(SceneObject(names[label], cls, names[inside[label]], states,
+            objects.append(SceneObject(names[label], cls, names[inside[label]], states_of(obj),
                                        props={"foon_label": label}))
-        elif _is(mapping, label, "Stove"):
-            objects.append(SceneObject(names[label], cls, "stove", states, _PLACES["stove"][0],
-                                       props={"foon_label": label}))
+        elif _is(mapping, label, "Stove") or (label == "stove" and cls == "PhysicalObject"):
+            objects.append(SceneObject(names[label], "Stove" if cls == "PhysicalObject" else cls, "stove",
+                                       states_of(obj), _PLACES["stove"][0], props={"foon_label": label}))
         else:
             storage.append(label)
     sides = {"left_storage": storage[0::2], "right_storage": storage[1::2]}
     for side, labels in sides.items():
         for label, at in zip(labels, _grid(len(labels), *_PLACES[side]), strict=True):
             obj = firsts[label]
-            states = tuple(dict.fromkeys(mapping.states.get(s, _snake(s)) for s in obj.state_labels
-                                         if " " not in s or s in mapping.states))
-            objects.append(SceneObject(names[label], mapping.ontology_class(label) or "PhysicalObject",
-                                       side, states, at, props={"foon_label": label}))
+            cls = classes.get(label) or mapping.ontology_class(label) or "PhysicalObject"
+            objects.append(SceneObject(names[label], cls, side, states_of(obj), at,
+                                       props={"foon_label": label}))
     places = {n: Place(n, c, s) for n, (c, s) in _PLACES.items()}
     stem = Path(graph.source).stem if graph.source else "graph"
     return Scene(f"foon-{stem}", "dual-panda", places, tuple(objects), graph.source)

@@ -13,6 +13,7 @@ leaves the store as it was.
 from __future__ import annotations
 
 import json
+import time
 import urllib.error
 import urllib.parse
 import urllib.request
@@ -164,7 +165,8 @@ class PlanStore:
     ``read_only`` opens it for queries alongside a writer.  Use as a context manager or call close().
     """
 
-    def __init__(self, directory: str | Path, create: bool = False, read_only: bool = False) -> None:
+    def __init__(self, directory: str | Path, create: bool = False, read_only: bool = False,
+                 lock_wait: float = 5.0) -> None:
         ox = _ox()
         self.directory = Path(directory)
         if not create and not (self.directory / "CURRENT").exists():
@@ -172,14 +174,22 @@ class PlanStore:
                 f"{self.directory}: no plan store here (add plans with 'sous kb add PLAN... "
                 f"--store {self.directory}' first)"
             )
-        try:
-            self.directory.mkdir(parents=True, exist_ok=True)
-            self._store = ox.Store.read_only(str(self.directory)) if read_only else ox.Store(str(self.directory))
-        except OSError as exc:
-            text = str(exc)
-            if "lock" in text.lower():
-                raise StoreError(f"{self.directory}: the plan store is in use by another process ({text})") from exc
-            raise StoreError(f"{self.directory}: cannot open the plan store: {text}") from exc
+        self.directory.mkdir(parents=True, exist_ok=True)
+        # another process may hold the store's lock for a moment (a writer finishing): wait a little
+        deadline = time.monotonic() + lock_wait
+        while True:
+            try:
+                self._store = (ox.Store.read_only(str(self.directory)) if read_only
+                               else ox.Store(str(self.directory)))
+                break
+            except OSError as exc:
+                text = str(exc)
+                if "lock" not in text.lower():
+                    raise StoreError(f"{self.directory}: cannot open the plan store: {text}") from exc
+                if time.monotonic() >= deadline:
+                    raise StoreError(f"{self.directory}: the plan store is in use by another process "
+                                     f"({text})") from exc
+                time.sleep(0.1)
 
     def __enter__(self) -> PlanStore:
         return self

@@ -1,0 +1,384 @@
+"""Running Flexible Programs in the PyBullet world (seed 002, III.B and VI.B).
+
+:class:`PyBulletRobot` is a :class:`executor.program_run.ProgramRobot` whose hardware abstractions
+are the simulated Franka Panda arms of :class:`executor.world.World`: every leaf of a compiled
+program is carried out with the executor's public motion and perception functions, and the
+facts that preconditions and the final-state check read come from geometry and contact
+(:func:`executor.observe.observe`), not from symbols.
+
+Leaf commands (seed 002, III.B: "a command to one of the hardware abstractions"):
+
+- ``localise(O)``: ArUco perception (:meth:`executor.grasping.Skills.perceive`); the pose found is
+  the leaf's result (stored in the database slot ``pose_O``).
+- ``open_hand``: open the gripper; when it holds an object, the object is let go (released).
+- ``move_arm(goal)``: what the goal names, read against what the hand holds and where it is:
+  ``above:O`` with an empty hand is the pre-grasp of O's highest-priority collision-free grasp pose
+  (:func:`executor.grasping.choose_grasp`, RRT-Connect there); ``O`` then the straight descent to
+  the grasp pose; ``above:O`` while holding O is the lift; ``above:P`` while holding another object
+  is the spot above its place P or the object P it goes onto (:meth:`Skills.spot_on`); ``P`` the
+  straight descent there; ``above:P`` after letting go at P the retreat; ``safe``/``home`` RRT-Connect
+  home.  ``waypoint:...`` goals (demonstrated intermediate moves with no robot meaning) take no time.
+- ``close_hand(O)``: close the gripper; O counts as held only when both fingers touch it.
+- ``say``, ``display``, ``allocate``, ``release``, ``locking``, ``wait``, ``stop``: no physics; the
+  target's duration.
+
+Motion leaves return the simulated seconds they took.  The runner (:func:`run_program`) keeps the
+program's clock: seats of a parallel group start together, so a two-armed program's time is the
+makespan of its parallel schedule.  The physics carries the leaves out one after the other (an idle
+arm holds its configuration meanwhile); ``sim_time`` is that sequential simulated time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Generator, Mapping
+from typing import Any
+
+from executor.failures import ExecutionFailure
+from executor.program_run import ProgramFailure, ProgramRun, run_program
+from kb.macro import Condition
+from kb.program import Program, ProgramNode
+from kb.scene import Robot, Scene, load_robot, load_scene
+from kb.targets import Target, load_target
+
+__all__ = ["PyBulletRobot", "robot_for_target", "run_in_simulation"]
+
+Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
+
+
+def robot_for_target(target: Target) -> Robot:
+    """The PyBullet robot of a target: the arms of its robot description that its manipulators name.
+
+    The one-armed ``panda`` target uses only the right arm of ``kb/robots/dual-panda.yaml``.
+    """
+    base = load_robot(target.robot or "dual-panda")
+    arms = tuple(a for a in base.arms if a.hand in target.manipulators)
+    if not arms:
+        raise ValueError(f"target {target.name}: none of its manipulators "
+                         f"({', '.join(target.manipulators)}) is an arm of the robot {base.name}")
+    return Robot(target.name, arms, base.source)
+
+
+class PyBulletRobot:
+    """A :class:`~executor.program_run.ProgramRobot` in a PyBullet world (see the module docstring).
+
+    scene: the scene (name or Scene) the world is built from; target: the compiled program's target.
+    seed: the world's and the motion planner's seed; time_limit: RRT-Connect's time per query.
+    """
+
+    def __init__(self, scene: Scene | str, target: Target | str, *, seed: int = 0, time_limit: float = 1.0,
+                 gui: bool = False) -> None:
+        from executor.grasping import Skills
+        from executor.world import World
+
+        self.target = load_target(target) if isinstance(target, str) else target
+        self.scene = load_scene(scene) if isinstance(scene, str) else scene
+        self.world = World(self.scene, robot_for_target(self.target), seed=seed, gui=gui)
+        self.skills = Skills(self.world, seed=seed, time_limit=time_limit)
+        self.seen: dict[str, Pose] = {}
+        self.at: dict[str, str] = {h: "home" for h in self.world.arms}
+        self._grasp: dict[str, tuple[str, Any, Pose, Pose]] = {}  # hand -> (object, grasp, pose, grasp pose)
+        self._place: dict[str, tuple[str, Pose, str | None]] = {}  # hand -> (place, ee goal, onto)
+        self._let_go: dict[str, tuple[str, str | None]] = {}  # hand -> (object, onto) just released
+        self._facts: frozenset[Condition] | None = None
+        self.unit = "program"
+        self.log: list[str] = []
+
+    # --- state read from geometry -----------------------------------------------------------------
+
+    @property
+    def sim_time(self) -> float:
+        """Simulated seconds the physics ran (leaves one after the other)."""
+        return self.world.time
+
+    def places(self) -> dict[str, str]:
+        """Where every object is, read from geometry and contact: a place, the object under it, or a hand."""
+        from executor.observe import observe
+
+        return {name: node.place for name, node in observe(self.world).items()}
+
+    def facts(self) -> frozenset[Condition]:
+        """``at(O, place)``, ``on(O, object)``, ``holding(hand, O)`` from geometry; ``visible(O)`` for every
+        object no hand holds (the cameras see the whole table)."""
+        if self._facts is None:
+            out: set[Condition] = set()
+            for obj, where in self.places().items():
+                if where.endswith("_hand"):
+                    out.add(Condition("holding", (where[: -len("_hand")], obj)))
+                    continue
+                rel = "at" if where in self.scene.places else "on"
+                out.add(Condition(rel, (obj, where)))
+                out.add(Condition("visible", (obj,)))
+            self._facts = frozenset(out)
+        return self._facts
+
+    def uses(self, node: ProgramNode) -> None:
+        self.unit = node.id
+
+    def done(self, node: ProgramNode) -> None:
+        self._facts = None
+
+    # --- carrying out skill generators in the physics --------------------------------------------
+
+    def _carry(self, gen: Generator[Any, Any, Any]) -> Any:
+        """Run a skill generator to its end, stepping the physics for each action it yields."""
+        from executor.grasping import Fingers, Move, Wait
+
+        w = self.world
+        try:
+            action = gen.send(None)
+            while True:
+                t0 = w.time
+                if isinstance(action, Move):
+                    traj = action.traj
+                    while w.time - t0 < traj.duration + 0.15:
+                        q, qd = traj.sample(w.time - t0)
+                        w.set_arm_target(traj.hand, tuple(q), tuple(qd))
+                        w.step()
+                elif isinstance(action, Fingers):
+                    w.set_fingers(action.hand, action.width, action.force)
+                    w.settle(action.seconds)
+                elif isinstance(action, Wait):
+                    w.settle(action.seconds)
+                action = gen.send(None)
+        except StopIteration as stop:
+            return stop.value
+        except ExecutionFailure as exc:
+            raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
+
+    def _timed(self, gen: Generator[Any, Any, Any]) -> float:
+        t0 = self.world.time
+        self._carry(gen)
+        return self.world.time - t0
+
+    # --- the hardware abstractions (ProgramRobot) -----------------------------------------------------
+
+    def localise(self, obj: str, params: Mapping[str, str]) -> tuple[float, str]:
+        if obj not in self.world.bodies:
+            raise ProgramFailure(f"{obj} is not an object of the scene {self.scene.name}", self.unit)
+        try:
+            pose = self.skills.perceive(obj, self.unit)
+        except ExecutionFailure as exc:
+            raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
+        self.seen[obj] = pose
+        x, y, z = pose[0]
+        return self.target.duration("localise"), f"{obj}@{x:.3f},{y:.3f},{z:.3f}"
+
+    def open_hand(self, hand: str, params: Mapping[str, str]) -> float:
+        from executor.grasping import Fingers, Wait
+
+        held = self.skills.held(hand)
+
+        def gen() -> Generator[Any, Any, None]:
+            yield Fingers(hand, 0.08, 0.5 if held else 0.3)
+            if held:
+                self.world.detach(hand)
+                getattr(self.world, "reserved", {}).pop(held, None)
+                yield Wait(0.3)
+
+        if held:
+            place = self._place.pop(hand, None)
+            self._let_go[hand] = (held, place[2] if place else None)
+        return self._timed(gen())
+
+    def close_hand(self, hand: str, params: Mapping[str, str]) -> float:
+        from executor.grasping import Fingers
+        from executor.motion import compose, invert
+
+        obj = params.get("object", "")
+        pending = self._grasp.get(hand)
+        if pending is None or pending[0] != obj or self.at[hand] != obj:
+            raise ProgramFailure(f"the {hand} hand is at {self.at[hand]}, not at the grasp pose of {obj}",
+                                 self.unit)
+        def gen() -> Generator[Any, Any, None]:
+            yield Fingers(hand, 0.0, 0.7)
+
+        d = self._timed(gen())
+        left, right = self.world.finger_contacts(hand, obj)
+        if not (left and right):
+            raise ProgramFailure(f"GraspFailed: fingers of the {hand} hand touch {obj}: {left}, {right}", self.unit)
+        _, grasp, pose, gpose = pending
+        hold = self.world.attach(hand, obj, grasp.label)
+        hold.in_ee = compose(invert(gpose), pose)  # plan with the perceived relation, as Skills.pick does
+        self.skills.grasps.setdefault(self.unit, {})[hand] = f"{obj}:{grasp.label}"
+        return d
+
+    def move_arm(self, hand: str, goal: str, params: Mapping[str, str]) -> float:
+        if hand not in self.world.arms:
+            raise ProgramFailure(f"the robot {self.target.name} has no {hand} arm", self.unit)
+        if goal.startswith("waypoint:"):
+            return 0.0
+        if goal in ("safe", "home"):
+            d = self._timed(self.skills.go_home(hand, self.unit))
+            self.at[hand] = goal
+            return d
+        above = goal.startswith("above:")
+        name = goal.split(":", 1)[1] if above else goal
+        held = self.skills.held(hand)
+        if above:
+            if held is None and hand in self._let_go and self.at[hand] == name:
+                d = self._retreat(hand)
+            elif held is None:
+                d = self._pre_grasp(hand, name)
+            elif held == name:
+                d = self._lift(hand, held)
+            else:
+                d = self._above_spot(hand, held, name)
+            self.at[hand] = goal
+            return d
+        if held is None:
+            d = self._descend_to_grasp(hand, name)
+        else:
+            d = self._descend_to_spot(hand, held, name)
+        self.at[hand] = name
+        return d
+
+    def _pre_grasp(self, hand: str, obj: str) -> float:
+        from executor.grasping import choose_grasp
+
+        if obj not in self.seen:
+            raise ProgramFailure(f"the {hand} arm approaches {obj}, which nobody localised", self.unit)
+        pose = self.seen[obj]
+        rejected: list[str] = []
+        w = self.world
+
+        def gen() -> Generator[Any, Any, None]:
+            grasp, q_pre, _q, gpose = yield from self.skills._until_free(
+                hand, self.unit,
+                lambda: choose_grasp(w, hand, obj, pose, unit=self.unit, rng=self.skills.rng, rejected=rejected))
+            self._grasp[hand] = (obj, grasp, pose, gpose)
+            yield from self.skills.goto(hand, q_pre, self.unit)
+
+        self._let_go.pop(hand, None)
+        return self._timed(gen())
+
+    def _descend_to_grasp(self, hand: str, obj: str) -> float:
+        from executor.motion import interpolate_poses, offset
+        from executor.observe import support_of
+
+        pending = self._grasp.get(hand)
+        if pending is None or pending[0] != obj:
+            raise ProgramFailure(f"the {hand} arm moves to {obj} without a grasp chosen for it "
+                                 f"(move above:{obj} first)", self.unit)
+        w = self.world
+        gpose = pending[3]
+        support = support_of(w, w.bodies[obj].id)
+        allow = {obj, "table"} | ({support} if support else set())
+        return self._timed(self.skills.straight(
+            hand, interpolate_poses(offset(gpose, dz=0.1), gpose, 0.01), self.unit, allow=allow))
+
+    def _lift(self, hand: str, obj: str, dz: float = 0.12) -> float:
+        from executor.motion import interpolate_poses, offset
+
+        w = self.world
+        up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=dz), 0.02)
+        d = self._timed(self.skills.straight(hand, up, self.unit, allow={obj, "table"}, check=False))
+        try:
+            self.skills.check_held(hand, obj, self.unit)
+        except ExecutionFailure as exc:
+            raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
+        self._grasp.pop(hand, None)
+        return d
+
+    def _above_spot(self, hand: str, held: str, where: str) -> float:
+        from executor.failures import IKUnsolvable
+        from executor.motion import CollisionChecker, compose, invert, offset, solve_ik
+        from executor.world import HOME
+
+        w, s = self.world, self.skills
+        try:
+            spot, onto = s.spot_on(held, where, self.unit)
+        except ExecutionFailure as exc:
+            raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
+        ee_goal = compose(spot, invert(w.holds[hand].in_ee))
+        self._place[hand] = (where, ee_goal, onto)
+
+        def above() -> tuple[float, ...]:
+            checker = CollisionChecker(w, hand, held=held)
+            for dz in (0.12, 0.08, 0.05):  # lower when the arm cannot reach that high so far out
+                q = solve_ik(w, hand, offset(ee_goal, dz=dz), HOME, checker=checker, rng=s.rng)
+                if q is not None:
+                    return q
+            raise IKUnsolvable(f"cannot reach above {where} for {held} with the {hand} hand",
+                               unit=self.unit, obj=held)
+
+        def gen() -> Generator[Any, Any, None]:
+            q_pre = yield from s._until_free(hand, self.unit, above)
+            yield from s.goto(hand, q_pre, self.unit)
+            s.check_held(hand, held, self.unit)
+
+        return self._timed(gen())
+
+    def _descend_to_spot(self, hand: str, held: str, where: str) -> float:
+        from executor.motion import interpolate_poses, offset
+
+        pending = self._place.get(hand)
+        if pending is None or pending[0] != where:
+            raise ProgramFailure(f"the {hand} arm holds {held} down at {where} without a spot above it "
+                                 f"(move above:{where} first)", self.unit)
+        w = self.world
+        _, ee_goal, onto = pending
+        allow = {"table"} | ({onto} if onto else set())
+        down = interpolate_poses(w.ee_pose(hand), offset(ee_goal, dz=0.008), 0.01)
+        return self._timed(self.skills.straight(hand, down, self.unit, allow=allow))
+
+    def _retreat(self, hand: str) -> float:
+        from executor.motion import interpolate_poses, offset
+
+        w = self.world
+        obj, onto = self._let_go.pop(hand)
+        up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
+        allow = {"table", obj} | ({onto} if onto else set())
+        return self._timed(self.skills.straight(hand, up, self.unit, allow=allow, check=False))
+
+    def drive(self, to: str, params: Mapping[str, str]) -> float:
+        raise ProgramFailure(f"the robot {self.target.name} in the simulation stands on a fixed base: "
+                             f"it cannot drive to {to}", self.unit)
+
+    def say(self, text: str) -> float:
+        self.log.append(f"say: {text}")
+        return self.target.duration("say")
+
+    def display(self, text: str) -> float:
+        self.log.append(f"display: {text}")
+        return self.target.duration("display")
+
+    def allocate(self, resources: tuple[str, ...]) -> float:
+        return self.target.duration("allocate")
+
+    def release(self, resources: tuple[str, ...]) -> float:
+        return self.target.duration("release")
+
+    def locking(self, automatic: bool) -> float:
+        return self.target.duration("locking")
+
+    def wait(self, params: Mapping[str, str]) -> float:
+        return self.target.duration("wait")
+
+    def stop(self) -> float:
+        return self.target.duration("stop")
+
+    def close(self) -> None:
+        self.world.close()
+
+    def __enter__(self) -> PyBulletRobot:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def run_in_simulation(program: Program, scene: Scene | str, *, seed: int = 0, time_limit: float = 1.0,
+                      library: Mapping[str, Program] | None = None) -> tuple[ProgramRun, dict[str, str], float]:
+    """Run a compiled program on its target in a PyBullet world of ``scene`` (seed 002, VI.B).
+
+    Returns the run (its ``mismatches`` compare the program's ``post`` with facts read from
+    geometry), where every object ends up (from geometry) and the simulated seconds the physics ran.
+    """
+    with PyBulletRobot(scene, program.robot, seed=seed, time_limit=time_limit) as robot:
+        run = run_program(program, robot, library=library)
+        return run, robot.places(), robot.sim_time
+
+
+def _distance(a: Pose, b: Pose) -> float:
+    return math.dist(a[0], b[0])

@@ -1,0 +1,29 @@
+# Seed 002, VI.B (and seed 001, VI): laying the table with a plate, a saucer and a cup.  The
+# demonstrations (kb.demonstration.demonstrate_table_setting) take every object from the storage
+# and lay the plate and the saucer at the setting, the cup onto the saucer.  The storage lies near
+# the middle of the table so that the right arm alone (the one-armed "panda" target) reaches all of
+# it, and the left arm the plate.  The saucer is a small plate (the ontology has no Saucer class):
+# its geometry is given here, on top of kb/props.yaml's Plate entry.
+name: table-setting
+robot: dual-panda
+places:
+  storage: {center: [0.12, 0.56], size: [0.56, 0.20]}
+  setting: {center: [0.00, 0.31], size: [0.56, 0.20]}
+objects:
+  plate:  {type: Plate, place: storage, at: [0.00, 0.57]}
+  saucer:
+    type: Plate
+    place: storage
+    at: [0.20, 0.58]
+    mass: 0.2
+    parts:
+      - {cylinder: [0.06, 0.010], at: [0.0, 0.0, 0.005], color: [0.85, 0.9, 1.0, 1]}
+      - {ring: [0.06, 0.016, 0.007, 12], at: [0.0, 0.0, 0.008], color: [0.85, 0.9, 1.0, 1]}
+      - {box: [0.045, 0.045, 0.004], at: [0.08, 0.0, 0.016], color: [0.9, 0.9, 0.9, 1]}
+    marker: {id: 8, size: 0.032, at: [0.08, 0.0, 0.018]}
+    support: {at: [0.0, 0.0], z: 0.010}
+    inner_radius: 0.054
+    grasps:
+      - {at: [0.0, -0.057, 0.013], rpy: [180, 0, 0], priority: 2}
+      - {at: [-0.057, 0.0, 0.013], rpy: [180, 0, 90], priority: 1}
+  cup:    {type: Cup, place: storage, at: [0.32, 0.52]}

@@ -1,0 +1,39 @@
+"""Plan a FOON subgraph for one or two hands, exactly as a text recipe (seed 000, 3.1-3.3).
+
+The FOON graph becomes recipe instructions (:func:`kb.foon.translate`) and, unless a scene is
+given, a scene of its starting objects in storage (:func:`kb.foon.scene_for`); the planner then
+inserts the missing sub-units, assigns hands and schedules (:func:`reasoner.plan.plan_reading`),
+with FOON's extra main units (:func:`kb.foon.foon_unit_dir`) beside the shipped library.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from kb.foon import FoonGraph, FoonMapping, foon_unit_dir, map_to_ontology, scene_for, translate
+from kb.model import Plan
+from kb.scene import Robot, Scene
+from reasoner.plan import plan_reading
+from reasoner.solve import SolveOptions
+
+__all__ = ["plan_foon", "foon_reading"]
+
+
+def foon_reading(graph: FoonGraph, mapping: FoonMapping | None = None):
+    """The graph as a :class:`kb.recipe.Reading` (what ``sous plan --foon`` plans)."""
+    from kb.recipe import Reading
+
+    translation = translate(graph, mapping)
+    return Reading(translation.text, translation.instructions, ())
+
+
+def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot | str | None = None, *,
+              units: Sequence[str | Path] = (), hands: int | None = None,
+              options: SolveOptions | None = None) -> Plan:
+    """Complete and schedule a FOON subgraph (seed 000, 3.2-3.3); raise PlanningError with the
+    reason in domain words when no plan exists."""
+    mapping = map_to_ontology(graph)
+    reading = foon_reading(graph, mapping)
+    return plan_reading(reading, scene if scene is not None else scene_for(graph, mapping), robot,
+                        units=(foon_unit_dir(), *units), hands=hands, options=options)
