@@ -388,7 +388,10 @@ class _Runner:
             name = action.program or params.get("program", "")
             if name not in self.library:
                 raise ProgramFailure(f"{node.name}: no flexible program named {name!r} to call", node.id)
-            end = self.node(self.library[name].root, start)
+            called = self.library[name]
+            for var, value in called.database:  # the called program's environment model joins the global one
+                self.db.setdefault(var, value)
+            end = self.node(called.root, start)
             self.record(node, start, end)
             return end
         else:

@@ -16,7 +16,8 @@ Leaf commands (seed 002, III.B: "a command to one of the hardware abstractions")
   (:func:`executor.grasping.choose_grasp`, RRT-Connect there); ``O`` then the straight descent to
   the grasp pose; ``above:O`` while holding O is the lift; ``above:P`` while holding another object
   is the spot above its place P or the object P it goes onto (:meth:`Skills.spot_on`); ``P`` the
-  straight descent there; ``above:P`` after letting go at P the retreat; ``safe``/``home`` RRT-Connect
+  straight descent there; ``above:P`` after letting go at P the retreat (straight up, then home, as
+  :meth:`Skills.pick_and_place` ends, so that an idle arm never blocks a camera's view); ``safe``/``home`` RRT-Connect
   home.  ``waypoint:...`` goals (demonstrated intermediate moves with no robot meaning) take no time.
 - ``close_hand(O)``: close the gripper; O counts as held only when both fingers touch it.
 - ``say``, ``display``, ``allocate``, ``release``, ``locking``, ``wait``, ``stop``: no physics; the
@@ -233,8 +234,34 @@ class PyBulletRobot:
         self.at[hand] = name
         return d
 
+    def _above_with_descent(self, hand: str, goal: Pose, dzs: tuple[float, ...], checker: Any, down: Any,
+                            what: str) -> tuple[float, ...]:
+        """A configuration ``dz`` above ``goal`` from which the straight descent to it exists (IK from
+        near a joint limit may have none): seeds HOME, the arm's configuration, then random ones."""
+        from executor.failures import IKUnsolvable
+        from executor.motion import cartesian_path, interpolate_poses, offset, solve_ik
+        from executor.world import HOME
+
+        w = self.world
+        arm = w.arms[hand]
+        seeds = [HOME, w.arm_q(hand)] + [tuple(self.skills.rng.uniform(arm.lower, arm.upper)) for _ in range(8)]
+        for dz in dzs:
+            for seed in seeds:
+                q = solve_ik(w, hand, offset(goal, dz=dz), seed, checker=checker, restarts=0)
+                if q is None:
+                    continue
+                try:
+                    cartesian_path(w, hand, q, interpolate_poses(offset(goal, dz=dz), goal, 0.01), checker=down)
+                except IKUnsolvable:
+                    continue
+                return q
+        raise IKUnsolvable(f"cannot reach above {what} with the {hand} hand (or not straight down from there)",
+                           unit=self.unit, obj=what)
+
     def _pre_grasp(self, hand: str, obj: str) -> float:
         from executor.grasping import choose_grasp
+        from executor.motion import CollisionChecker
+        from executor.observe import support_of
 
         if obj not in self.seen:
             raise ProgramFailure(f"the {hand} arm approaches {obj}, which nobody localised", self.unit)
@@ -247,6 +274,10 @@ class PyBulletRobot:
                 hand, self.unit,
                 lambda: choose_grasp(w, hand, obj, pose, unit=self.unit, rng=self.skills.rng, rejected=rejected))
             self._grasp[hand] = (obj, grasp, pose, gpose)
+            support = support_of(w, w.bodies[obj].id)
+            allow = {obj, "table"} | ({support} if support else set())
+            q_pre = self._above_with_descent(hand, gpose, (0.1,), CollisionChecker(w, hand),
+                                             CollisionChecker(w, hand, allow=allow), obj)
             yield from self.skills.goto(hand, q_pre, self.unit)
 
         self._let_go.pop(hand, None)
@@ -281,9 +312,7 @@ class PyBulletRobot:
         return d
 
     def _above_spot(self, hand: str, held: str, where: str) -> float:
-        from executor.failures import IKUnsolvable
-        from executor.motion import CollisionChecker, compose, invert, offset, solve_ik
-        from executor.world import HOME
+        from executor.motion import CollisionChecker, compose, invert, offset
 
         w, s = self.world, self.skills
         try:
@@ -293,14 +322,12 @@ class PyBulletRobot:
         ee_goal = compose(spot, invert(w.holds[hand].in_ee))
         self._place[hand] = (where, ee_goal, onto)
 
+        allow = {"table"} | ({onto} if onto else set())
+
         def above() -> tuple[float, ...]:
-            checker = CollisionChecker(w, hand, held=held)
-            for dz in (0.12, 0.08, 0.05):  # lower when the arm cannot reach that high so far out
-                q = solve_ik(w, hand, offset(ee_goal, dz=dz), HOME, checker=checker, rng=s.rng)
-                if q is not None:
-                    return q
-            raise IKUnsolvable(f"cannot reach above {where} for {held} with the {hand} hand",
-                               unit=self.unit, obj=held)
+            return self._above_with_descent(hand, offset(ee_goal, dz=0.008), (0.112, 0.072, 0.042),
+                                            CollisionChecker(w, hand, held=held),
+                                            CollisionChecker(w, hand, held=held, allow=allow), where)
 
         def gen() -> Generator[Any, Any, None]:
             q_pre = yield from s._until_free(hand, self.unit, above)
@@ -329,7 +356,10 @@ class PyBulletRobot:
         obj, onto = self._let_go.pop(hand)
         up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
         allow = {"table", obj} | ({onto} if onto else set())
-        return self._timed(self.skills.straight(hand, up, self.unit, allow=allow, check=False))
+        t0 = self.world.time
+        self._carry(self.skills.straight(hand, up, self.unit, allow=allow, check=False))
+        self._carry(self.skills.go_home(hand, self.unit))
+        return self.world.time - t0
 
     def drive(self, to: str, params: Mapping[str, str]) -> float:
         raise ProgramFailure(f"the robot {self.target.name} in the simulation stands on a fixed base: "

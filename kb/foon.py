@@ -888,6 +888,30 @@ def _result_states(mapping: FoonMapping, before: FoonObject | None, after: FoonO
     return out
 
 
+def _class_of(mapping: FoonMapping, label: str) -> str:
+    """The ontology class of an object label; a label only named in an ingredient set is looked up
+    as a food."""
+    cls = mapping.ontology_class(label)
+    if cls is None:
+        found, parent = _terms().object(label, "Food")
+        cls = found or parent
+    return cls or "PhysicalObject"
+
+
+def _product_role(antecedent: Any, cls: str | None) -> str:
+    """Which role of an earlier instruction a mention of its product stands for, as the planner
+    resolves it (reasoner.plan: the role of the same class, else the first referring object role)."""
+    roles = [("object" if k == 0 else f"object{k + 1}", m) for k, m in enumerate(antecedent.objects)]
+    roles += [("tool", antecedent.tool), ("target", antecedent.target)]
+    for role, m in roles:
+        if m is not None and m.refers_to is None and m.cls == cls:
+            return role
+    for role, m in roles:
+        if m is not None and m.refers_to is not None and role.startswith("object"):
+            return role
+    return "object"
+
+
 def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTranslation:
     """Translate a FOON graph into recipe instructions for the sous planner (seed 000, 3.2: the
     main motions of the text become main units; FOON's own units are the recipe's steps).
@@ -920,7 +944,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
     needed: dict[str, FoonObject] = {}
 
     def cls_of(label: str) -> str:
-        return mapping.ontology_class(label) or "PhysicalObject"
+        return _class_of(mapping, label)
 
     def mention(label: str, start: int, product: bool) -> Mention:
         words = _norm(label).split(" ")
@@ -941,6 +965,13 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
             text += " and " if k else " "
             objs.append(mention(label, len(text), True))
             text += label
+        kept, seen = [], set()
+        for m in objs:  # two mentions of one earlier product are one object (the planner's pronouns)
+            key = (m.refers_to, _product_role(out[m.refers_to], m.cls)) if m.refers_to is not None else m.text
+            if key not in seen:
+                seen.add(key)
+                kept.append(m)
+        objs = kept
         tool_m = target_m = None
         if tool:
             text += " with "
@@ -983,8 +1014,9 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         makers = [made[o.label] for o in unit.inputs if o.label in made]
 
         def carry(unit: FoonUnit = unit, makers: list[int] = makers) -> None:
-            for o in unit.outputs:
-                if makers:
+            own = {o.label for o in unit.inputs} | {i for o in unit.inputs for i in o.ingredients}
+            for o in unit.outputs:  # a new product of a unit with no instruction: its inputs' maker
+                if makers and o.label not in own and o.label not in known:
                     made[o.label] = max(makers)
 
         if cls is not None and vocabulary.is_a(cls, "SubMotion"):
@@ -1029,18 +1061,22 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
             holders = [o.container for o in foods if o.container]
             holders += [o.label for o in inputs if o.ingredients and o not in foods]
             target = holders[0] if holders else None
+        changed = [o.label for o in inputs if o not in tools and o not in appliances
+                   and after.get(o.label) is not None and after[o.label] != o]
         objects = [o.label for o in (moved or foods)]
+        if not objects and motion in ("Open", "Cover"):  # a vessel opened or covered
+            objects = changed
         if not objects:  # the unit names only a container: what it holds
             objects = [i for o in inputs for i in o.ingredients if i in known or i in made]
         if not objects:  # what the unit changes (a jar it opens, a pan it heats)
-            objects = [o.label for o in inputs if o not in tools and o not in appliances
-                       and after.get(o.label) is not None and after[o.label] != o]
+            objects = changed
         if not objects:
             objects = [o.label for o in inputs if o not in tools and o not in appliances][:1]
         if target in objects:
             target = None
         sources = {o.container for o in moved}
-        tool = next((o.label for o in tools if o.label != target and o.label not in sources), None)
+        tool = next((o.label for o in tools if o.label != target and o.label not in sources
+                     and o.label not in objects), None)
         results = []
         for name in objects:
             before = next((o for o in inputs if o.label == name), None)
@@ -1067,8 +1103,11 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
                  group, tool, target, unit)
             for name in group:
                 made[name] = len(out) - 1
-        for o in unit.outputs:
-            made[o.label] = len(out) - 1
+        inputs_labels = {o.label for o in unit.inputs} | {i for o in unit.inputs for i in o.ingredients}
+        worked_food = any(_is(mapping, name, "Food", "Seasoning") for group in groups for name in group)
+        for o in unit.outputs:  # a new product refers to this instruction; what passes through keeps its maker
+            if o.label not in inputs_labels and (worked_food or o.label not in known):
+                made[o.label] = len(out) - 1
     return FoonTranslation(text, tuple(out), tuple(dropped), tuple(notes), tuple(unit_of),
                            tuple(needed.values()))
 
@@ -1122,7 +1161,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     firsts: dict[str, FoonObject] = {}
     for obj in graph.starting_objects:
         firsts.setdefault(obj.label, obj)
-    for obj in list(firsts.values()):
+    for obj in graph.starting_objects:
         for item in obj.ingredients:
             if item not in firsts and item != obj.label:
                 firsts[item] = FoonObject(item, (FoonState("in", related=obj.label),))
@@ -1131,7 +1170,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     if not any(_is(mapping, label, "Stove") for label in firsts):
         firsts["stove"] = FoonObject("stove", (FoonState("off"),))
     vocabulary = _terms().vocabulary
-    classes = {label: mapping.ontology_class(label) or "PhysicalObject" for label in firsts}
+    classes = {label: _class_of(mapping, label) for label in firsts}
     extra: dict[str, str] = {}  # label -> class: utensils the units use by default
     for ins in translate(graph, mapping).instructions:
         unit = _unit_of(ins.motion)
@@ -1170,7 +1209,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     storage: list[str] = []
     objects: list[SceneObject] = []
     for label, obj in firsts.items():
-        cls = classes.get(label) or mapping.ontology_class(label) or "PhysicalObject"
+        cls = classes.get(label) or _class_of(mapping, label)
         if label in inside:
             objects.append(SceneObject(names[label], cls, names[inside[label]], states_of(obj),
                                        props={"foon_label": label}))
@@ -1183,7 +1222,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     for side, labels in sides.items():
         for label, at in zip(labels, _grid(len(labels), *_PLACES[side]), strict=True):
             obj = firsts[label]
-            cls = classes.get(label) or mapping.ontology_class(label) or "PhysicalObject"
+            cls = classes.get(label) or _class_of(mapping, label)
             objects.append(SceneObject(names[label], cls, side, states_of(obj), at,
                                        props={"foon_label": label}))
     places = {n: Place(n, c, s) for n, (c, s) in _PLACES.items()}

@@ -127,13 +127,15 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
     by = _index(solution.atoms)
     world = _World(by, hands, types)
     steps, times = schedule(solution.atoms)
-    step_of = {str(a): t for t, a in zip(sorted(times), steps, strict=True)}
+    # one entry per step: the same unit (grasp the knife) may run at several steps
+    step_list = [(str(a), t) for t, a in zip(sorted(times), steps, strict=True)]
+    occurring = {a for a, _ in step_list}
 
     facts_of: dict[str, dict[str, list[clingo.Symbol]]] = defaultdict(lambda: defaultdict(list))
     for key in ("motion", "acting", "support", "uses", "pre", "add", "main_of"):
         for s in by[(key, 2)]:
             action = str(s.arguments[0])
-            if action in step_of:
+            if action in occurring:
                 facts_of[action][key].append(s.arguments[1])
 
     roles: dict[str, dict[str, str]] = defaultdict(dict)
@@ -151,9 +153,9 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
         return t if t > 0 else None
 
     # a sub-unit is recorded for the first main unit it serves, else for the first unit it serves
-    is_main = {t: bool(facts_of[a]["main_of"]) for a, t in step_of.items()}
+    is_main = {t: bool(facts_of[a]["main_of"]) for a, t in step_list}
     needed_by: dict[int, tuple[int, clingo.Symbol]] = {}
-    for action, t in sorted(step_of.items(), key=lambda p: p[1]):
+    for action, t in step_list:
         for fluent in facts_of[action]["pre"]:
             origin = established_by(fluent, t)
             if origin is None:
@@ -164,7 +166,7 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
     horizon = max(times, default=0)
     ids = {t: f"u{i + 1}" for i, t in enumerate(sorted(times, key=lambda t: (times[t][0], t)))}
     units: list[FunctionalUnit] = []
-    for action, t in step_of.items():
+    for action, t in step_list:
         facts = facts_of[action]
         motion = name_of(facts["motion"][0])
         acting = name_of(facts["acting"][0])

@@ -732,9 +732,15 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     model: list[Any] = []
     ctl.solve(on_model=lambda m: model.extend(m.symbols(shown=True)))
     by: dict[str, list[Any]] = {}
+    printed: dict[Any, str] = {}  # each argument symbol printed once (node ids and names repeat)
     for sym in model:
-        name, args = _term_args(str(sym))
-        by.setdefault(name, []).append(args)
+        args = []
+        for a in sym.arguments:
+            text = printed.get(a)
+            if text is None:
+                text = printed[a] = str(a)
+            args.append(text)
+        by.setdefault(sym.name, []).append(args)
     classes = {a[0]: a[1] for a in by.get("rule", [])}
     deps = tuple(sorted((a[0], a[1]) for a in by.get("depends_on", [])))
     consumes = tuple(sorted((a[0], a[1]) for a in by.get("consumes", [])))

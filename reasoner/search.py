@@ -8,6 +8,7 @@ checks are added as program parts.  Clingo symbols stay inside the reasoner.
 
 from __future__ import annotations
 
+import functools
 import os
 import time
 from collections.abc import Sequence
@@ -19,11 +20,19 @@ from clingodl import ClingoDLTheory
 
 from reasoner.library import UnitLibrary
 
-__all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions"]
+__all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
 
+@functools.cache
 def _encoding(name: str) -> str:
     return (resources.files("reasoner") / "encoding" / name).read_text(encoding="utf-8")
+
+
+@functools.cache
+def _timing_ast() -> tuple[clingo.ast.AST, ...]:
+    statements: list[clingo.ast.AST] = []
+    clingo.ast.parse_string(_encoding("timing.lp"), statements.append)
+    return tuple(statements)
 
 
 class Search:
@@ -36,10 +45,14 @@ class Search:
         self.ctl = clingo.Control(args, logger=lambda code, msg: None)
         self.theory = ClingoDLTheory()
         self.theory.register(self.ctl)
+        # only timing.lp has theory atoms that clingo-dl rewrites; the rest is added as text
         with clingo.ast.ProgramBuilder(self.ctl) as builder:
-            for text in [_encoding("planning.lp"), _encoding("timing.lp"),
-                         *(t for _, t in library.program()), "\n".join(facts)]:
-                clingo.ast.parse_string(text, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+            for stm in _timing_ast():
+                self.theory.rewrite_ast(stm, builder.add)
+        self.ctl.add("base", [], _encoding("planning.lp"))
+        for _, text in library.program():
+            self.ctl.add("base", [], text)
+        self.ctl.add("base", [], "\n".join(facts))
         self.horizon = 0
         self.started = time.monotonic()
         self.solves = 0
@@ -88,6 +101,20 @@ class Search:
             self.ctl.assign_external(symbol, None)
         return [(symbol, True) for symbol in found]
 
+    def full_atoms(self, shown: list[clingo.Symbol]) -> list[clingo.Symbol]:
+        """Every atom of the plan the shown atoms describe (its steps fixed), for building the plan."""
+        occ = {s.arguments[1].number: s.arguments[0] for s in shown if s.name == "occ"}
+        fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in occ.items()]
+        fixed += [(clingo.Function("busy", [clingo.Number(t)]), False)
+                  for t in range(1, self.horizon + 1) if t not in occ]
+        self.ctl.configuration.solve.opt_mode = "ignore"
+        self.set_bound(None)
+        found: list[list[clingo.Symbol]] = []
+        result = self.ctl.solve(assumptions=fixed, on_model=lambda m: found.append(list(m.symbols(atoms=True))))
+        if not found:
+            raise RuntimeError(f"the plan found before does not hold again ({result}); this is a bug")
+        return found[0]
+
     def settle(self, kind: str) -> None:
         """From now on require the check/1 externals of one kind (they were assumptions so far)."""
         for symbol, _ in self.assumptions(kind):
@@ -112,11 +139,12 @@ class Search:
         core: list[int] = []
 
         def on_model(model: clingo.Model) -> None:
-            last.append(list(model.symbols(atoms=True)))
+            last.append(list(model.symbols(shown=True)))
 
         self.solves += 1
         t0 = time.monotonic()
-        budget = max(min(self.remaining(), budget or self.remaining()), 0.05)
+        # an explicit budget is the caller's to choose; otherwise the search's own time is left
+        budget = max(budget if budget is not None else self.remaining(), 0.05)
         with self.ctl.solve(assumptions=list(assumptions), on_model=on_model, async_=True) as handle:
             finished = handle.wait(budget)
             if not finished:
@@ -138,10 +166,11 @@ class Search:
         return ("unsat", None, core_symbols)
 
 
-def implied_instructions(library: UnitLibrary, facts: list[str]) -> list[str]:
+def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.Symbol, list[str]]:
     """Facts for the main units the text implies (seed 000, 4.2: heating oil in a pan also pours
     the oil in and turns the stove on): for every input node of a text unit that some motion
-    ``establishes``, an instruction ``implied(M, ...)`` of that motion with its roles given.
+    ``establishes``, an instruction ``implied(M, ...)`` of that motion with its roles given --
+    by the text instruction that needs it.
 
     Found in a first grounding of the text's own units, so that the planning program gets them
     as facts (implied units answer only the text's needs; they do not chain).
@@ -154,27 +183,38 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> list[str]:
     ctl.ground([("base", [])])
     establishes = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("establishes", 2)]
     objects = {a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("object", 1)}
-    wanted = [a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("wanted_by_text", 1)]
-    implied: list[str] = []
+    wanted = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("wanted_by_text", 2)]
+    implied: dict[clingo.Symbol, set[str]] = {}
     for motion, effect in establishes:
-        for fluent in wanted:
+        for index, fluent in wanted:
             if effect.name == "state" and fluent.name == "state" and effect.arguments[1] == fluent.arguments[1]:
                 obj = fluent.arguments[0]
                 ins = clingo.Function("implied", [motion, obj])
-                implied += [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{obj})."]
+                implied.setdefault(index, set()).update(
+                    [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{obj})."])
             elif effect.name == "on" and fluent.name == "at" and fluent.arguments[1] in objects:
                 first, second = fluent.arguments
                 ins = clingo.Function("implied", [motion, first, second])
-                implied += [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{first}).",
-                            f"given({ins},{effect.arguments[1]},{second})."]
-    return sorted(set(implied))
+                implied.setdefault(index, set()).update(
+                    [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{first}).",
+                     f"given({ins},{effect.arguments[1]},{second})."])
+    return {index: sorted(found) for index, found in implied.items()}
 
 
-def _durations(atoms: list[clingo.Symbol]) -> dict[str, int]:
-    return {str(s.arguments[0]): s.arguments[1].number for s in atoms
-            if s.name == "duration" and len(s.arguments) == 2
-            and s.arguments[0].type == clingo.SymbolType.Function
-            and s.arguments[1].type == clingo.SymbolType.Number}
+def all_implied(implied: dict[clingo.Symbol, list[str]]) -> list[str]:
+    return sorted({f for found in implied.values() for f in found})
+
+
+def _durations(atoms: list[clingo.Symbol]) -> dict[int, int]:
+    """Seconds of the unit of each step: from the shown step_duration/2, or from a full model."""
+    shown = {s.arguments[0].number: s.arguments[1].number for s in atoms
+             if s.name == "step_duration" and len(s.arguments) == 2}
+    if shown:
+        return shown
+    of_action = {str(s.arguments[0]): s.arguments[1].number for s in atoms
+                 if s.name == "duration" and len(s.arguments) == 2 and s.arguments[1].type == clingo.SymbolType.Number}
+    return {s.arguments[1].number: of_action[str(s.arguments[0])] for s in atoms
+            if s.name == "occ" and len(s.arguments) == 2}
 
 
 def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
@@ -194,7 +234,7 @@ def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
     for t, action in occ:
         resources_ = used.get(t, set())
         start = max((last_end.get(r, 0) for r in resources_), default=0)
-        end = start + durations[str(action)]
+        end = start + durations[t]
         for r in resources_:
             last_end[r] = end
         times[t] = (start, end)

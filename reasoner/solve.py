@@ -27,7 +27,7 @@ import clingo
 from kb.model import PlanningError
 from reasoner.bounds import resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
-from reasoner.search import Search, implied_instructions, makespan_of, schedule
+from reasoner.search import Search, all_implied, implied_instructions, makespan_of, schedule
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
 
@@ -73,7 +73,7 @@ def _first_plan(search: Search, max_steps: int, budget: float) -> tuple[str, lis
     while search.horizon < max_steps and search.remaining() > 0 and time.monotonic() < deadline:
         search.add_step()
         status, best, core = search.solve(search.assumptions("done"),
-                                          budget=min(step_budget, deadline - time.monotonic()))
+                                          budget=min(step_budget, deadline - time.monotonic(), search.remaining()))
         if status in ("sat", "optimal"):
             return status, best, core, units_proven
         best = None
@@ -86,37 +86,44 @@ def _first_plan(search: Search, max_steps: int, budget: float) -> tuple[str, lis
     return status, best, core, units_proven
 
 
-def _from_stages(library: UnitLibrary, facts: list[str], instructions, options: SolveOptions, explain,
-                 budget: float) -> tuple[Search, list[clingo.Symbol]]:
-    """Build a plan stage by stage (reasoner.staged), then load it into a full search that it
-    guides (hint/2 with the domain heuristic) and that can improve on it."""
-    from reasoner.staged import canonical_order, plan_by_stages
+def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Symbol, list[str]], instructions,
+                 options: SolveOptions, explain, budget: float):
+    """A plan built stage by stage (reasoner.staged), as a Solution's atoms."""
+    from reasoner.staged import plan_by_stages
 
     static = [f for f in facts if not f.startswith(("init(", "text(", "instruction(", "mention(", "same_object(",
                                                       "param("))]
     initial = [f for f in facts if f.startswith("init(")]
-    stages = plan_by_stages(library, static, initial, instructions, time_limit=budget,
-                            hands_free_at_end=options.hands_free_at_end, explain=explain)
-    probe = Search(library, facts + implied_instructions(library, facts), time_limit=1.0,
-                   hands_free_at_end=options.hands_free_at_end)
-    probe.ground_base()
-    key = {str(a): k for k, a in enumerate(probe.actions)}
+    return plan_by_stages(library, static, initial, instructions, implied, time_limit=budget,
+                          hands_free_at_end=options.hands_free_at_end, explain=explain)
+
+
+def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[str, int], options: SolveOptions,
+                    time_limit: float) -> Search | None:
+    """Load a stage-by-stage plan into the full search, which it guides (hint/2 with the domain
+    heuristic), so that the search can improve on it; None when it does not fit in the time."""
+    from reasoner.staged import canonical_order
+
     sequence = canonical_order(stages, key)
     hints = [f"hint({a},{t})." for t, a in enumerate(sequence, start=1)]
-    search = Search(library, facts + implied_instructions(library, facts) + hints,
-                    time_limit=max(options.time_limit - budget, 1.0),
+    search = Search(library, facts + hints, time_limit=time_limit,
                     hands_free_at_end=options.hands_free_at_end, heuristic=True)
     search.ground_base()
     search.settle("filled")
     for _ in sequence:
+        if search.remaining() <= 0:
+            return None
         search.add_step()
     search.settle("done")
     fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(sequence, start=1)]
-    status, atoms, _ = search.solve(fixed)
+    status, atoms, _ = search.solve(fixed, budget=max(search.remaining(), 1.0))
     if atoms is None:
+        if status == "timeout":
+            return None
         raise RuntimeError(f"the stage-by-stage plan does not hold in the full program ({status}); "
                            "this is a bug in the encoding")
-    return search, atoms
+    search.incumbent = atoms
+    return search
 
 
 def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_work: int, hands: int,
@@ -130,8 +137,9 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_wor
     """
     text_instructions = len(instructions)
     started = time.monotonic()
-    search = Search(library, facts + implied_instructions(library, facts), time_limit=options.time_limit,
-                    hands_free_at_end=options.hands_free_at_end)
+    implied = implied_instructions(library, facts)
+    facts = facts + all_implied(implied)
+    search = Search(library, facts, time_limit=options.time_limit, hands_free_at_end=options.hands_free_at_end)
     search.ground_base()
     status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
     if status == "unsat":
@@ -160,8 +168,23 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_wor
         if left <= 0.5:
             raise PlanningError(f"no plan found within the time limit of {options.time_limit:.0f} s "
                                 f"({search.horizon} units tried); raise --time-limit")
-        search, best = _from_stages(library, facts, instructions, options, explain, budget=left * 0.6)
+        stages = _from_stages(library, facts, implied, instructions, options, explain, budget=left * 0.5)
         units_proven, strategy = False, "stages"
+        key = {str(a): k for k, a in enumerate(search.actions)}
+        left = options.time_limit - (time.monotonic() - started)
+        improved = None
+        if left > 1.0 and all(str(a) in key for a in stages.sequence):
+            improved = _improve_stages(library, facts, stages, key, options, left)
+        if improved is None:
+            span = stages.makespan
+            return Solution(
+                steps=stages.sequence, atoms=stages.atoms, horizon=len(stages.sequence), makespan=span,
+                optimal=False, lower_bound=min(span, relaxed_bound),
+                stats={"solves": search.solves, "min_units": None, "horizon": len(stages.sequence),
+                       "strategy": "stages", "seconds": round(time.monotonic() - started, 3),
+                       "actions": len(search.actions)})
+        search, best = improved, improved.incumbent
+        strategy = "stages+search"
     else:
         search.settle("done")
     min_units = search.horizon if units_proven else None
@@ -210,7 +233,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_wor
     steps, _ = schedule(best)
     return Solution(
         steps=steps,
-        atoms=best,
+        atoms=search.full_atoms(best),
         horizon=best_horizon,
         makespan=makespan_of(best),
         optimal=optimal,

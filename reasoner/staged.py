@@ -18,18 +18,51 @@ import clingo
 from kb.model import PlanningError
 from reasoner.facts import InstructionFacts, instruction_facts
 from reasoner.library import UnitLibrary
-from reasoner.search import Search, implied_instructions, makespan_of, schedule, used_by_step
+from reasoner.search import Search, schedule, used_by_step
 
-__all__ = ["Stages", "plan_by_stages"]
+__all__ = ["Stages", "plan_by_stages", "canonical_order"]
+
+_STAGE_STEPS = 12
+"""The most units one instruction may need (its sub-units and implied main units included)."""
 
 
 @dataclass
 class Stages:
-    """The units found stage by stage, in order, with what each step touches and its makespan."""
+    """The units found stage by stage, in order, with what each step touches, the makespan, and
+    the atoms of the whole plan (each stage's steps shifted after the earlier stages')."""
 
     sequence: list[clingo.Symbol]
     used: list[frozenset[str]]
     makespan: int
+    atoms: list[clingo.Symbol]
+
+
+_STEPPED = {"occ", "used", "holds"}
+_STATIC = {"action", "motion", "acting", "support", "uses", "pre", "add", "del", "main_of", "role", "duration"}
+
+
+def _shifted(atoms: list[clingo.Symbol], offset: int, last: int, first_stage: bool) -> list[clingo.Symbol]:
+    """A stage's atoms as part of the whole plan: steps 1..last become offset+1..offset+last."""
+    out = []
+    for s in atoms:
+        if s.type != clingo.SymbolType.Function:
+            continue
+        if s.name in _STATIC:
+            out.append(s)
+            continue
+        if s.name not in _STEPPED or len(s.arguments) != 2:
+            continue
+        t = s.arguments[1].number
+        if t > last or (t == 0 and not first_stage):
+            continue
+        out.append(clingo.Function(s.name, [s.arguments[0], clingo.Number(t + offset)]))
+    return out
+
+
+def _stage_end(atoms: list[clingo.Symbol], ready: dict[str, int]) -> int:
+    """When the stage's last unit ends (what its bound constrains), given what is busy before."""
+    _, times = schedule(atoms, ready)
+    return max((end for _, end in times.values()), default=0)
 
 
 def _state_facts(atoms: list[clingo.Symbol], horizon: int) -> list[str]:
@@ -39,9 +72,11 @@ def _state_facts(atoms: list[clingo.Symbol], horizon: int) -> list[str]:
 
 
 def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
-                   instructions: Sequence[InstructionFacts], *, time_limit: float, hands_free_at_end: bool,
-                   explain: Callable[[list[clingo.Symbol], str, clingo.Control], str]) -> Stages:
-    """Plan the instructions in text order, each completed and scheduled given the earlier ones.
+                   instructions: Sequence[InstructionFacts], implied: dict[clingo.Symbol, list[str]], *,
+                   time_limit: float, hands_free_at_end: bool,
+                   explain: Callable[[list[clingo.Symbol], str, clingo.Control], str], window: int = 2) -> Stages:
+    """Plan the instructions in text order, ``window`` at a time, each stage completed and scheduled
+    given the earlier ones.
 
     Raises PlanningError (with the program's explanation) when a stage has no plan.
     """
@@ -51,13 +86,16 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
     ready: dict[str, int] = {}
     sequence: list[clingo.Symbol] = []
     used: list[frozenset[str]] = []
-    for position, ins in enumerate(instructions):
-        last = position == len(instructions) - 1
+    whole: dict[str, clingo.Symbol] = {}
+    groups = [list(instructions[k:k + window]) for k in range(0, len(instructions), window)]
+    for position, group in enumerate(groups):
+        last = position == len(groups) - 1
         left = time_limit - (time.monotonic() - started)
-        budget = max(0.3, left / (len(instructions) - position))
-        facts = (static + state + roles + instruction_facts([ins])
-                 + [f"ready({r},{v})." for r, v in sorted(ready.items())])
-        search = Search(library, facts + implied_instructions(library, facts), time_limit=budget,
+        budget = max(1.0, left / (len(groups) - position))
+        facts = (static + state + roles + instruction_facts(group)
+                 + [f"ready({r},{v})." for r, v in sorted(ready.items())]
+                 + [f for ins in group for f in implied.get(clingo.Number(ins.index), [])])
+        search = Search(library, sorted(set(facts), key=facts.index), time_limit=budget,
                         hands_free_at_end=last and hands_free_at_end)
         search.ground_base()
         status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
@@ -65,30 +103,34 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
             raise PlanningError(explain(core, "filled", search.ctl))
         search.settle("filled")
         atoms = None
-        while search.horizon < 12 and search.remaining() > 0:
+        while search.horizon < _STAGE_STEPS * len(group) and search.remaining() > 0:
             search.add_step()
             status, atoms, core = search.solve(search.assumptions("done"))
             if status in ("sat", "optimal"):
                 break
             atoms = None
         if atoms is None:
-            if status == "unsat":
+            if status == "unsat" and search.horizon >= _STAGE_STEPS * len(group):
                 raise PlanningError(explain(search.minimal_core(core), "done", search.ctl))
-            raise PlanningError(f"no plan found for instruction {ins.index + 1} ({ins.motion}) within "
-                                f"{budget:.1f} s; raise --time-limit")
+            raise PlanningError(f"no plan found for instructions {group[0].index + 1}-{group[-1].index + 1} "
+                                f"within {budget:.1f} s; raise --time-limit")
         search.settle("done")
-        # tighten this stage's end, then prefer fewer units and the nearer hand
-        span = makespan_of(atoms, ready)
-        while search.remaining() > 0:
-            search.set_bound(span - 1)
+        # tighten this stage's end (bisection on the bound), then prefer fewer units and the nearer hand
+        low, span = 0, _stage_end(atoms, ready)
+        while low < span and search.remaining() > 0:
+            middle = (low + span) // 2
+            search.set_bound(middle)
             status, better, _ = search.solve()
-            if status != "sat" or better is None:
+            if status == "sat" and better is not None:
+                atoms, span = better, _stage_end(better, ready)
+            elif status == "unsat":
+                low = middle + 1
+            else:
                 break
-            atoms, span = better, makespan_of(better, ready)
         if search.remaining() > 0:
             search.set_bound(span)
             _, better, _ = search.solve(optimise=True)
-            if better is not None and makespan_of(better, ready) <= span:
+            if better is not None and _stage_end(better, ready) <= span:
                 atoms = better
         steps, times = schedule(atoms, ready)
         step_used = used_by_step(atoms)
@@ -98,9 +140,13 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
             for r in step_used.get(t, ()):
                 ready[r] = max(ready.get(r, 0), times[t][1])
         horizon = max(times, default=0)
-        state = _state_facts(atoms, horizon) if horizon else state
-        roles += [f"{s}." for s in atoms if s.name == "role" and s.arguments[0] == clingo.Number(ins.index)]
-    return Stages(sequence, used, max(ready.values(), default=0))
+        full = search.full_atoms(atoms)
+        for symbol in _shifted(full, len(sequence) - len(steps), horizon, position == 0):
+            whole.setdefault(str(symbol), symbol)
+        state = _state_facts(full, horizon) if horizon else state
+        indices = {clingo.Number(ins.index) for ins in group}
+        roles += [f"{s}." for s in full if s.name == "role" and s.arguments[0] in indices]
+    return Stages(sequence, used, max(ready.values(), default=0), list(whole.values()))
 
 
 def canonical_order(stages: Stages, key: dict[str, int]) -> list[clingo.Symbol]:

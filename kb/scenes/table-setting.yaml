@@ -1,20 +1,21 @@
 # Seed 002, VI.B (and seed 001, VI): laying the table with a plate, a saucer and a cup.  The
 # demonstrations (kb.demonstration.demonstrate_table_setting) take every object from the storage
 # and lay the plate and the saucer at the setting, the cup onto the saucer.  The storage lies near
-# the middle of the table so that the right arm alone (the one-armed "panda" target) reaches all of
-# it, and the left arm the plate.  The saucer is a small plate (the ontology has no Saucer class):
+# the robot in the middle of the table, so that the right arm alone (the one-armed "panda" target)
+# reaches all of it and the left arm the plate; the setting lies behind it, nearer the cameras, so
+# that an arm carrying something from the storage does not hide the setting from them.  The saucer is a small plate (the ontology has no Saucer class):
 # its geometry is given here, on top of kb/props.yaml's Plate entry.
 name: table-setting
 robot: dual-panda
 places:
-  storage: {center: [0.12, 0.56], size: [0.56, 0.20]}
-  setting: {center: [0.00, 0.31], size: [0.56, 0.20]}
+  storage: {center: [0.12, 0.25], size: [0.56, 0.14]}
+  setting: {center: [0.14, 0.51], size: [0.50, 0.16]}
 objects:
-  plate:  {type: Plate, place: storage, at: [0.00, 0.57]}
+  plate:  {type: Plate, place: storage, at: [0.00, 0.28]}
   saucer:
     type: Plate
     place: storage
-    at: [0.20, 0.58]
+    at: [0.20, 0.26]
     mass: 0.2
     parts:
       - {cylinder: [0.06, 0.010], at: [0.0, 0.0, 0.005], color: [0.85, 0.9, 1.0, 1]}
@@ -26,4 +27,4 @@ objects:
     grasps:
       - {at: [0.0, -0.057, 0.013], rpy: [180, 0, 0], priority: 2}
       - {at: [-0.057, 0.0, 0.013], rpy: [180, 0, 90], priority: 1}
-  cup:    {type: Cup, place: storage, at: [0.32, 0.52]}
+  cup:    {type: Cup, place: storage, at: [0.33, 0.29]}

@@ -40,9 +40,9 @@
 
 % --- implied main units (seed 000, 4.2: "heat oil in a frying pan" also pours the oil and
 % turns the stove on) come in as facts instruction(implied(...),M) and given(I,R,O): the driver
-% derives them from wanted_by_text/1 and establishes/2 in a first grounding (see solve.py),
+% derives them from wanted_by_text/2 and establishes/2 in a first grounding (see solve.py),
 % so that they are facts here and the roles below ground without recursion through negation.
-wanted_by_text(F) :- pre(main(I,H,S),F), text(I).
+wanted_by_text(I,F) :- pre(main(I,H,S),F), text(I).
 
 % --- roles: which scene object fills each role of each instruction --------------------
 needs(I,R,C) :- mention(I,R,C).

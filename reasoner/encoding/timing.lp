@@ -11,7 +11,12 @@
 % Symmetry: two neighbouring steps that touch nothing in common may be swapped without changing
 % the schedule; only the order with the smaller key first is kept.
 
+% What the search reports of each model (the rest is read once, for the best plan):
+#show occ/2.
+#show used/2.
+
 #program step(t).
+#show step_duration(t,D) : occ(A,t), duration(A,D).
 &diff{ 0 - s(t) } <= 0 :- busy(t).
 % a resource still busy from earlier work (a plan built stage by stage) is free from time V on
 &diff{ 0 - s(t) } <= -V :- used(R,t), ready(R,V).

@@ -112,3 +112,29 @@ def test_cli_compile_then_run_program(tmp_path, capsys):
     assert main(["run-program", str(path), "--robot", "dual-panda"]) == 2
     assert "compiled for panda, not dual-panda" in capsys.readouterr().err
     assert main(["run-program", str(path), "--hide", "plate"]) == 1
+
+
+def test_a_call_leaf_runs_another_flexible_program():
+    # seed 002, III.B: a leaf holds an action or "the execution command and parameters for another
+    # flexible program"; the caller ends when the called program's notification returns
+    from kb.program import Action, Program, ProgramNode, Seat
+
+    callee = compile_program(generated_macro("pick and place", 38), "dual-panda")
+    call = ProgramNode("c1", f"run {callee.name}", "call",
+                       action=Action("call", (("program", callee.name),), callee.name))
+    say = ProgramNode("c2", "say 'done'", "say", action=Action("say", (("text", "done"),)), resources=("speaker",))
+    root = ProgramNode("c0", "caller", "program", seats=(Seat((call,), 0), Seat((say,), 1)))
+    caller = Program("caller", "dual-panda", root, pre=callee.pre, post=callee.post)
+    alone = run_program(callee)
+    run = run_program(caller, SymbolicRobot("dual-panda", callee.pre), library={callee.name: callee})
+    assert run.success, run.message
+    assert Condition("at", ("cup", "setting")) in run.facts
+    # every leaf of the called program ran, then the caller's next seat
+    called = [s for s in run.steps if s.node not in ("c1", "c2")]
+    assert [s.node for s in called] == [s.node for s in alone.steps]
+    by_node = {s.node: s for s in run.steps}
+    assert by_node["c1"].start == 0.0 and by_node["c1"].end == pytest.approx(alone.time)
+    assert by_node["c2"].start == pytest.approx(alone.time)
+    # an unknown program is a failure of the call leaf, not a crash
+    missing = run_program(caller, SymbolicRobot("dual-panda", callee.pre))
+    assert missing.status == "failed" and missing.failed_node == "c1"
