@@ -30,7 +30,8 @@ VEGETABLES = ["potato", "carrot", "onion", "tomato", "garlic", "cucumber", "zucc
 PEELED = {"potato", "carrot", "onion", "garlic", "cucumber"}
 CUTS = ["Cut the {v} into slices.", "Chop the {v}.", "Dice the {v}.", "Cut the {v} into half."]
 CONTAINERS = ["pot", "bowl", "mixing bowl", "plate"]
-LIMITS = {5: 10.0, 10: 10.0, 20: 5.0, 40: 30.0}
+LIMITS = {5: 10.0, 10: 10.0, 20: 4.0, 40: 25.0}
+"""Solver time limits (s) per size, set so that parse+plan stays inside the issue's targets."""
 
 
 def generated_recipe(size: int, seed: int = 0) -> str:

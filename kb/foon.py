@@ -795,6 +795,9 @@ def _unit_motions() -> frozenset[str]:
     return frozenset(found)
 
 
+_COOKERS = ("Stove", "Oven", "BarbecueGrill", "Toaster", "SlowCooker", "WaffleIron")
+"""Appliances that heat: they stand at the stove place of a generated scene."""
+
 _GENERIC = {"physical_object", "container", "food", "seasoning", "appliance"}
 
 
@@ -942,6 +945,30 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
     for o in graph.starting_objects:
         known.update(o.ingredients)
     needed: dict[str, FoonObject] = {}
+    switched: dict[str, str] = {}  # appliance -> on/off, as the instructions leave it
+    where: dict[str, str] = {}  # object -> the object it is in or on, as the units leave it
+
+    def locate(objs: Iterable[FoonObject]) -> None:
+        for o in objs:
+            if o.container:
+                where[o.label] = o.container
+            for item in o.ingredients:
+                if item != o.label:
+                    where[item] = o.label
+
+    def vessel(label: str | None) -> str | None:
+        """A landing place that is a food (dressing on the carrots) stands for the container it is in."""
+        seen = set()
+        while label is not None and label not in seen and _is(mapping, label, "Food", "Seasoning"):
+            seen.add(label)
+            label = where.get(label)
+        return None if label in seen else label
+
+    locate(graph.starting_objects)
+    for o in graph.starting_objects:
+        if _is(mapping, o.label, "Appliance"):
+            names = {mapping.states.get(x, _snake(x)) for x in o.state_labels}
+            switched.setdefault(o.label, "on" if "on" in names else "off")
 
     def cls_of(label: str) -> str:
         return _class_of(mapping, label)
@@ -988,7 +1015,10 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         unit_of.append(unit.line)
         text += "\n"
 
+    previous: tuple[FoonObject, ...] = ()
     for unit in graph.units:
+        locate(previous)
+        previous = unit.outputs
         label = unit.motion.label.rstrip("*").strip()
         after = {}
         for o in unit.outputs:
@@ -997,6 +1027,10 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         appliances = [o for o in inputs if _is(mapping, o.label, "Appliance")]
         tools = [o for o in inputs if _is(mapping, o.label, "Tool")]
         foods = [o for o in inputs if _is(mapping, o.label, "Food", "Seasoning")]
+        medium = [o for o in foods if any(st.label == "from" and st.related and
+                                          _is(mapping, st.related, "Appliance") for st in o.states)]
+        if medium and len(foods) > len(medium):  # rinsing under the tap: the water is no ingredient
+            foods = [o for o in foods if o not in medium]
         moved = [o for o in foods if after.get(o.label) is not None and after[o.label].container
                  and after[o.label].container != o.container]
         into: dict[str, str] = {}  # food -> the output container that now holds it (contains {...})
@@ -1052,6 +1086,12 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
             device = appliances[0].label if appliances else "stove"
             if not appliances:
                 notes.append(f"line {unit.line}: {label}: no appliance named; the stove assumed")
+            wanted = "on" if motion == "TurnOn" else "off"
+            if switched.get(device, "off") == wanted:
+                dropped.append(Dropped(unit.line, label, f"the {device} is already {wanted} (FOON switches "
+                                                         "it twice)"))
+                continue
+            switched[device] = wanted
             emit(label, motion, params, [device], None, None, unit)
             made[device] = len(out) - 1
             continue
@@ -1064,14 +1104,17 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         changed = [o.label for o in inputs if o not in tools and o not in appliances
                    and after.get(o.label) is not None and after[o.label] != o]
         objects = [o.label for o in (moved or foods)]
-        if not objects and motion in ("Open", "Cover"):  # a vessel opened or covered
-            objects = changed
+        if motion in ("Open", "Cover"):  # a vessel (or an appliance's lid) opened or covered
+            lids = [o.label for o in inputs if o not in tools and o not in foods
+                    and after.get(o.label) is not None and after[o.label] != o]
+            objects = lids or objects
         if not objects:  # the unit names only a container: what it holds
             objects = [i for o in inputs for i in o.ingredients if i in known or i in made]
         if not objects:  # what the unit changes (a jar it opens, a pan it heats)
             objects = changed
         if not objects:
             objects = [o.label for o in inputs if o not in tools and o not in appliances][:1]
+        target = vessel(target)
         if target in objects:
             target = None
         sources = {o.container for o in moved}
@@ -1167,9 +1210,9 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
                 firsts[item] = FoonObject(item, (FoonState("in", related=obj.label),))
     for obj in translate(graph, mapping).needed:
         firsts.setdefault(obj.label, obj)
-    if not any(_is(mapping, label, "Stove") for label in firsts):
-        firsts["stove"] = FoonObject("stove", (FoonState("off"),))
     vocabulary = _terms().vocabulary
+    if not any(vocabulary.is_a(_class_of(mapping, label), "Stove") for label in firsts):
+        firsts["stove"] = FoonObject("stove", (FoonState("off"),))
     classes = {label: _class_of(mapping, label) for label in firsts}
     extra: dict[str, str] = {}  # label -> class: utensils the units use by default
     for ins in translate(graph, mapping).instructions:
@@ -1207,18 +1250,21 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
                                    if " " not in s or s in mapping.states))
 
     storage: list[str] = []
+    counter: list[str] = []
     objects: list[SceneObject] = []
     for label, obj in firsts.items():
         cls = classes.get(label) or _class_of(mapping, label)
         if label in inside:
             objects.append(SceneObject(names[label], cls, names[inside[label]], states_of(obj),
                                        props={"foon_label": label}))
-        elif _is(mapping, label, "Stove") or (label == "stove" and cls == "PhysicalObject"):
-            objects.append(SceneObject(names[label], "Stove" if cls == "PhysicalObject" else cls, "stove",
-                                       states_of(obj), _PLACES["stove"][0], props={"foon_label": label}))
+        elif any(vocabulary.is_a(cls, c) for c in _COOKERS):
+            objects.append(SceneObject(names[label], cls, "stove", states_of(obj), _PLACES["stove"][0],
+                                       props={"foon_label": label}))
+        elif vocabulary.is_a(cls, "Appliance"):  # too heavy to fetch: it stands on the counter
+            counter.append(label)
         else:
             storage.append(label)
-    sides = {"left_storage": storage[0::2], "right_storage": storage[1::2]}
+    sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter}
     for side, labels in sides.items():
         for label, at in zip(labels, _grid(len(labels), *_PLACES[side]), strict=True):
             obj = firsts[label]

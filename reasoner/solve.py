@@ -173,7 +173,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_wor
         key = {str(a): k for k, a in enumerate(search.actions)}
         left = options.time_limit - (time.monotonic() - started)
         improved = None
-        if left > 1.0 and all(str(a) in key for a in stages.sequence):
+        if left > 2.0 and all(str(a) in key for a in stages.sequence):
             improved = _improve_stages(library, facts, stages, key, options, left)
         if improved is None:
             span = stages.makespan

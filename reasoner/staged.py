@@ -65,6 +65,22 @@ def _stage_end(atoms: list[clingo.Symbol], ready: dict[str, int]) -> int:
     return max((end for _, end in times.values()), default=0)
 
 
+def _stage_floor(ctl: clingo.Control, group: Sequence[InstructionFacts], ready: dict[str, int]) -> int:
+    """No stage ends before each of its text units could run once its objects are free."""
+    indices = {clingo.Number(ins.index) for ins in group}
+    objects: dict[clingo.Symbol, set[str]] = {}
+    for a in ctl.symbolic_atoms.by_signature("role", 3):
+        if a.is_fact and a.symbol.arguments[0] in indices:
+            objects.setdefault(a.symbol.arguments[0], set()).add(str(a.symbol.arguments[2]))
+    durations: dict[clingo.Symbol, int] = {}
+    for a in ctl.symbolic_atoms.by_signature("duration", 2):
+        index, seconds = a.symbol.arguments
+        if index in indices and seconds.type == clingo.SymbolType.Number:
+            durations[index] = seconds.number
+    return max((max((ready.get(o, 0) for o in objects.get(i, ())), default=0) + durations.get(i, 0)
+                for i in indices), default=0)
+
+
 def _state_facts(atoms: list[clingo.Symbol], horizon: int) -> list[str]:
     return [f"init({s.arguments[0]})." for s in atoms
             if s.name == "holds" and len(s.arguments) == 2 and s.arguments[1].number == horizon
@@ -116,7 +132,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
                                 f"within {budget:.1f} s; raise --time-limit")
         search.settle("done")
         # tighten this stage's end (bisection on the bound), then prefer fewer units and the nearer hand
-        low, span = 0, _stage_end(atoms, ready)
+        low, span = _stage_floor(search.ctl, group, ready), _stage_end(atoms, ready)
         while low < span and search.remaining() > 0:
             middle = (low + span) // 2
             search.set_bound(middle)
