@@ -283,7 +283,9 @@ def test_scene_for_places_starting_objects() -> None:
     scene = scene_for(graph)
     vocabulary = Vocabulary.default()
     labels = {o.label for o in graph.starting_objects}
-    assert sorted(o.props["foon_label"] for o in scene.objects) == sorted(labels)
+    assert labels <= {o.props["foon_label"] for o in scene.objects}
+    extra = {o.props["foon_label"]: o.type for o in scene.objects} .items() - {(lb, None) for lb in labels}
+    assert ("whisk", "Whisk") in extra and ("stove", "Stove") in extra  # mix's default tool, a stove
     assert {"left_storage", "right_storage", "work_space", "stove"} <= set(scene.places)
     stored = [o for o in scene.objects if o.place in ("left_storage", "right_storage")]
     assert len({o.at for o in stored}) == len(stored)

@@ -1,0 +1,53 @@
+"""Longer recipes: every plan, however it was found (directly or stage by stage, seed 000's Fig. 9
+loop), replays without contradiction, and both hands work at once."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+from kb.validate import plan_problems
+from reasoner import SolveOptions, plan_recipe
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+from bench_plan import generated_recipe  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def paper_plans():
+    return [plan_recipe("Cut a potato into half, and pour it into a bowl.", "paper-potato"),
+            plan_recipe("Heat oil in a frying pan over high heat, and fry pork.", "paper-fry"),
+            plan_recipe("Heat oil in a frying pan over high heat, and fry pork.", "paper-fry", hands=1)]
+
+
+def test_paper_plans_replay_without_contradiction(paper_plans) -> None:
+    for plan in paper_plans:
+        assert plan_problems(plan) == []
+
+
+@pytest.mark.parametrize("size", [5, 12])
+def test_generated_recipes_give_sound_two_hand_plans(size: int) -> None:
+    text = generated_recipe(size)
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=12))
+    assert plan_problems(plan) == []
+    assert len([u for u in plan.main_units if u.source is not None]) == size  # one per text step
+    assert plan.lower_bound <= plan.makespan
+    # the two hands overlap somewhere: the schedule is not serial
+    assert plan.makespan < sum(u.duration for u in plan.units)
+    assert {h for u in plan.units for h in u.hands} == {"left", "right"}
+    # nothing is left in a hand
+    assert all(n.place not in ("left_hand", "right_hand") for n in plan.final)
+
+
+def test_validator_finds_a_broken_plan(paper_plans) -> None:
+    from dataclasses import replace
+
+    plan = paper_plans[0]
+    cut = next(u for u in plan.units if u.motion.motion == "Cut")
+    early = replace(cut, start=0.0, end=cut.duration)  # cut before the potato is on the board
+    broken = replace(plan, units=tuple(early if u is cut else u for u in plan.units))
+    problems = plan_problems(broken)
+    assert any("(Cut(half)) needs ObjectNode(name='potato'" in p for p in problems)
+    assert any("overlap" in p for p in problems)
