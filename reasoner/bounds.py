@@ -185,7 +185,7 @@ class _Landmarks:
     def distinct(needs: dict[str, set[clingo.Symbol]], duration) -> list[tuple[set[clingo.Symbol], int]]:
         """Landmarks that need distinct units: no unit can make two of them true."""
         chosen: list[tuple[set[clingo.Symbol], int]] = []
-        for fluent, acts in sorted(needs.items(), key=lambda p: -min((duration.get(a, 0) for a in p[1]),
+        for _fluent, acts in sorted(needs.items(), key=lambda p: -min((duration.get(a, 0) for a in p[1]),
                                                                      default=0)):
             if not acts or any(acts & other for other, _ in chosen):
                 continue

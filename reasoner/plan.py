@@ -112,7 +112,7 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
         facts.append(fact)
         by_index[ins.index] = fact
         # the unit's text runs from its verb to the next instruction's verb or the sentence's end
-        start = min(ins.span[0], *(m.span[0] for _, m in slots if m.span[1] > m.span[0]))
+        start = min([ins.span[0], *(m.span[0] for _, m in slots if m.span[1] > m.span[0])])
         end = ins.sentence[1]
         if position + 1 < len(starts) and ins.sentence[0] <= starts[position + 1] < end:
             end = starts[position + 1]

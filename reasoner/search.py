@@ -132,7 +132,8 @@ class Search:
         return needed
 
     def solve(self, assumptions: Sequence[tuple[clingo.Symbol, bool]] = (), optimise: bool = False,
-              minimise_core: bool = False, budget: float | None = None) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
+              minimise_core: bool = False, budget: float | None = None,
+              ) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
         """Return (status, atoms of the last model, core); status is sat, unsat, optimal or timeout."""
         self.ctl.configuration.solve.opt_mode = "opt" if optimise else "ignore"
         last: list[list[clingo.Symbol]] = []
@@ -231,7 +232,7 @@ def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
     durations = _durations(atoms)
     last_end: dict[str, int] = dict(ready or {})
     times: dict[int, tuple[int, int]] = {}
-    for t, action in occ:
+    for t, _action in occ:
         resources_ = used.get(t, set())
         start = max((last_end.get(r, 0) for r in resources_), default=0)
         end = start + durations[t]

@@ -46,17 +46,15 @@ def _recipe_text(arg: str) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from reasoner import SolveOptions
-    from reasoner.plan import plan_reading, plan_recipe
+    from reasoner.plan import plan_recipe
 
     options = SolveOptions(time_limit=args.time_limit)
     if args.foon:
-        from kb.foon import instruction_text, read_foon, scene_for, to_instructions
-        from kb.recipe import Reading
+        from kb.foon import read_foon
+        from reasoner.foon_plan import plan_foon
 
-        graph = read_foon(args.foon)
-        reading = Reading(instruction_text(graph), tuple(to_instructions(graph)), ())
-        scene = args.scene or scene_for(graph)
-        plan = plan_reading(reading, scene, args.robot, units=args.units, hands=args.hands, options=options)
+        plan = plan_foon(read_foon(args.foon), args.scene, args.robot, units=args.units, hands=args.hands,
+                         options=options)
     else:
         if not args.recipe:
             raise ValueError("give a recipe (text or a file), or --foon FILE")

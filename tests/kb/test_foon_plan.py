@@ -117,7 +117,7 @@ def test_cli_plan_foon_json(capsys: pytest.CaptureFixture) -> None:
     assert code == 0
     data = json.loads(capsys.readouterr().out)
     translation = translate(graph)
-    main_units = [u for u in data["units"] if u["kind"] == "main"]
+    main_units = [u for u in data["units"] if u["kind"] == "main" and u.get("source")]
     assert len(main_units) == len(translation.instructions)
     assert any(u["kind"] == "sub" for u in data["units"])
     assert {u["hand"] for u in data["units"]} == {"left", "right"}

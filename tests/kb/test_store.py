@@ -81,6 +81,17 @@ def test_missing_store_is_a_clear_error(tmp_path, capsys):
     assert "no plan store here" in capsys.readouterr().err
 
 
+_FILLER = """
+import json, sys
+from kb.rdf import plan_to_graph
+from kb.store import PlanStore
+from tests.fixtures.paper_plans import paper_plans
+with PlanStore(sys.argv[1], create=True) as kb:
+    kb.add([plan_to_graph(p, n) for n, p in paper_plans().items()])
+    rows = kb.query("SELECT ?g (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } } GROUP BY ?g ORDER BY ?g").values()
+print(json.dumps([list(r) for r in rows]))
+"""
+
 _WRITER = """
 import sys
 from kb.rdf import plan_to_graph
@@ -96,9 +107,11 @@ print("done", flush=True)
 
 def test_killed_writer_leaves_the_store_as_it_was(tmp_path):
     store_dir = tmp_path / "kb"
-    with PlanStore(store_dir, create=True) as kb:
-        kb.add([plan_to_graph(p, n) for n, p in paper_plans().items()])
-        before = kb.query("SELECT ?g (COUNT(*) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } } GROUP BY ?g ORDER BY ?g").values()
+    # the store is filled in a process of its own, so that nothing in this one holds its lock
+    filled = subprocess.run([sys.executable, "-c", _FILLER, str(store_dir)], cwd=ROOT, capture_output=True,
+                            text=True, timeout=120)
+    assert filled.returncode == 0, filled.stderr
+    before = [tuple(row) for row in json.loads(filled.stdout)]
     writer = subprocess.Popen(
         [sys.executable, "-c", _WRITER, str(store_dir), "60"], cwd=ROOT, stdout=subprocess.PIPE, text=True
     )
