@@ -14,7 +14,7 @@ from collections import defaultdict
 
 import clingo
 
-__all__ = ["temporal_lower_bound"]
+__all__ = ["temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
 
 _INF = float("inf")
 
@@ -25,6 +25,24 @@ def temporal_lower_bound(ctl: clingo.Control) -> int:
     Preconditions of a main unit that depend on a role the solver still has to choose are
     dropped (their atoms are not facts), which keeps the bound admissible.
     """
+    earliest, _, texts = relaxed_times(ctl)
+    bound = max((earliest(clingo.Function("done", [i])) for i in texts), default=0)
+    return 0 if bound == _INF else int(bound)
+
+
+def unreachable_inputs(ctl: clingo.Control, index: clingo.Symbol) -> list[clingo.Symbol]:
+    """Input nodes of a text instruction's unit that no sequence of units can ever make true
+    (even ignoring hands and time): why the instruction cannot be carried out."""
+    earliest, pre, _ = relaxed_times(ctl)
+    missing = []
+    for action, fluents in pre.items():
+        if action.type == clingo.SymbolType.Function and action.name == "main" and action.arguments[0] == index:
+            missing += [f for f in fluents if earliest(f) == _INF and f not in missing]
+    return missing
+
+
+def relaxed_times(ctl: clingo.Control):
+    """Earliest time of every fluent in the relaxed problem: (earliest(fluent), pre, text ids)."""
     atoms = ctl.symbolic_atoms
     pre: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
     add: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
@@ -110,8 +128,7 @@ def temporal_lower_bound(ctl: clingo.Control) -> int:
                 if end < time.get(key, _INF):
                     time[key] = end
                     changed = True
-    bound = max((time.get(str(clingo.Function("done", [i])), _INF) for i in texts), default=0)
-    return 0 if bound == _INF else int(bound)
+    return derived, pre, texts
 
 
 class _Landmarks:

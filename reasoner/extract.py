@@ -75,7 +75,8 @@ class _World:
         return HandNode(hand, held[0] if held else None)
 
 
-def _describe(fluent: clingo.Symbol) -> str:
+def describe_fluent(fluent: clingo.Symbol) -> str:
+    """A fluent in words: ``knife in the right hand``, ``cutting_board at the work space``."""
     args = [name_of(a) for a in fluent.arguments]
     match fluent.name, args:
         case "at", [o, x]:
@@ -184,7 +185,7 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
                 later, fluent = needed_by[t]
                 later_motion = name_of(facts_of[str(steps[sorted(times).index(later)])]["motion"][0])
                 inserted_for = InsertedFor(ids[later], _node_for(fluent, world, later - 1),
-                                           f"{motion_class(later_motion)} needs {_describe(fluent)}")
+                                           f"{motion_class(later_motion)} needs {describe_fluent(fluent)}")
             else:
                 hand_after = world.hand_node(acting, horizon)
                 inserted_for = InsertedFor("end", hand_after, "the robot ends with empty hands")

@@ -169,25 +169,11 @@ def _explain(instructions: Sequence[InstructionFacts]) -> Callable[[list[clingo.
 
 
 def _unreachable(ctl: clingo.Control, index: int) -> str:
-    """Input nodes of an instruction's units that no unit can establish and that do not hold at first."""
-    wanted = []
-    for atom in ctl.symbolic_atoms.by_signature("pre", 2):
-        action, fluent = atom.symbol.arguments
-        if (action.type == clingo.SymbolType.Function and action.name == "main"
-                and action.arguments[0] == clingo.Number(index)):
-            wanted.append(fluent)
-    addable = {str(a.symbol.arguments[1]) for a in ctl.symbolic_atoms.by_signature("add", 2)}
-    initial = {str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature("init", 1)}
-    place_types = {(name_of(a.symbol.arguments[0]), name_of(a.symbol.arguments[1]))
-                   for a in ctl.symbolic_atoms.by_signature("place_type", 2)}
-    missing = []
-    for fluent in dict.fromkeys(wanted):
-        if fluent.name in ("state", "at") and str(fluent) not in addable | initial:
-            missing.append(f"{name_of(fluent.arguments[0])} {name_of(fluent.arguments[1])}")
-        elif fluent.name == "at_type" and not any(t == name_of(fluent.arguments[1]) for _, t in place_types):
-            missing.append(f"a place of type {name_of(fluent.arguments[1])} for "
-                           f"{name_of(fluent.arguments[0])} (the scene has none)")
-    return ", ".join(missing)
+    """Input nodes of an instruction's unit that no sequence of units can make true, in words."""
+    from reasoner.bounds import unreachable_inputs
+    from reasoner.extract import describe_fluent
+
+    return ", ".join(describe_fluent(f) for f in unreachable_inputs(ctl, clingo.Number(index)))
 
 
 def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, robot: Robot, *,

@@ -119,7 +119,14 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
             raise PlanningError(explain(core, "filled", search.ctl))
         search.settle("filled")
         atoms = None
-        while search.horizon < _STAGE_STEPS * len(group) and search.remaining() > 0:
+        extended = False
+        while search.horizon < _STAGE_STEPS * len(group):
+            if search.remaining() <= 0:
+                if extended:
+                    break
+                # a stage must not fail for want of a second: give it once more time than planned
+                search.time_limit += max(5.0, budget)
+                extended = True
             search.add_step()
             status, atoms, core = search.solve(search.assumptions("done"))
             if status in ("sat", "optimal"):
