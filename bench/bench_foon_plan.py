@@ -63,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("files", nargs="*")
     parser.add_argument("--time-limit", type=float, default=10.0)
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--json", type=Path, help="also write every row (with the errors) to this file")
     args = parser.parse_args(argv)
     files = [Path(f) for f in args.files] or sorted((DATA / "FOON-111").glob("*.txt"))
     if not files:
@@ -78,6 +79,10 @@ def main(argv: list[str] | None = None) -> int:
                   f"{row.get('inserted2', '-'):>5}{row.get('makespan2', '-'):>7}{row.get('makespan1', '-'):>7}"
                   f"{('yes' if row.get('optimal2') else 'best') if ok else 'FAIL':>5}"
                   f"{row['seconds2']:>7.2f}", flush=True)
+    if args.json:
+        import json
+
+        args.json.write_text(json.dumps(rows, indent=1))
     planned = [r for r in rows if "makespan2" in r]
     print("\n== files that do not plan for two hands")
     for r in rows:

@@ -98,7 +98,11 @@ def update_heat(world: World, seconds: float = DT) -> None:
     """Heat flow for ``seconds``: burners heat the pans on them, pans heat what is in them, food fries.
 
     First-order towards the burner temperature of the heat level (time constant 2 s, a compressed
-    kitchen clock); food fries while in a hot pan with oil (Heat, Fry, StirFry of seed 000, 4.2).
+    kitchen clock).  What is in a pan takes its heat through contact: food touching the pan's bottom or
+    the oil in the pan follows the pan's temperature (time constant 1 s), food in the pan touching
+    neither (lifted on the spatula, lying on other food) warms slowly (4 s).  Food fries (Heat, Fry,
+    StirFry of seed 000, 4.2) while it is in a pan holding oil, touches the hot bottom or the oil, and
+    is at least ``FRY_TEMP`` hot; frying time accumulates over those moments only.
     """
     st = world.state
     stoves = [n for n, b in world.bodies.items() if b.spec.kind == "appliance"]
@@ -113,17 +117,25 @@ def update_heat(world: World, seconds: float = DT) -> None:
         t += (target - t) * min(1.0, seconds / 2.0)
         st.temperature[pan] = t
         _set_hot(world, pan, t)
-        contents = [
-            n for n in list(world.bodies) + list(world.particles) if n != pan and _contained(world, n, pan)
+        pan_id = world.bodies[pan].id
+        oil_ids = [
+            i
+            for ids in world.particles.values()
+            for i in ids
+            if in_container(world, i, pan) or _touch(world, [i], [pan_id])
         ]
-        has_oil = any(n in world.particles for n in contents)
-        for n in contents:
-            tn = st.temperature.get(n, 20.0)
-            tn += (t - tn) * min(1.0, seconds / 1.0)
-            st.temperature[n] = tn
-            _set_hot(world, n, tn)
-            body = world.bodies.get(n)
-            if body is not None and body.spec.kind == "food" and has_oil and tn >= FRY_TEMP:
+        for name in world.particles:
+            if _contained(world, name, pan):
+                _warm(world, name, t, seconds / 1.0)
+        for n, body in list(world.bodies.items()):
+            if n == pan or not in_container(world, body.id, pan):
+                continue
+            if body.spec.kind != "food":
+                _warm(world, n, t, seconds / 1.0)
+                continue
+            contact = _touch(world, [body.id], [pan_id]) or _touch(world, [body.id], oil_ids)
+            tn = _warm(world, n, t, seconds / (1.0 if contact else 4.0))
+            if contact and oil_ids and tn >= FRY_TEMP:
                 key = body.piece_of or n
                 st.cooked[key] = st.cooked.get(key, 0.0) + seconds
                 done = float(body.spec.extra.get("fry", {}).get("done", 3.0))
@@ -131,6 +143,22 @@ def update_heat(world: World, seconds: float = DT) -> None:
                     states = st.states.setdefault(key, set())
                     states.discard("raw")
                     states.add("fried")
+
+
+def _warm(world: World, name: str, t: float, rate: float) -> float:
+    """Move an object's temperature towards ``t`` by the fraction ``rate`` (at most all the way)."""
+    tn = world.state.temperature.get(name, 20.0)
+    tn += (t - tn) * min(1.0, rate)
+    world.state.temperature[name] = tn
+    _set_hot(world, name, tn)
+    return tn
+
+
+def _touch(world: World, ids_a: list[int], ids_b: list[int]) -> bool:
+    """Whether any body of ``ids_a`` is in contact with (or within 2 mm of) any body of ``ids_b``."""
+    return any(
+        p.getClosestPoints(a, b, 0.002, physicsClientId=world.sim) for a in ids_a for b in ids_b if a != b
+    )
 
 
 def _contained(world: World, name: str, container: str) -> bool:

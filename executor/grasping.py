@@ -13,7 +13,6 @@ simulation, interleaving the actions of both arms so that they move at the same 
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from typing import Any
@@ -48,9 +47,10 @@ from executor.perception import perceive_object
 from executor.props import GraspPose
 from executor.world import HOME, Pose, World
 
-_DEBUG = bool(os.environ.get("SOUS_DEBUG_POUR"))
+#: ``marker`` of a perception record whose pose came from the scene (a fixed appliance, marker occluded)
+FROM_SCENE = -2
 
-__all__ = ["Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
+__all__ = ["FROM_SCENE", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
 
 
 @dataclass
@@ -184,16 +184,21 @@ class Skills:
         det = perceive_object(self.world, name, cams[:1]) or perceive_object(self.world, name, cams[1:])
         if det is not None:
             self.known[name] = det.pose[0]
-        if det is None:
+            pose, marker = det.pose, det.marker
+        elif name in self.world.fixed_poses:
+            # A fixed-base appliance (the stove is fixed to the table, not a movable prop) keeps the
+            # pose the scene gives it: when an arm occludes its marker in every camera, use that pose.
+            pose, marker = self.world.fixed_poses[name], FROM_SCENE
+        else:
             raise ObjectNotPerceived(f"no camera sees {name}", unit=unit, obj=name)
         true_pos, true_orn = self.world.pose(name)
-        d = abs(float(np.dot(true_orn, det.pose[1])))
+        d = abs(float(np.dot(true_orn, pose[1])))
         self.perceived[f"{unit}:{name}"] = {
-            "error_cm": round(100 * math.dist(true_pos, det.pose[0]), 3),
+            "error_cm": round(100 * math.dist(true_pos, pose[0]), 3),
             "error_deg": round(math.degrees(2 * math.acos(min(1.0, d))), 2),
-            "marker": det.marker,
+            "marker": marker,
         }
-        return det.pose
+        return pose
 
     def goto(
         self, hand: str, q_goal: tuple[float, ...], unit: str, *, allow: set[str] | None = None
@@ -204,9 +209,11 @@ class Skills:
         def plan() -> Trajectory:
             self.queries += 1
             checker = CollisionChecker(self.world, hand, held=held, allow=allow or ())
+            start = self.world.arm_q(hand)
+            prefix = self._back_off(hand, held, checker, start, unit) if not checker.valid(start) else []
             path = plan_path(
                 checker,
-                self.world.arm_q(hand),
+                prefix[-1] if prefix else start,
                 q_goal,
                 seed=self.seed * 1000 + self.queries,
                 time_limit=self.time_limit,
@@ -214,10 +221,55 @@ class Skills:
                 stats=self.stats,
                 unit=unit,
             )
+            path = prefix[:-1] + path
             return time_parameterise(hand, path, self.world.arms[hand].max_velocity, speed=self.speed)
 
         traj = self._timed(unit, plan)
         yield Move(traj, replan=lambda: self._timed(unit, plan))
+
+    def _back_off(
+        self, hand: str, held: str | None, checker: CollisionChecker, start: tuple[float, ...], unit: str
+    ) -> list[tuple[float, ...]]:
+        """Joint waypoints retreating from what the start configuration touches (seed 000, 3.4).
+
+        A hand that has just let go of (or pressed against) a prop may start touching it, a perturbed
+        prop may lean on the resting arm, and the other arm may have stopped within the safety margin;
+        RRT-Connect needs a collision-free start.  When the start is in collision only with props or
+        within the margin of the other arm (not touching it, the table or itself), retreat in 1 cm steps
+        (straight up, back towards the arm's base, or both; up to 12 cm), touching those props only and
+        never the other arm, to the first configuration the full check accepts.  Returns [] when no
+        such retreat exists (planning then reports the start in collision).
+        """
+        w = self.world
+        props = {n for n in w.bodies if n != held}
+        loose = CollisionChecker(w, hand, held=held, allow=props, margin=0.0)
+        loose.others = []  # the other arm: only actual contact is refused, below
+        others = [a.twin for h, a in w.arms.items() if h != hand]
+
+        def ok(q: tuple[float, ...]) -> bool:
+            if not loose.valid(q):
+                return False
+            return not any(p.getClosestPoints(loose.arm.twin, o, 0.0, physicsClientId=w.plan) for o in others)
+
+        if not ok(start):
+            return []
+        ee = w.ee_pose(hand)
+        base = w.arms[hand].base
+        dx, dy = base[0] - ee[0][0], base[1] - ee[0][1]
+        n = math.hypot(dx, dy) or 1.0
+        dirs = ((0.0, 0.0, 1.0), (dx / n, dy / n, 0.0), (0.7 * dx / n, 0.7 * dy / n, 0.7))
+        for d in dirs:
+            for dist in (0.02, 0.04, 0.06, 0.09, 0.12):
+                goal = offset(ee, dx=d[0] * dist, dy=d[1] * dist, dz=d[2] * dist)
+                try:
+                    path = cartesian_path(w, hand, start, interpolate_poses(ee, goal, 0.01), unit=unit)
+                except IKUnsolvable:
+                    break
+                if not all(ok(q) for q in path[1:]):
+                    break
+                if checker.valid(path[-1]):
+                    return path
+        return []
 
     def straight(
         self,
@@ -597,8 +649,6 @@ class Skills:
                         ),
                     )
                     if q_level is None:
-                        if _DEBUG:
-                            print("pour level unreachable", over, round(math.degrees(ang_w)), deg)
                         break  # the level pose is out of reach: a smaller tilt will not help
                     try:
                         tilt = self._timed(
@@ -607,12 +657,8 @@ class Skills:
                                 w, hand, q, poses[1:], checker=checker, unit=unit
                             ),
                         )
-                    except IKUnsolvable as exc:
-                        if _DEBUG:
-                            print("pour", over, round(math.degrees(ang_w)), deg, exc)
+                    except IKUnsolvable:
                         continue
-                    if _DEBUG:
-                        print("pour ok", over, round(math.degrees(ang_w)), deg)
                     found = (q_level, tilt)
                     break
                 if found is not None:

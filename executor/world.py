@@ -119,6 +119,7 @@ class World:
         self.holds: dict[str, Hold] = {}
         self.state = WorldState()
         self.switch_link: dict[str, int] = {}
+        self.fixed_poses: dict[str, Pose] = {}
         self._textures: dict[int, int] = {}
         for c in (self.sim, self.plan):
             p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=c)
@@ -398,6 +399,9 @@ class World:
                 self.state.states[obj.name] = set(obj.state)
                 continue
             self.build_body(obj.name, spec, (x, y, z), _yaw_quat(yaw))
+            if spec.fixed:
+                # a fixed-base appliance (the stove) stands where the scene says, never perturbed
+                self.fixed_poses[obj.name] = ((x, y, z), _yaw_quat(yaw))
             self.state.states[obj.name] = set(obj.state)
             self.state.temperature[obj.name] = 20.0
 

@@ -92,6 +92,10 @@ class SOUS_PLAN(DefinedNamespace):  # noqa: N801 - named like rdflib's namespace
     stats: URIRef  # Plan -> JSON text of the solver statistics
 
 
+END_OF_PLAN = "end"
+"""What kb.model.InsertedFor.unit says for a unit inserted for the plan's final nodes."""
+
+
 class PlanRDFError(ValueError):
     """A plan cannot be written as, or read from, RDF; the message names the unit, term or triple."""
 
@@ -271,7 +275,10 @@ class _Writer:
         self.ordered(iri, SOUS_PLAN.outputOrder, outputs)
         if unit.inserted_for is not None:
             why = unit.inserted_for
-            g(iri, SOUS.insertedFor, URIRef(self.base + "unit/" + _seg(why.unit)))
+            if why.unit == END_OF_PLAN:
+                g(iri, SOUS.satisfiesGoalOf, self.iri)
+            else:
+                g(iri, SOUS.insertedFor, URIRef(self.base + "unit/" + _seg(why.unit)))
             g(iri, SOUS.satisfiesInput, self.node(why.input, where))
             g(iri, SOUS.insertionReason, Literal(why.reason))
         if unit.source is not None:
@@ -456,9 +463,10 @@ class _Reader:
             hands = tuple(_local(h, f"unit <{iri}>") for h in self.items(iri, SOUS_PLAN.handOrder, what))
         inserted = None
         target = self.maybe(iri, SOUS.insertedFor)
-        if target is not None:
+        for_goal = self.maybe(iri, SOUS.satisfiesGoalOf)
+        if target is not None or for_goal is not None:
             inserted = InsertedFor(
-                self.text(target, SOUS.unitId, "unit named by sous:insertedFor"),
+                END_OF_PLAN if target is None else self.text(target, SOUS.unitId, "unit named by sous:insertedFor"),
                 self.node(self.one(iri, SOUS.satisfiesInput, what)),
                 str(self.maybe(iri, SOUS.insertionReason) or ""),
             )

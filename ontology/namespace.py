@@ -156,6 +156,7 @@ class SOUS(DefinedNamespace):
     assignedHand: URIRef
     occupiesHand: URIRef
     insertedFor: URIRef
+    satisfiesGoalOf: URIRef
     satisfiesInput: URIRef
     derivedFrom: URIRef
     hasParameter: URIRef

@@ -23,6 +23,12 @@ from reasoner.library import UnitLibrary
 __all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
 
+_PLAN_ATOMS = tuple(f"{name}(" for name in (
+    "holds", "occ", "used", "role", "pre", "add", "del", "motion", "acting", "support", "uses", "main_of",
+    "duration", "action"))
+"""The predicates a plan is built from (reasoner.extract); the rest of a model is left behind."""
+
+
 @functools.cache
 def _encoding(name: str) -> str:
     return (resources.files("reasoner") / "encoding" / name).read_text(encoding="utf-8")
@@ -110,7 +116,14 @@ class Search:
         self.ctl.configuration.solve.opt_mode = "ignore"
         self.set_bound(None)
         found: list[list[clingo.Symbol]] = []
-        result = self.ctl.solve(assumptions=fixed, on_model=lambda m: found.append(list(m.symbols(atoms=True))))
+
+        def keep(model: clingo.Model) -> None:
+            # one C call a symbol (str) instead of several (name, arguments): models are large
+            symbols = model.symbols(atoms=True)
+            found.append([s for s, text in zip(symbols, map(str, symbols), strict=True)
+                          if text.startswith(_PLAN_ATOMS)])
+
+        result = self.ctl.solve(assumptions=fixed, on_model=keep)
         if not found:
             raise RuntimeError(f"the plan found before does not hold again ({result}); this is a bug")
         return found[0]

@@ -4,8 +4,6 @@ state is read from geometry and contact."""
 
 from __future__ import annotations
 
-import os
-
 import pytest
 
 from executor.program_sim import run_in_simulation
@@ -21,10 +19,6 @@ def table_setting():
     return segment_trace(trace).macro
 
 
-@pytest.mark.skipif(not os.environ.get("SOUS_KNOWN_FAILURES"),
-                    reason="known failure (issue 7): the cup (side grasp) cannot be put onto the saucer -- "
-                    "IKUnsolvable 'cannot reach above saucer with the right hand' on both robots; "
-                    "set SOUS_KNOWN_FAILURES=1 to run it (about 50 s)")
 def test_table_setting_runs_in_pybullet_on_two_arms_and_one_arm(table_setting):
     runs = {}
     for robot in ("dual-panda", "panda"):

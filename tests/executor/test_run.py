@@ -186,3 +186,96 @@ def test_cli_rejects_bad_input(tmp_path, capsys) -> None:
     assert "cannot read" in capsys.readouterr().err
     assert main(["cook", "Cut a potato into half.", "--scene", "no-such-scene"]) == 2
     assert capsys.readouterr().err.startswith("sous: ")
+
+
+def _heat_for(world, seconds: float) -> None:
+    from executor.effects import update_heat
+    from executor.world import DT
+
+    for _ in range(int(seconds / (12 * DT))):
+        world.step(12)
+        update_heat(world, 12 * DT)
+
+
+def test_food_fries_only_touching_the_hot_pan_or_its_oil() -> None:
+    """Seed 000, 4.2 (Fry/StirFry): pork held above the oil in a 240 C pan does not fry; lying on the
+    pan's bottom in the oil it fries within its frying time."""
+    import pybullet as p
+
+    from executor.effects import switch_stove
+    from executor.world import World
+
+    world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
+    try:
+        stove = world.bodies["stove_burner"].spec
+        (sx, sy, sz), _ = world.pose("stove_burner")
+        bx, by, bz = stove.support
+        pan = world.bodies["frying_pan"]
+        p.resetBasePositionAndOrientation(pan.id, (sx + bx, sy + by, sz + bz), (0, 0, 0, 1), physicsClientId=world.sim)
+        bottom = sz + bz + pan.spec.support[2]
+        for k, i in enumerate(world.particles["oil"]):
+            at = (sx + bx + 0.05 * (k % 3 - 1), sy + by + 0.03 * (k // 3 - 0.5), bottom + 0.009)
+            p.resetBasePositionAndOrientation(i, at, (0, 0, 0, 1), physicsClientId=world.sim)
+        pork = world.bodies["pork"]
+        p.changeDynamics(pork.id, -1, mass=0.0, physicsClientId=world.sim)  # held still, 4 cm up
+        p.resetBasePositionAndOrientation(
+            pork.id, (sx + bx, sy + by, bottom + 0.04), (0, 0, 0, 1), physicsClientId=world.sim
+        )
+        switch_stove(world, "stove_burner", True, "high")
+        _heat_for(world, 6.0)
+        assert world.state.temperature["frying_pan"] > 220.0
+        assert world.state.temperature["pork"] < world.state.temperature["frying_pan"] - 40  # slowly
+        assert world.state.cooked.get("pork", 0.0) == 0.0
+        assert "fried" not in world.state.states["pork"]
+        # let it down onto the pan's bottom, among the oil
+        p.changeDynamics(pork.id, -1, mass=pork.spec.mass, physicsClientId=world.sim)
+        p.resetBasePositionAndOrientation(
+            pork.id, (sx + bx, sy + by, bottom + 0.002), (0, 0, 0, 1), physicsClientId=world.sim
+        )
+        _heat_for(world, 5.0)
+        assert world.state.cooked["pork"] >= pork.spec.extra["fry"]["done"]
+        assert "fried" in world.state.states["pork"] and "raw" not in world.state.states["pork"]
+    finally:
+        world.close()
+
+
+def test_planning_backs_off_when_the_start_touches_a_prop() -> None:
+    """Seed 000, 3.4: an arm resting with its fingers around the bowl (as after letting go) still
+    plans home: it first lifts clear, then RRT-Connect runs from a collision-free start."""
+    import numpy as np
+    import pybullet as p
+
+    from executor.grasping import Move, Skills, grasp_world_pose
+    from executor.motion import CollisionChecker, solve_ik
+    from executor.world import ARM_JOINTS, FINGERS, HOME, World
+
+    world = World(load_scene("paper-potato"), load_robot("dual-panda"), seed=0)
+    try:
+        bowl = world.bodies["bowl"].spec
+        gpose = grasp_world_pose(world.pose("bowl"), bowl.grasps_by_priority()[0])
+        low = ((gpose[0][0], gpose[0][1], gpose[0][2] - 0.01), gpose[1])  # fingers reach into the wall
+        q = solve_ik(world, "right", low, HOME, rng=np.random.default_rng(0))
+        assert q is not None
+        for j, v in zip(ARM_JOINTS, q, strict=True):
+            p.resetJointState(world.arms["right"].body, j, v, physicsClientId=world.sim)
+        for j in FINGERS:  # closed on the wall, not holding it
+            p.resetJointState(world.arms["right"].body, j, 0.0, physicsClientId=world.sim)
+        checker = CollisionChecker(world, "right")
+        assert not checker.valid(world.arm_q("right")) and "bowl" in checker.why(world.arm_q("right"))
+        skills = Skills(world, seed=0)
+        move = next(skills.go_home("right", "u1"))
+        assert isinstance(move, Move)
+        start, _ = move.traj.sample(0.0)
+        assert max(abs(a - b) for a, b in zip(start, q, strict=True)) < 1e-6
+        # the first collision-free configuration along it lies above the start
+        t = 0.0
+        while not checker.valid(tuple(move.traj.sample(t)[0])):
+            t += 0.02
+            assert t < move.traj.duration
+        for j, v in zip(ARM_JOINTS, move.traj.sample(t)[0], strict=True):
+            p.resetJointState(world.arms["right"].body, j, float(v), physicsClientId=world.sim)
+        assert world.ee_pose("right")[0][2] > low[0][2] + 0.01
+        end, _ = move.traj.sample(move.traj.duration)
+        assert max(abs(a - b) for a, b in zip(end, HOME, strict=True)) < 1e-3
+    finally:
+        world.close()

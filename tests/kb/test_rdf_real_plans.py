@@ -1,0 +1,36 @@
+"""Plans the planner really makes (seed 000's two recipes, and a longer one) survive the trip
+to RDF and back unchanged, and the named queries answer over them."""
+
+from __future__ import annotations
+
+import pytest
+
+from kb.queries import bind_parameters, parse_spec
+from kb.rdf import graph_to_plan, plan_to_graph, plans_to_dataset
+from queries import load_query
+from reasoner import SolveOptions, plan_recipe
+
+
+@pytest.fixture(scope="module")
+def real_plans():
+    return {
+        "potato": plan_recipe("Cut a potato into half, and pour it into a bowl.", "paper-potato"),
+        "fry": plan_recipe("Heat oil in a frying pan over high heat, and fry pork.", "paper-fry"),
+        "salad": plan_recipe("Peel the carrot. Cut the carrot into slices. Chop the onion. "
+                             "Put the carrot in the bowl. Put the onion in the bowl. Stir the carrot in the bowl.",
+                             "kitchen", options=SolveOptions(time_limit=10)),
+    }
+
+
+def test_real_plans_round_trip_through_rdf(real_plans) -> None:
+    for name, plan in real_plans.items():
+        graph = plan_to_graph(plan, name)
+        assert graph_to_plan(graph) == plan, name
+
+
+def test_inserted_submotions_query_over_a_real_plan(real_plans) -> None:
+    plan = real_plans["potato"]
+    dataset = plans_to_dataset([("potato", plan)])
+    spec = parse_spec(load_query("inserted_submotions"), "inserted_submotions")
+    rows = list(dataset.query(bind_parameters(spec, {})))
+    assert len(rows) == len(plan.sub_units) == 5
