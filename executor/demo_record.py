@@ -297,7 +297,8 @@ class _Recorder:
         return t_free
 
     def grasp_height(self, name: str) -> float:
-        return max(0.6 * self.objects[name].size[2], 0.009) if name != "bottle" else 0.1
+        """Where the fingers close: 0.6 of the height, at least 9 mm up, at most 10 cm (a bottle's body)."""
+        return min(max(0.6 * self.objects[name].size[2], 0.009), 0.1)
 
     def open_half(self, name: str) -> float:
         return min(self.objects[name].size[0] / 2 + 0.025, _MAX_HALF_OPEN)

@@ -132,9 +132,16 @@ class PyBulletRobot:
                 t0 = w.time
                 if isinstance(action, Move):
                     traj = action.traj
-                    while w.time - t0 < traj.duration + 0.15:
+                    while w.time - t0 < traj.duration:
                         q, qd = traj.sample(w.time - t0)
                         w.set_arm_target(traj.hand, tuple(q), tuple(qd))
+                        w.step()
+                    # settle at the goal until the arm is there (at most 0.15 s, as executor.run waits)
+                    goal = traj.goal
+                    w.set_arm_target(traj.hand, goal, (0.0,) * len(goal))
+                    end = w.time + 0.15
+                    while w.time < end and max(abs(a - b) for a, b in zip(w.arm_q(traj.hand), goal,
+                                                                          strict=True)) > 2e-3:
                         w.step()
                 elif isinstance(action, Fingers):
                     w.set_fingers(action.hand, action.width, action.force)

@@ -601,46 +601,57 @@ _PARAM_KEY = re.compile(r"\bt?param\(\s*[A-Z_][A-Za-z0-9_]*\s*,\s*([a-z][A-Za-z0
 
 
 def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> str:
-    """The preliminary program as facts (tree_rules.lp lists them); ``param/3`` only for ``keys``."""
-    out: list[str] = [f"root({root.id}).", f"node({root.id}).", f"inner({root.id})."]
+    """The preliminary program as facts; ``param/3`` only for ``keys``.
+
+    One compact fact a node (``i/3`` for an inner node, ``l/6`` for a leaf), from which
+    ``reasoner/encoding/tree_rules.lp`` derives the facts it lists (node, parent, kind, leaf, ...):
+    clingo parses a third of the text (seed 002, VI.A: the mapping time).
+    """
+    q = _q
+    ident = _IDENT.match
     mo_root = root.seats[0][0]
-    out.append(f"mo_root({mo_root.id}).")
+    out: list[str] = [f"root({root.id}).node({root.id}).inner({root.id}).mo_root({mo_root.id})."]
+    add = out.append
     stack = [root]
+    pop, push = stack.pop, stack.append
     while stack:
-        n = stack.pop()
+        n = pop()
+        pid = n.id
         for seat in n.seats:
             for c in seat:
-                stack.append(c)
+                push(c)
                 i = c.id
-                out.append(f"node({i}). parent({i},{n.id}).")
-                out.append(f"leaf({i}). command({i},{c.command})." if c.leaf else f"inner({i}).")
-                if _IDENT.match(c.kind):
-                    out.append(f"kind({i},{c.kind}).")
-                if c.source is not None:
-                    out.append(f"mo({i}).")
+                kind = c.kind if ident(c.kind) else "0"
+                if c.command is not None:
+                    man = q(c.manipulator) if c.manipulator else "0"
+                    mm = int(round(c.length * 1000)) if c.command == "move_arm" and c.length is not None else -1
+                    add(f"l({i},{pid},{kind},{c.command},{man},{mm}).")
+                    for r in c.resources:
+                        add(f"uses({i},{q(r)}).")
+                else:
+                    add(f"i({i},{pid},{kind}).")
+                    for r in c.resources:
+                        add(f"uses({i},{q(r)}).")
+                if c.source is None:
+                    add(f"nomo({i}).")
                 if c.pre.conditions:
-                    out.append(f"has_pre({i}).")
-                if c.manipulator and c.leaf:
-                    out.append(f"manipulator_of({i},{_q(c.manipulator)}).")
-                for k, v in c.params.items():
-                    if (keys is None or k in keys) and _IDENT.match(k):
-                        out.append(f"param({i},{k},{_q(v)}).")
-                for r in c.resources:
-                    out.append(f"uses({i},{_q(r)}).")
-                if c.command == "move_arm" and c.length is not None:
-                    out.append(f"length_mm({i},{int(round(c.length * 1000))}).")
+                    add(f"has_pre({i}).")
+                if c.params:
+                    for k, v in c.params.items():
+                        if (keys is None or k in keys) and ident(k):
+                            add(f"param({i},{k},{q(v)}).")
     for m in target.manipulators.values():
-        out.append(f"manipulator({_q(m.name)},{_q(m.arm)},{_q(m.hand)}).")
+        add(f"manipulator({q(m.name)},{q(m.arm)},{q(m.hand)}).")
     for r in sorted(target.exclusive):
-        out.append(f"exclusive({_q(r)}).")
-    for c in target.commands.values():
-        for use in c.uses:
-            out.append(f"command_uses({c.name},{_q(use)}).")
+        add(f"exclusive({q(r)}).")
+    for cmd in target.commands.values():
+        for use in cmd.uses:
+            add(f"command_uses({cmd.name},{q(use)}).")
     for key, values in target.settings.items():
         for v in values:
-            out.append(f"setting({key},{_term(v)}).")
+            add(f"setting({key},{_term(v)}).")
     if target.mobile:
-        out.append("mobile.")
+        add("mobile.")
     return "\n".join(out)
 
 
@@ -667,6 +678,8 @@ def _term_args(text: str) -> tuple[str, list[str]]:
     if open_at < 0:
         return text, []
     name, body = text[:open_at], text[open_at + 1 : -1]
+    if '"' not in body and "(" not in body:
+        return name, body.split(",") if body else []
     args: list[str] = []
     depth, start, quoted, k = 0, 0, False, 0
     while k < len(body):
@@ -732,15 +745,13 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     model: list[Any] = []
     ctl.solve(on_model=lambda m: model.extend(m.symbols(shown=True)))
     by: dict[str, list[Any]] = {}
-    printed: dict[Any, str] = {}  # each argument symbol printed once (node ids and names repeat)
-    for sym in model:
-        args = []
-        for a in sym.arguments:
-            text = printed.get(a)
-            if text is None:
-                text = printed[a] = str(a)
-            args.append(text)
-        by.setdefault(sym.name, []).append(args)
+    for sym in model:  # one call into clingo a symbol: its printed form, split here
+        name, args = _term_args(str(sym))
+        got = by.get(name)
+        if got is None:
+            by[name] = [args]
+        else:
+            got.append(args)
     classes = {a[0]: a[1] for a in by.get("rule", [])}
     deps = tuple(sorted((a[0], a[1]) for a in by.get("depends_on", [])))
     consumes = tuple(sorted((a[0], a[1]) for a in by.get("consumes", [])))

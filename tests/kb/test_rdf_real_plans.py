@@ -3,6 +3,8 @@ to RDF and back unchanged, and the named queries answer over them."""
 
 from __future__ import annotations
 
+import shutil
+
 import pytest
 
 from kb.queries import bind_parameters, parse_spec
@@ -34,3 +36,12 @@ def test_inserted_submotions_query_over_a_real_plan(real_plans) -> None:
     spec = parse_spec(load_query("inserted_submotions"), "inserted_submotions")
     rows = list(dataset.query(bind_parameters(spec, {})))
     assert len(rows) == len(plan.sub_units) == 5
+
+
+@pytest.mark.skipif(shutil.which("java") is None, reason="HermiT needs Java")
+def test_real_plans_agree_with_the_ontology_and_the_shapes(real_plans) -> None:
+    from kb.checks import check_plan_graphs
+
+    report = check_plan_graphs({name: plan_to_graph(plan, name) for name, plan in real_plans.items()})
+    assert report.consistent is True and report.conforms, [f.message for f in report.findings]
+    assert report.ok
