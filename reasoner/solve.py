@@ -60,6 +60,10 @@ class Solution:
     stats: dict[str, float | int | str] = field(default_factory=dict)
 
 
+_IMPROVE_UP_TO = 40
+"""The longest stage-by-stage plan (in units) that the full search is asked to improve."""
+
+
 def _first_plan(search: Search, max_steps: int, budget: float) -> tuple[str, list[clingo.Symbol] | None, list, bool]:
     """The least horizon with a plan.  Horizons below the landmark count cannot have one; a horizon
     whose refutation takes too long is skipped (plans may end early, so a longer horizon still
@@ -173,7 +177,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_wor
         key = {str(a): k for k, a in enumerate(search.actions)}
         left = options.time_limit - (time.monotonic() - started)
         improved = None
-        if left > 2.0 and all(str(a) in key for a in stages.sequence):
+        # grounding the full program for a long plan costs more than the search can win back
+        if left > 2.0 and len(stages.sequence) <= _IMPROVE_UP_TO and all(str(a) in key for a in stages.sequence):
             improved = _improve_stages(library, facts, stages, key, options, left)
         if improved is None:
             span = stages.makespan
