@@ -41,11 +41,16 @@ def unreachable_inputs(ctl: clingo.Control, index: clingo.Symbol) -> list[clingo
     return missing
 
 
+def _key(fluent: clingo.Symbol) -> tuple[str, ...]:
+    """A fluent as plain strings, so that the fixpoint below does not touch clingo symbols."""
+    return (fluent.name, *(str(x) for x in fluent.arguments))
+
+
 def relaxed_times(ctl: clingo.Control):
     """Earliest time of every fluent in the relaxed problem: (earliest(fluent), pre, text ids)."""
     atoms = ctl.symbolic_atoms
     pre: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-    add: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
+    add: dict[clingo.Symbol, list[tuple[str, ...]]] = defaultdict(list)
     duration: dict[clingo.Symbol, int] = {}
     for a in atoms.by_signature("action", 1):
         pre.setdefault(a.symbol.arguments[0], [])
@@ -56,7 +61,7 @@ def relaxed_times(ctl: clingo.Control):
             continue
         pre[action].append(fluent)
     for a in atoms.by_signature("add", 2):
-        add[a.symbol.arguments[0]].append(a.symbol.arguments[1])
+        add[a.symbol.arguments[0]].append(_key(a.symbol.arguments[1]))
     for a in atoms.by_signature("duration", 2):
         action, d = a.symbol.arguments
         if action.type == clingo.SymbolType.Function and d.type == clingo.SymbolType.Number:
@@ -75,60 +80,68 @@ def relaxed_times(ctl: clingo.Control):
         place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
     objects = {str(a.symbol.arguments[0]) for a in atoms.by_signature("object", 1)}
     texts = [a.symbol.arguments[0] for a in atoms.by_signature("text", 1)]
+    needs = {action: [_key(f) for f in fluents] for action, fluents in pre.items()}
+    effects = {action: add.get(action, []) + ([("done", str(main_of[action]))] if action in main_of else [])
+               for action in actions}
 
-    time: dict[str, float] = {}
+    time: dict[tuple[str, ...], float] = {}
+    at: dict[str, dict[str, float]] = defaultdict(dict)  # object -> where -> earliest
+
+    def reach(key: tuple[str, ...], t: float) -> bool:
+        if t >= time.get(key, _INF):
+            return False
+        time[key] = t
+        if key[0] == "at":
+            at[key[1]][key[2]] = t
+        return True
+
     for a in atoms.by_signature("init", 1):
-        time[str(a.symbol.arguments[0])] = 0
+        reach(_key(a.symbol.arguments[0]), 0)
 
-    def at_of(obj: str) -> list[tuple[str, float]]:
-        return [(k[len(f"at({obj},"):-1], v) for k, v in time.items() if k.startswith(f"at({obj},")]
-
-    def derived(fluent: clingo.Symbol, depth: int = 0) -> float:
-        name, args = fluent.name, [str(x) for x in fluent.arguments]
+    def derived(key: tuple[str, ...], depth: int = 0) -> float:
+        name = key[0]
         if name in ("free", "loose"):
             return 0
         if depth > len(objects):
             return _INF
         if name == "accessible":
             best = _INF
-            for where, t in at_of(args[0]):
+            for where, t in at[key[1]].items():
                 if where in place_type:
                     if "storage" not in place_type[where]:
                         best = min(best, t)
                 elif where in objects:
-                    best = min(best, max(t, derived(clingo.Function("accessible", [clingo.Function(where)]),
-                                                    depth + 1)))
+                    best = min(best, max(t, derived(("accessible", where), depth + 1)))
                 else:  # in a hand
                     best = min(best, t)
             return best
         if name == "at_type":
             best = _INF
-            for where, t in at_of(args[0]):
-                if args[1] in place_type.get(where, ()):
+            for where, t in at[key[1]].items():
+                if key[2] in place_type.get(where, ()):
                     best = min(best, t)
                 elif where in objects:
-                    inner = clingo.Function("at_type", [clingo.Function(where), fluent.arguments[1]])
-                    best = min(best, max(t, derived(inner, depth + 1)))
+                    best = min(best, max(t, derived(("at_type", where, key[2]), depth + 1)))
             return best
-        return time.get(str(fluent), _INF)
+        return time.get(key, _INF)
 
     changed = True
     while changed:
         changed = False
-        for action, fluents in pre.items():
-            start = max((derived(f) for f in fluents), default=0)
-            if start == _INF or action not in duration:
+        for action, keys in needs.items():
+            if action not in duration:
+                continue
+            start = max((derived(k) for k in keys), default=0)
+            if start == _INF:
                 continue
             end = start + duration[action]
-            effects = list(add.get(action, ()))
-            if action in main_of:
-                effects.append(clingo.Function("done", [main_of[action]]))
-            for fluent in effects:
-                key = str(fluent)
-                if end < time.get(key, _INF):
-                    time[key] = end
-                    changed = True
-    return derived, pre, texts
+            for key in effects[action]:
+                changed |= reach(key, end)
+
+    def earliest(fluent: clingo.Symbol) -> float:
+        return derived(_key(fluent))
+
+    return earliest, pre, texts
 
 
 class _Landmarks:

@@ -658,8 +658,8 @@ def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> s
 _LOCATION = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$", re.S)
 
 
-def _load_rules(ctl: Any, target: Target, rule_files: dict[str, Path]) -> frozenset[str]:
-    """Load the rule files, checking their heads; returns the parameter keys the rules read."""
+def _check_rules(rule_files: dict[str, Path]) -> frozenset[str]:
+    """Check the rule files' heads; returns the parameter keys the rules read."""
     keys: set[str] = set()
     for name, path in rule_files.items():
         text = path.read_text(encoding="utf-8")
@@ -668,39 +668,77 @@ def _load_rules(ctl: Any, target: Target, rule_files: dict[str, Path]) -> frozen
         if not re.search(rf"^\s*rule\(\s*{re.escape(name)}\s*,\s*(mandatory|convenience)\s*\)\s*\.", text, re.M):
             raise RuleError(f"{path}:1: the file must declare rule({name}, mandatory) or rule({name}, convenience)")
         keys.update(_PARAM_KEY.findall(text))
-        ctl.load(str(path))
     return frozenset(keys)
 
 
+_PARSED: dict[tuple[Any, ...], tuple[list[Any], frozenset[str]]] = {}
+
+
+def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None]) -> tuple[list[Any], frozenset[str]]:
+    """The engine and the rule files parsed once (clingo ASTs, locations kept for error messages),
+    and the parameter keys the rules read; parsed again when a file changes."""
+    from clingo import ast
+
+    paths = [Path(str(resources.files("reasoner").joinpath("encoding", "tree_rules.lp"))), *rule_files.values()]
+    key = (tuple(rule_files),) + tuple((str(p), st.st_mtime_ns, st.st_size) for p in paths for st in [p.stat()])
+    hit = _PARSED.get(key)
+    if hit is not None:
+        return hit
+    keys = _check_rules(rule_files)
+    statements: list[Any] = []
+    ast.parse_files([str(p) for p in paths], statements.append, logger=logger, message_limit=20)
+    if len(_PARSED) > 32:
+        _PARSED.clear()
+    _PARSED[key] = (statements, keys)
+    return statements, keys
+
+
+def _load_rules(ctl: Any, rule_files: dict[str, Path], logger: Callable[[Any, str], None]) -> frozenset[str]:
+    """Add the engine and the rule files to a control; returns the parameter keys the rules read."""
+    from clingo import ast
+
+    statements, keys = _parsed_rules(rule_files, logger)
+    with ast.ProgramBuilder(ctl) as builder:
+        for stmt in statements:
+            builder.add(stmt)
+    return keys
+
+
+_QUOTED = re.compile(r'("(?:[^"\\]|\\.)*")')
+
+
 def _term_args(text: str) -> tuple[str, list[str]]:
-    """``name(a,f(b,c),"x,y")`` -> ``("name", ["a", "f(b,c)", '"x,y"'])`` (a printed clingo term)."""
+    """``name(a,f(b,c),"x,y")`` -> ``("name", ["a", "f(b,c)", '"x,y"'])`` (a printed clingo term).
+
+    Splits at the top-level commas with string operations (no loop over characters): quoted strings
+    are cut out first, nesting is counted per comma-separated piece.
+    """
     open_at = text.find("(")
     if open_at < 0:
         return text, []
     name, body = text[:open_at], text[open_at + 1 : -1]
-    if '"' not in body and "(" not in body:
-        return name, body.split(",") if body else []
+    if '"' not in body and "(" not in body:  # a one-tuple's trailing comma ends no argument
+        return name, body.removesuffix(",").split(",") if body else []
     args: list[str] = []
-    depth, start, quoted, k = 0, 0, False, 0
-    while k < len(body):
-        ch = body[k]
-        if quoted:
-            if ch == "\\":
-                k += 1
-            elif ch == '"':
-                quoted = False
-        elif ch == '"':
-            quoted = True
-        elif ch == "(":
-            depth += 1
-        elif ch == ")":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            args.append(body[start:k])
-            start = k + 1
-        k += 1
-    if start < len(body):
-        args.append(body[start:])
+    cur = ""
+    depth = 0
+    segments = _QUOTED.split(body) if '"' in body else [body]
+    for k, seg in enumerate(segments):
+        if k % 2:  # a quoted string: part of the current argument
+            cur += seg
+            continue
+        for j, piece in enumerate(seg.split(",")):
+            if j:
+                if depth == 0:
+                    args.append(cur)
+                    cur = ""
+                else:
+                    cur += ","
+            cur += piece
+            if "(" in piece or ")" in piece:
+                depth += piece.count("(") - piece.count(")")
+    if cur:
+        args.append(cur)
     return name, args
 
 
@@ -736,8 +774,7 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
 
     ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
     try:
-        ctl.load(str(resources.files("reasoner").joinpath("encoding", "tree_rules.lp")))
-        keys = _load_rules(ctl, target, files)
+        keys = _load_rules(ctl, files, logger)
         ctl.add("base", [], _facts(root, target, keys))
         ctl.ground([("base", [])])
     except RuntimeError as exc:
@@ -766,8 +803,8 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     applied = {a[0] for a in by.get("applied", [])}
     _assemble(root, target, by)
     added: dict[str, int] = {}
-    for a in by.get("origin", []):
-        added[a[1]] = added.get(a[1], 0) + 1
+    for rule, node in {(a[0], a[1]) for a in by.get("insert", [])}:  # origin/2, not shown: from insert/5
+        added[rule] = added.get(rule, 0) + 1
     removed: dict[str, int] = {}
     for a in by.get("remove", []):
         removed[a[0]] = removed.get(a[0], 0) + 1

@@ -170,7 +170,11 @@ class Search:
             print(f"  solve h={self.horizon} bounds={sorted(self.bounds)} opt={optimise} "
                   f"-> {result} in {time.monotonic() - t0:.3f}s")
         atoms = last[-1] if last else None
-        core_symbols = [a.symbol for a in self.ctl.symbolic_atoms if a.literal in set(core)] if core else []
+        if core:
+            by_literal = {self.ctl.symbolic_atoms[symbol].literal: symbol for symbol, _ in assumptions}
+            core_symbols = [by_literal[lit] for lit in core if lit in by_literal]
+        else:
+            core_symbols = []
         if core_symbols and minimise_core:
             core_symbols = self.minimal_core(core_symbols)
         if not finished and not result.exhausted:

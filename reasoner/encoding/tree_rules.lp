@@ -38,7 +38,7 @@
 %   inverse of N's), new_text(New, Prefix, N) (text: Prefix and N's name), new_topic(New, N)
 %   (the node New comments), new_reads(New, Slot, Var), new_writes(New, Slot, Var)
 %   remove(R, N)                   R removes node N (removal rules read the preliminary program only)
-% Defines (shown): the actions above, origin(New, R), undeclared(R, R2), cyclic(R).
+% Defines (shown): the actions above, undeclared(R, R2), cyclic(R); origin(New, R) (not shown: insert/5 holds it).
 
 % --- the preliminary program from its compact facts ---------------------------------------------
 % reasoner/program_compile.py writes one fact a node (clingo parses a third of the text):
@@ -116,7 +116,6 @@ applied(R) :- activated(R, _).
 #show cyclic/1.
 #show insert/5.
 #show remove/2.
-#show origin/2.
 #show new_command/2.
 #show new_inner/1.
 #show new_kind/2.
