@@ -17,7 +17,7 @@ from kb.scene import Robot, Scene
 from reasoner.plan import plan_reading
 from reasoner.solve import SolveOptions
 
-__all__ = ["plan_foon", "foon_reading"]
+__all__ = ["plan_foon", "foon_reading", "plan_task_tree"]
 
 
 def foon_reading(graph: FoonGraph, mapping: FoonMapping | None = None):
@@ -37,3 +37,11 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
     reading = foon_reading(graph, mapping)
     return plan_reading(reading, scene if scene is not None else scene_for(graph, mapping), robot,
                         units=(foon_unit_dir(), *units), hands=hands, options=options)
+
+
+def plan_task_tree(tree, *, hands: int | None = 2, options: SolveOptions | None = None,
+                   units: Sequence[str | Path] = ()) -> Plan:
+    """Complete and schedule a retrieved task tree (seed 000, 3.1-3.3: FOON's task tree is the
+    recipe; the planner inserts the sub-units and assigns the hands), in a scene of the tree's
+    starting objects -- the kitchen items it uses (:func:`kb.foon.scene_for`)."""
+    return plan_foon(tree.to_graph(), hands=hands, options=options, units=units)

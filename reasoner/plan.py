@@ -190,26 +190,12 @@ def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, ro
     if not instructions:
         raise PlanningError("nothing to plan: the text has no instruction with a known motion")
     facts = scene_facts(scene, robot, superclasses) + instruction_facts(instructions)
-    durations = _text_durations(library, facts, instructions)
-    solution = solve_plan(library, facts, instructions=instructions, main_work=sum(durations),
+    solution = solve_plan(library, facts, instructions=instructions,
                           hands=len(robot.hands), options=options, explain=_explain(instructions))
     types = {o.name: o.type for o in scene.objects}
     initial = tuple(ObjectNode(o.name, o.type, o.place, tuple(sorted(o.state))) for o in scene.objects)
     return build_plan(solution, hands=robot.hands, types=types, sources=sources or {},
                       main_motions=library.main_motions, recipe=recipe, scene=scene.name, initial=initial)
-
-
-def _text_durations(library: UnitLibrary, facts: list[str], instructions: Sequence[InstructionFacts]) -> list[int]:
-    """Seconds each text instruction's unit takes (it must run whatever the plan), from the units."""
-    ctl = clingo.Control(["--warn=none"])
-    for _, text in library.program():
-        ctl.add("base", [], text)
-    ctl.add("base", [], "\n".join(facts))
-    ctl.ground([("base", [])])
-    found = {a.symbol.arguments[0].number: a.symbol.arguments[1].number
-             for a in ctl.symbolic_atoms.by_signature("duration", 2)
-             if a.symbol.arguments[0].type == clingo.SymbolType.Number}
-    return [found.get(i.index, 0) for i in instructions]
 
 
 def plan_reading(reading, scene: Scene | str = "kitchen", robot: Robot | str | None = None, *,

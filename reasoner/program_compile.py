@@ -803,7 +803,7 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     applied = {a[0] for a in by.get("applied", [])}
     _assemble(root, target, by)
     added: dict[str, int] = {}
-    for rule, node in {(a[0], a[1]) for a in by.get("insert", [])}:  # origin/2, not shown: from insert/5
+    for rule, _node in {(a[0], a[1]) for a in by.get("insert", [])}:  # origin/2, not shown: from insert/5
         added[rule] = added.get(rule, 0) + 1
     removed: dict[str, int] = {}
     for a in by.get("remove", []):

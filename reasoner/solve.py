@@ -130,7 +130,7 @@ def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[st
     return search
 
 
-def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_work: int, hands: int,
+def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: int,
                options: SolveOptions, explain) -> Solution:
     """Find the plan with the least makespan, then the fewest units, then the least hand cost.
 
@@ -149,6 +149,9 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, main_wor
     if status == "unsat":
         raise PlanningError(explain(core, "filled", search.ctl))
     search.settle("filled")
+    # the text's units run in every plan: their work is the least any plan shares between the hands
+    main_work = sum(min((a.symbol.arguments[1].number for a in search.ctl.symbolic_atoms.by_signature("duration", 2)
+                         if a.symbol.arguments[0] == clingo.Number(i.index)), default=0) for i in instructions)
     relaxed_bound = max(temporal_lower_bound(search.ctl),
                         resource_lower_bound(search.ctl, options.hands_free_at_end))
     min_duration = min((s.symbol.arguments[1].number for s in search.ctl.symbolic_atoms.by_signature("duration", 2)
