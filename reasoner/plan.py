@@ -95,7 +95,7 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
             params.append(("variant", snake(ins.motion)))
         roles: list[tuple[str, str]] = []
         same_as: list[tuple[str, int, str]] = []
-        slots = [(OBJECT_ROLES[k], m) for k, m in enumerate(ins.objects[: len(OBJECT_ROLES)])]
+        slots = [(OBJECT_ROLES[k], m) for k, m in enumerate(_ingredients(ins)[: len(OBJECT_ROLES)])]
         slots += [(r, m) for r, m in (("tool", ins.tool), ("target", ins.target)) if m is not None]
         for role, mention in slots:
             if mention.refers_to is not None and mention.refers_to in by_index:
@@ -120,6 +120,20 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
         sources[ins.index] = TextSource(tuple(sorted(ins.params)),
                                         SourceSpan(ins.index, start, start + len(text), text))
     return facts, sources
+
+
+def _ingredients(ins) -> list:
+    """The instruction's objects, each named once: a class the text repeats ("the pine nuts ... the
+    pine nuts") or that is also the target ("mix the bowl in the bowl") is one object, not two."""
+    seen = {ins.target.cls} if ins.target is not None and ins.target.cls else set()
+    kept = []
+    for mention in ins.objects:
+        if mention.refers_to is None and mention.cls is not None:
+            if mention.cls in seen:
+                continue
+            seen.add(mention.cls)
+        kept.append(mention)
+    return kept
 
 
 def _product_role(antecedent: InstructionFacts, mention) -> str:
@@ -158,6 +172,15 @@ def _explain(instructions: Sequence[InstructionFacts]) -> Callable[[list[clingo.
                 classes = " that is a ".join(camel(c) for c in needs.get((index, role), []))
                 article = "an" if classes[:1] in "AEIOU" else "a"
                 reasons.append(f"{describe(index)} needs {article} {classes} as its {role}; the scene has none")
+            elif inner.name == "distinct":
+                index = inner.arguments[0].number
+                clashes = [tuple(name_of(x) for x in a.symbol.arguments[1:])
+                           for a in ctl.symbolic_atoms.by_signature("role_clash", 4)
+                           if a.symbol.arguments[0] == inner.arguments[0]]
+                what = "; ".join(f"{obj} as both its {r1} and its {r2}" for r1, r2, obj in clashes)
+                what = what or "one object twice"
+                reasons.append(f"{describe(index)} (instruction {index + 1}) names {what}: "
+                               "each role of a motion is a different object")
             elif inner.name == "done":
                 index = inner.arguments[0].number
                 missing = _unreachable(ctl, index)

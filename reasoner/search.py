@@ -101,8 +101,9 @@ class Search:
     # -- solving ------------------------------------------------------------------------
     def assumptions(self, kind: str) -> list[tuple[clingo.Symbol, bool]]:
         """The check/1 externals of one kind, left free so that assuming them can yield a core."""
+        kinds = {"filled": ("filled", "distinct")}.get(kind, (kind,))
         found = [a.symbol for a in self.ctl.symbolic_atoms.by_signature("check", 1)
-                 if a.symbol.arguments[0].name == kind]
+                 if a.symbol.arguments[0].name in kinds]
         for symbol in found:
             self.ctl.assign_external(symbol, None)
         return [(symbol, True) for symbol in found]

@@ -63,8 +63,14 @@ ingredient_role(I,R) :- role_of(I,R), object_role(R).
 % an unfilled role is refuted under the assumption check(filled(I,R)): the core explains it
 #external check(filled(I,R)) : role_of(I,R), text(I).
 :- role_of(I,R), text(I), not filled(I,R), check(filled(I,R)).
-% two roles of one instruction are two different objects
-:- role(I,R1,O), role(I,R2,O), R1 < R2.
+% two roles of one instruction are two different objects (an ingredient named twice is one); a text
+% that names one object for two
+% roles is refuted under the assumption check(distinct(I)), so the core can say so
+role_clash(I,R1,R2,O) :- role(I,R1,O), role(I,R2,O), R1 < R2, not object_role(R1).
+role_clash(I,R1,R2,O) :- role(I,R1,O), role(I,R2,O), R1 < R2, not object_role(R2).
+#external check(distinct(I)) : text(I).
+:- role_clash(I,_,_,_), text(I), check(distinct(I)).
+unfilled(I) :- role_clash(I,_,_,_), not text(I).  % an implied unit that would clash is not used
 
 % --- main units: one action per instruction and acting hand ----------------------------
 main_motion_of(I,M) :- instruction(I,M), not realised_as(I,_).

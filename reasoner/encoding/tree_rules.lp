@@ -10,7 +10,8 @@
 % Stratification: rules see each other's output only positively (tnode, tkind, tparent, ...);
 % `not` in a rule may only apply to predicates of the preliminary program or the target below.
 %
-% Expected (facts of the preliminary program P^, written by reasoner/program_compile.py):
+% Expected (facts of the preliminary program P^; derived below from the compact facts that
+% reasoner/program_compile.py writes):
 %   node(N)            N is a node;  root(N): the program's root;  mo_root(N): the macro operator's root
 %   leaf(N), inner(N)  N is a leaf (holds an action) / an inner node (holds seats)
 %   parent(N, P)       N is a candidate of a seat of P

@@ -5,7 +5,6 @@ main_motion(turn_on).
 establishes(turn_on,state(object,on)).
 default_needs(I,object,appliance) :- instruction(I,turn_on).
 pre(I,free_hand) :- instruction(I,turn_on).
-pre(I,state(object,off)) :- instruction(I,turn_on).
 effect(I,state(object,on)) :- instruction(I,turn_on).
 effect(I,unstate(object,off)) :- instruction(I,turn_on).
 duration(I,2) :- instruction(I,turn_on).
