@@ -4,11 +4,14 @@ Run: ``python bench/bench_foon.py`` (needs ``../shared/data/foon`` beside the re
 Prints: load time of FOON-111 and of the course's universal FOON; for each of the 25 course goals
 the retrieved task tree's units, assumptions and time (median of 5 runs); the median and maximum
 time per goal; and the share of FOON-111 files whose every motion and object maps onto the ontology,
-with the labels the ontology lacks most often.
+with the labels the ontology lacks most often.  ``--plan`` also completes and schedules every goal's
+task tree for two hands (and one), as ``sous foon retrieve --plan`` does: main units, units inserted,
+makespan, optimal or best within the limit, seconds per goal (``--time-limit S``, ``--jobs N``).
 """
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import sys
 import time
@@ -33,7 +36,67 @@ def _timed(fn, repeat: int = 1):
     return result, statistics.median(times)
 
 
-def main() -> int:
+def plan_goal(index: int, time_limit: float) -> dict:
+    """Retrieve course goal ``index`` and plan its task tree for two hands and for one."""
+    from kb.model import PlanningError
+    from reasoner.foon_plan import plan_task_tree
+    from reasoner.solve import SolveOptions
+
+    foon = UniversalFoon(read_foon(DATA / "course" / "FOON.txt").units)
+    kitchen = load_kitchen(DATA / "course" / "kitchen.json")
+    goal = load_goals(DATA / "course" / "goal_nodes.json")[index]
+    tree = retrieve_task_tree(foon, goal, kitchen)
+    row: dict = {"goal": goal.label, "tree": len(tree.units)}
+    for hands in (2, 1):
+        start = time.perf_counter()
+        try:
+            plan = plan_task_tree(tree, hands=hands, options=SolveOptions(time_limit=time_limit))
+        except (PlanningError, ValueError) as exc:
+            row[f"error{hands}"] = f"{type(exc).__name__}: {exc}"
+        else:
+            row.update({f"makespan{hands}": plan.makespan, f"optimal{hands}": plan.optimal,
+                        f"main{hands}": len(plan.main_units), f"inserted{hands}": len(plan.sub_units)})
+        row[f"seconds{hands}"] = time.perf_counter() - start
+    return row
+
+
+def plan_goals(time_limit: float, jobs: int) -> None:
+    """The course goals' task trees completed and scheduled (seed 000, 3.2-3.3)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    count = len(load_goals(DATA / "course" / "goal_nodes.json"))
+    print(f"\n== course goals planned (task tree completed and scheduled; limit {time_limit:g} s)")
+    print(f"{'goal':<26}{'tree':>5}{'main':>5}{'ins+':>5}{'2h s':>7}{'1h s':>7}{'opt':>5}{'time':>7}")
+    rows = []
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        for row in pool.map(plan_goal, range(count), [time_limit] * count):
+            rows.append(row)
+            ok = "makespan2" in row
+            print(f"{row['goal'][:25]:<26}{row['tree']:>5}{row.get('main2', '-'):>5}{row.get('inserted2', '-'):>5}"
+                  f"{row.get('makespan2', '-'):>7}{row.get('makespan1', '-'):>7}"
+                  f"{('yes' if row.get('optimal2') else 'best') if ok else 'FAIL':>5}{row['seconds2']:>7.2f}",
+                  flush=True)
+    planned = [r for r in rows if "makespan2" in r]
+    for r in rows:
+        if "makespan2" not in r:
+            print(f"not planned for two hands: {r['goal']}: {r['error2']}")
+    times = sorted(r["seconds2"] for r in rows)
+    optimal = sum(bool(r["optimal2"]) for r in planned)
+    print(f"planned for two hands: {len(planned)} of {len(rows)} (optimal {optimal}); "
+          f"time per goal: median {statistics.median(times):.2f} s, max {times[-1]:.2f} s")
+    if planned:
+        both = [r for r in planned if "makespan1" in r]
+        print(f"units inserted: median {statistics.median(r['inserted2'] for r in planned):g}, total "
+              f"{sum(r['inserted2'] for r in planned)}; makespan two hands {sum(r['makespan2'] for r in both):g} s vs "
+              f"one hand {sum(r['makespan1'] for r in both):g} s over {len(both)} goals planned for both")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--plan", action="store_true", help="also plan every goal's task tree")
+    parser.add_argument("--time-limit", type=float, default=10.0)
+    parser.add_argument("--jobs", type=int, default=1)
+    args = parser.parse_args(argv)
     if not DATA.exists():
         print(f"no FOON data under {DATA}")
         return 1
@@ -103,6 +166,8 @@ def main() -> int:
     print(f"{'top unmapped motion':<28}{'files':>6}    {'top unmapped object':<28}{'files':>6}")
     for (m, mc), (o, oc) in zip(motion_files.most_common(10), object_files.most_common(10), strict=False):
         print(f"{m:<28}{mc:>6}    {o:<28}{oc:>6}")
+    if args.plan:
+        plan_goals(args.time_limit, args.jobs)
     return 0
 
 

@@ -5,11 +5,14 @@ nodes, the program nodes and the mapping time for each target robot beside the p
 (Knoop, Pardowitz, Dillmann, "Automatic robot programming from learned abstract task knowledge",
 IROS 2007, Table I: #nodes MO, #nodes FP, mapping time in seconds on their system), then the time
 per node for laying the table with up to 10,000 macro-operator nodes (linear growth).
-Times are the best of ``REPEAT`` runs.  Run: ``python bench/bench_programs.py``.
+Times are the best of ``REPEAT`` runs: wall-clock ms and, beside it, the process's CPU ms (on a
+loaded machine the wall clock counts other processes' time too); the load average is printed first.
+Run: ``python bench/bench_programs.py``.
 """
 
 from __future__ import annotations
 
+import os
 import time
 
 from reasoner.program_compile import compile_program, generated_macro
@@ -28,22 +31,26 @@ REPEAT = 5
 ROBOTS = ("albert", "dual-panda")
 
 
-def best(mo, robot: str, repeat: int = REPEAT) -> tuple[float, int]:
-    times, size = [], 0
+def best(mo, robot: str, repeat: int = REPEAT) -> tuple[float, float, int]:
+    """Best wall-clock and CPU seconds of ``repeat`` compilations, and the program's node count."""
+    walls, cpus, size = [], [], 0
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         program = compile_program(mo, robot)
-        times.append(time.perf_counter() - t0)
+        walls.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
         size = program.size
-    return min(times), size
+    return min(walls), min(cpus), size
 
 
 def main() -> None:
     compile_program(generated_macro("approach", 5), "albert")  # warm up imports and caches
-    print("Table I (seed 002) in kind: paper's columns | ours per robot (nodes, best-of-5 ms)")
+    load = ", ".join(f"{v:.2f}" for v in os.getloadavg())
+    print(f"load average (1, 5, 15 min): {load} on {os.cpu_count()} cpus")
+    print(f"Table I (seed 002) in kind: paper's columns | ours per robot (nodes, best-of-{REPEAT} ms: wall, cpu)")
     head = f"{'MO name':<16}{'MO':>5}{'FP':>6}{'t/s':>7} |{'MO':>5}"
     for r in ROBOTS:
-        head += f"{r + ' FP':>16}{'ms':>8}"
+        head += f"{r + ' FP':>16}{'ms':>8}{'cpu':>7}"
     print(head)
     print("-" * len(head))
     for name, mo_nodes, fp_nodes, seconds in TABLE_I:
@@ -51,16 +58,17 @@ def main() -> None:
         mo = generated_macro(name, mo_nodes, objects=objects)
         row = f"{name:<16}{mo_nodes:>5}{fp_nodes:>6}{seconds:>7.2f} |{mo.size:>5}"
         for r in ROBOTS:
-            t, size = best(mo, r)
-            row += f"{size:>16}{t * 1000:>8.1f}"
+            t, c, size = best(mo, r)
+            row += f"{size:>16}{t * 1000:>8.1f}{c * 1000:>7.1f}"
         print(row)
     print("\nLinear growth: laying the table with N macro-operator nodes (dual-panda)")
-    print(f"{'MO nodes':>9}{'objects':>9}{'FP nodes':>10}{'ms':>10}{'us/MO node':>12}")
+    print(f"{'MO nodes':>9}{'objects':>9}{'FP nodes':>10}{'ms':>10}{'cpu ms':>10}{'us/MO node':>12}{'cpu us/node':>13}")
     for nodes in (228, 500, 1000, 2500, 5000, 10000):
         objects = max(6, nodes // 38)
         mo = generated_macro("lay table", nodes, objects=objects)
-        t, size = best(mo, "dual-panda", repeat=3 if nodes <= 2500 else 1)
-        print(f"{mo.size:>9}{objects:>9}{size:>10}{t * 1000:>10.1f}{t / mo.size * 1e6:>12.1f}")
+        t, c, size = best(mo, "dual-panda", repeat=REPEAT if nodes <= 1000 else 3)
+        print(f"{mo.size:>9}{objects:>9}{size:>10}{t * 1000:>10.1f}{c * 1000:>10.1f}{t / mo.size * 1e6:>12.1f}"
+              f"{c / mo.size * 1e6:>13.1f}")
 
 
 if __name__ == "__main__":

@@ -124,12 +124,54 @@ def choose_grasp(
         if q_grasp is None or float(np.max(np.abs(np.subtract(q_grasp, q_pre)))) > 0.8:
             rejected.append(f"{name}:{g.label}: grasp: no collision-free IK near the pre-grasp")
             continue
+        hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow)
+        if hit:
+            rejected.append(f"{name}:{g.label}: approach: {hit}")
+            continue
         return g, q_pre, q_grasp, pose
     if any_ik:
         raise NoCollisionFreeGrasp(
             f"every grasp pose of {name} for the {hand} hand is in collision", unit=unit, obj=name
         )
     raise IKUnsolvable(f"no grasp pose of {name} is reachable by the {hand} hand", unit=unit, obj=name)
+
+
+def _approach_hits(
+    world: World,
+    hand: str,
+    name: str,
+    pose: Pose,
+    q_grasp: tuple[float, ...],
+    approach: float,
+    held: str | None,
+    allow: set[str],
+) -> str:
+    """What the open hand hits on its way down to a grasp pose, above the pose itself ("" if nothing).
+
+    The descent onto a grasp may touch the support and the table but not the object itself: a finger
+    landing on a cup's marker plate tips the cup over in the hand.  The planning twin's fingers are
+    opened as they are in the descent; checked 2 to 8 cm above the grasp pose.
+    """
+    from executor.world import FINGERS
+
+    snug = CollisionChecker(world, hand, allow=allow - {name}, held=held, margin=0.001)
+    twin = world.arms[hand].twin
+    saved = [p.getJointState(twin, j, physicsClientId=world.plan)[0] for j in FINGERS]
+    try:
+        for j in FINGERS:
+            p.resetJointState(twin, j, 0.04, physicsClientId=world.plan)
+        q = q_grasp
+        for k in (1, 2, 3, 4):
+            q_k = solve_ik(world, hand, offset(pose, dz=approach * k / 5), q, restarts=0)
+            if q_k is None:
+                continue
+            q = q_k
+            if not snug.valid(q_k):
+                return snug.why(q_k)
+        return ""
+    finally:
+        for j, v in zip(FINGERS, saved, strict=True):
+            p.resetJointState(twin, j, v, physicsClientId=world.plan)
 
 
 @dataclass

@@ -26,7 +26,8 @@ Leaf commands (seed 002, III.B: "a command to one of the hardware abstractions")
 Motion leaves return the simulated seconds they took.  The runner (:func:`run_program`) keeps the
 program's clock: seats of a parallel group start together, so a two-armed program's time is the
 makespan of its parallel schedule.  The physics carries the leaves out one after the other (an idle
-arm holds its configuration meanwhile); ``sim_time`` is that sequential simulated time.
+arm holds its configuration meanwhile); ``sim_time`` is that sequential simulated time.  A move
+ends when the arm has reached its goal (within 2 mrad, at most 0.15 s after the trajectory's end).
 """
 
 from __future__ import annotations

@@ -825,6 +825,9 @@ def _default_needs() -> dict[str, tuple[tuple[str, str], ...]]:
     return {m: tuple(v) for m, v in needs.items()}
 
 
+_HEATER_UNITS = frozenset({"heat", "boil", "stir_fry"})  # units whose heater role is the stove
+
+
 def _unit_of(cls: str) -> str | None:
     """The snake-case unit motion an instruction of class ``cls`` is done by (itself or a superclass)."""
     vocabulary = _terms().vocabulary
@@ -1117,6 +1120,9 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         target = vessel(target)
         if target in objects:
             target = None
+        if target is not None and _unit_of(motion) in _HEATER_UNITS and _is(mapping, target, "Appliance"):
+            notes.append(f"line {unit.line}: {label}: the {target} is the heater, not a vessel (heated itself)")
+            target = None
         sources = {o.container for o in moved}
         tool = next((o.label for o in tools if o.label != target and o.label not in sources
                      and o.label not in objects), None)
@@ -1197,6 +1203,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     another object of the scene stays there (cream in its carton); the others are placed
     alternately in the left and right storage spaces at distinct positions.  A stove stands on the
     stove place (one is added, switched off, when the graph names none); the work space is free.
+    A scene with fewer than two containers gets a spare bowl, as any kitchen has one.
     """
     from kb.scene import Place, Scene, SceneObject
 
@@ -1224,6 +1231,9 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
                 continue
             if not any(vocabulary.is_a(c, cls) for c in (*classes.values(), *extra.values())):
                 extra[snake_cls.replace("_", " ")] = cls
+    containers = [c for c in (*classes.values(), *extra.values()) if vocabulary.is_a(c, "Container")]
+    if len(containers) < 2 and "bowl" not in firsts:  # a spare bowl: a unit that pours needs a source
+        extra.setdefault("bowl", "Bowl")              # and a target (see the planner's implied units)
     for label, cls in extra.items():
         if label not in firsts:
             firsts[label] = FoonObject(label)

@@ -1,20 +1,20 @@
-"""The multi-shot solver: complete a recipe's task graph and schedule it for the robot's hands.
+"""Complete a recipe's task graph and schedule it for the robot's hands: the search strategy.
 
-Seed 000, 3.2.2 (graph connection, Fig. 9) and 3.3 (bimanual task planning).  One clingo
-``Control`` (with the clingo-dl theory) is grounded step by step:
+Seed 000, 3.2.2 (graph connection, Fig. 9) and 3.3 (bimanual task planning), over one multi-shot
+clingo ``Control`` with the clingo-dl theory (:class:`reasoner.search.Search`):
 
-1. ``base``: roles, actions (the units of the library grounded with the scene's objects);
-   a first solve checks that every role can be filled, under assumptions, so that the
-   unsatisfiable core says which instruction lacks which object.
-2. ``step(t)``: one more unit; the horizon grows until a plan exists -- that horizon is the least
-   number of units any plan needs.
-3. makespan: a bound ``makespan <= b`` is added and tightened until unsatisfiable; more steps are
-   then added while the work of the extra units could still fit under the best makespan (the
-   lower bound ``work / hands``), so the optimum is proven over every plan, not one horizon.
-4. at the optimal makespan the number of units and the hand-choice costs (distance from each
-   arm to the objects, Fig. 13) are minimised.
-
-Clingo symbols stay inside this module and :mod:`reasoner.extract`.
+1. ``base``: roles and units grounded with the scene's objects; a first solve under assumptions
+   checks that every role can be filled (the unsatisfiable core says which instruction lacks
+   which object).  Lower bounds are read off the grounding (:mod:`reasoner.bounds`).
+2. a first plan: the horizon grows step by step until a plan exists (the least number of
+   units, when every shorter horizon was refuted); long recipes are built stage by stage
+   instead (:mod:`reasoner.staged`, Fig. 9's loop over the main motions) and loaded into the full
+   search as a hint.
+3. makespan: a bound ``makespan <= b`` is tightened until unsatisfiable; more steps are added
+   while extra units could still pay off, so the optimum is proven over every plan -- or at
+   once, when the makespan meets the lower bound.
+4. at that makespan, the number of units and then the hand-choice costs (distance from each arm
+   to what it works on, Fig. 13) are minimised.
 """
 
 from __future__ import annotations

@@ -3,8 +3,9 @@
 - ``import FILE... [--out DIR] [--json] [--lenient]``: read FOON files, report which motions and
   objects map onto the ontology (FOON label -> class) and which were added as new subclasses; ``--out`` writes
   ``foon-extension.ttl`` and ``foon-mapping.json``.
-- ``retrieve --foon FOON --kitchen KITCHEN --goal GOAL [--json] [--out FILE] [--strict]``: FOON's
-  task tree retrieval; GOAL is a label or a goal node as JSON (``goal_nodes.json``'s form).
+- ``retrieve --foon FOON --kitchen KITCHEN --goal GOAL [--json] [--out FILE] [--strict] [--plan
+  [--hands N] [--time-limit S]]``: FOON's task tree retrieval; GOAL is a label or a goal node as JSON
+  (``goal_nodes.json``'s form); ``--plan`` completes the tree with sub-units and schedules it.
 - ``export FILE [--out FILE]``: a sous plan (``plan.json``) or a FOON file as FOON text.
 """
 
@@ -39,6 +40,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     ret.add_argument("--lenient", action="store_true", help="skip malformed FOON units instead of failing")
     ret.add_argument("--strict", action="store_true",
                      help="fail instead of assuming objects the FOON only makes from themselves")
+    ret.add_argument("--plan", action="store_true",
+                     help="also complete and schedule the task tree for the robot (sub-units, hands)")
+    ret.add_argument("--hands", type=int, choices=(1, 2), default=2, help="hands to plan for (with --plan)")
+    ret.add_argument("--time-limit", type=float, default=10.0, metavar="S",
+                     help="seconds the planner may search (with --plan)")
     ret.set_defaults(func=lambda args: run_retrieve(args))
     exp = sub.add_parser("export", help="write a sous plan (plan.json) or a FOON file as FOON text")
     exp.add_argument("file", metavar="FILE")
@@ -109,7 +115,21 @@ def run_retrieve(args: argparse.Namespace) -> int:
     text = write_foon(tree.to_graph())
     if args.out:
         Path(args.out).write_text(text, encoding="utf-8")
+    plan = plan_seconds = None
+    if getattr(args, "plan", False) and not tree.units:
+        print(f"nothing to plan: the kitchen already has {tree.goal.label} as the goal asks", file=sys.stderr)
+    elif getattr(args, "plan", False):
+        from reasoner.foon_plan import plan_task_tree
+        from reasoner.solve import SolveOptions
+
+        started = time.perf_counter()
+        plan = plan_task_tree(tree, hands=args.hands, options=SolveOptions(time_limit=args.time_limit))
+        plan_seconds = time.perf_counter() - started
     if args.json:
+        extra = {} if plan is None else {"plan": {
+            "makespan": plan.makespan, "optimal": plan.optimal, "hands": list(plan.hands),
+            "main_units": len(plan.main_units), "sub_units": len(plan.sub_units), "seconds": plan_seconds,
+            "units": [u.to_json() for u in plan.units]}}
         print(json.dumps({
             "goal": tree.goal.to_json(),
             "units": [{"motion": u.motion.label, "inputs": [o.to_json() for o in u.inputs],
@@ -117,6 +137,7 @@ def run_retrieve(args: argparse.Namespace) -> int:
             "used": [o.to_json() for o in tree.used],
             "assumed": [o.to_json() for o in tree.assumed],
             "seconds": seconds,
+            **extra,
         }, indent=2))
         return 0
     print(f"task tree for {tree.goal.label}: {len(tree.units)} units ({seconds * 1000:.1f} ms)")
@@ -126,6 +147,15 @@ def run_retrieve(args: argparse.Namespace) -> int:
     for obj in tree.assumed:
         print(f"assumed (the kitchen lacks it; the FOON only makes it from itself): "
               f"{json.dumps(obj.to_json())}")
+    if plan is not None:
+        print(f"plan for {len(plan.hands)} hand{'s' if len(plan.hands) != 1 else ''}: "
+              f"{len(plan.main_units)} main units, {len(plan.sub_units)} inserted, makespan "
+              f"{plan.makespan:g} s ({'optimal' if plan.optimal else 'best found'} within "
+              f"{args.time_limit:g} s; {plan_seconds:.1f} s)")
+        for u in plan.units:
+            print(f"  {u.start:6g}-{u.end:<6g} {u.hand:<6} {u.kind:<5} {u.motion.label} "
+                  f"{', '.join(u.objects)}")
+        return 0
     if args.out:
         print(f"wrote {args.out}")
     else:

@@ -4,7 +4,11 @@
 # the robot in the middle of the table, so that the right arm alone (the one-armed "panda" target)
 # reaches all of it and the left arm the plate; the setting lies behind it, nearer the cameras, so
 # that an arm carrying something from the storage does not hide the setting from them.  The saucer is a small plate (the ontology has no Saucer class):
-# its geometry is given here, on top of kb/props.yaml's Plate entry.
+# its geometry is given here, on top of kb/props.yaml's Plate entry.  Its base is 14 mm thick, so that the
+# cup standing on it rests more than 10 mm above the saucer's origin: executor.effects.in_container would
+# otherwise count the saucer as inside the cup (the saucer's origin within the cup's wall and bottom band).
+# The cup is grasped from above only (its side grasps in kb/props.yaml are for pouring): with a side grasp
+# the horizontal hand finds no collision-free straight descent onto the saucer (issue 7).
 name: table-setting
 robot: dual-panda
 places:

@@ -122,3 +122,25 @@ def test_cli_plan_foon_json(capsys: pytest.CaptureFixture) -> None:
     assert any(u["kind"] == "sub" for u in data["units"])
     assert {u["hand"] for u in data["units"]} == {"left", "right"}
     assert data["makespan"] > 0
+
+
+HEAT_SKILLET = "//\nO\tskillet\nS\tempty\nO\tstove\nS\ton\nM\theat\nO\tskillet\nS\thot\nS\tin\t[stove]\n//\n"
+
+
+def test_heating_a_vessel_on_the_stove_heats_the_vessel_itself() -> None:
+    from kb.foon import parse_foon
+    from reasoner.foon_plan import plan_foon
+
+    graph = parse_foon(HEAT_SKILLET)
+    translation = translate(graph)
+    [ins] = translation.instructions
+    # the stove FOON names as the skillet's place is the heater, not a vessel the skillet goes in
+    assert (ins.motion, ins.objects[0].text, ins.target) == ("Heat", "skillet", None)
+    assert any("heater" in n for n in translation.notes)
+    scene = scene_for(graph)
+    # one container only: a spare bowl is set out as well
+    assert sorted(o.type for o in scene.objects) == ["Bowl", "FryingPan", "Stove"]
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=4))
+    final = {n.name: n for n in plan.final}
+    assert "hot" in final["skillet"].state
+    assert [u.motion.motion for u in plan.main_units] == ["Heat"]

@@ -185,3 +185,23 @@ def test_cli_retrieve_unknown_goal_exits_2(course, capsys: pytest.CaptureFixture
                  str(COURSE / "kitchen.json"), "--goal", "whiped cream"]) == 2
     err = capsys.readouterr().err
     assert "whipped cream" in err and "Traceback" not in err
+
+
+def test_cli_retrieve_plan_completes_the_tree_for_two_hands(course, capsys: pytest.CaptureFixture) -> None:
+    foon, kitchen = course
+    goal = GOALS[3]  # sweet potato, chopped, on the cutting board: peel, put on the board, cut
+    assert main(["foon", "retrieve", "--foon", str(COURSE / "FOON.txt"), "--kitchen",
+                 str(COURSE / "kitchen.json"), "--goal", json.dumps(goal), "--json", "--plan",
+                 "--time-limit", "8"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    tree = retrieve_task_tree(foon, load_goals(COURSE / "goal_nodes.json")[3], kitchen)
+    plan = report["plan"]
+    # the tree's units are the plan's main units, less FOON's pick-and-place, which the planner inserts
+    wanted = [u.motion.label for u in tree.units if u.motion.label != "pick-and-place"]
+    main_units = [u for u in plan["units"] if u["kind"] == "main"]
+    assert [u["motion"].lower() for u in main_units] == wanted
+    assert plan["sub_units"] == len([u for u in plan["units"] if u["kind"] == "sub"]) > 0
+    assert sorted(plan["hands"]) == ["left", "right"]
+    assert plan["makespan"] == max(u["end"] for u in plan["units"])
+    cut = main_units[-1]
+    assert any(n.get("name") == "sweet_potato" and "chopped" in n.get("state", []) for n in cut["outputs"])
