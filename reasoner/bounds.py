@@ -98,36 +98,40 @@ def relaxed_times(ctl: clingo.Control):
     for a in atoms.by_signature("init", 1):
         reach(_key(a.symbol.arguments[0]), 0)
 
-    def derived(key: tuple[str, ...], depth: int = 0) -> float:
+    memo: dict[tuple[str, ...], float] = {}  # derived fluents of this pass of the fixpoint
+
+    def derived(key: tuple[str, ...]) -> float:
+        """Earliest time of a fluent, derived ones (accessible, at_type) through what the object
+        lies in; a cycle of containers counts as unreachable.  Memoised within one pass."""
         name = key[0]
         if name in ("free", "loose"):
             return 0
-        if depth > len(objects):
-            return _INF
-        if name == "accessible":
-            best = _INF
-            for where, t in at[key[1]].items():
+        if name not in ("accessible", "at_type"):
+            return time.get(key, _INF)
+        if key in memo:
+            return memo[key]
+        memo[key] = _INF  # while it is being computed: a container cycle does not help
+        best = _INF
+        for where, t in at[key[1]].items():
+            if name == "accessible":
                 if where in place_type:
                     if "storage" not in place_type[where]:
                         best = min(best, t)
                 elif where in objects:
-                    best = min(best, max(t, derived(("accessible", where), depth + 1)))
+                    best = min(best, max(t, derived(("accessible", where))))
                 else:  # in a hand
                     best = min(best, t)
-            return best
-        if name == "at_type":
-            best = _INF
-            for where, t in at[key[1]].items():
-                if key[2] in place_type.get(where, ()):
-                    best = min(best, t)
-                elif where in objects:
-                    best = min(best, max(t, derived(("at_type", where, key[2]), depth + 1)))
-            return best
-        return time.get(key, _INF)
+            elif key[2] in place_type.get(where, ()):
+                best = min(best, t)
+            elif where in objects:
+                best = min(best, max(t, derived(("at_type", where, key[2]))))
+        memo[key] = best
+        return best
 
     changed = True
     while changed:
         changed = False
+        memo.clear()
         for action, keys in needs.items():
             if action not in duration:
                 continue
@@ -139,6 +143,7 @@ def relaxed_times(ctl: clingo.Control):
                 changed |= reach(key, end)
 
     def earliest(fluent: clingo.Symbol) -> float:
+        memo.clear()
         return derived(_key(fluent))
 
     return earliest, pre, texts
