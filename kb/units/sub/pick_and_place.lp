@@ -12,6 +12,11 @@ movable(O) :- isa(O,seasoning), not isa(O,liquid), origin(O,P), place(P).
 pp_target(O,X) :- wanted(at(O,X)), object(X), movable(O), O != X.
 pp_target(O,P) :- wanted(at_type(O,PT)), place_type(P,PT), movable(O).
 pp_target(O,P) :- wanted(accessible(O)), place_type(P,work_space), movable(O).
+% what is in or on a container travels with it: to bring sauce on the ribs to the grill, move the ribs
+holder(C,O) :- init(at(O,C)), object(C).
+holder(C,O) :- add(_,at(O,C)), object(C).
+pp_target(C,P) :- wanted(at_type(O,PT)), holder(C,O), movable(C), place_type(P,PT), not movable(O).
+pp_target(C,P) :- wanted(accessible(O)), holder(C,O), movable(C), place_type(P,work_space), not movable(O).
 
 action(pick_and_place(O,X,H)) :- pp_target(O,X), hand(H).
 motion(pick_and_place(O,X,H),pick_and_place) :- action(pick_and_place(O,X,H)).
