@@ -825,6 +825,7 @@ def _default_needs() -> dict[str, tuple[tuple[str, str], ...]]:
     return {m: tuple(v) for m, v in needs.items()}
 
 
+_HANDS = frozenset({"hand", "hands"})
 _HEATER_UNITS = frozenset({"heat", "boil", "stir_fry"})  # units whose heater role is the stove
 
 
@@ -1026,7 +1027,8 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         after = {}
         for o in unit.outputs:
             after.setdefault(o.label, o)
-        inputs = list(dict((o.label, o) for o in unit.inputs).values())
+        # FOON's "hand" is the robot's own hand: a free hand of the unit, not an object to fetch
+        inputs = [o for o in dict((o.label, o) for o in unit.inputs).values() if _norm(o.label) not in _HANDS]
         appliances = [o for o in inputs if _is(mapping, o.label, "Appliance")]
         tools = [o for o in inputs if _is(mapping, o.label, "Tool")]
         foods = [o for o in inputs if _is(mapping, o.label, "Food", "Seasoning")]
@@ -1107,7 +1109,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         changed = [o.label for o in inputs if o not in tools and o not in appliances
                    and after.get(o.label) is not None and after[o.label] != o]
         objects = [o.label for o in (moved or foods)]
-        if motion in ("Open", "Cover"):  # a vessel (or an appliance's lid) opened or covered
+        if _unit_of(motion) in ("open", "cover"):  # a vessel (or an appliance's lid) opened or covered
             lids = [o.label for o in inputs if o not in tools and o not in foods
                     and after.get(o.label) is not None and after[o.label] != o]
             objects = lids or objects
@@ -1118,7 +1120,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         if not objects:
             objects = [o.label for o in inputs if o not in tools and o not in appliances][:1]
         target = vessel(target)
-        if target in objects:
+        if target in objects or (target is not None and _norm(target) in _HANDS):
             target = None
         if target is not None and _unit_of(motion) in _HEATER_UNITS and _is(mapping, target, "Appliance"):
             notes.append(f"line {unit.line}: {label}: the {target} is the heater, not a vessel (heated itself)")
@@ -1203,14 +1205,14 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     another object of the scene stays there (cream in its carton); the others are placed
     alternately in the left and right storage spaces at distinct positions.  A stove stands on the
     stove place (one is added, switched off, when the graph names none); the work space is free.
-    A scene with fewer than two containers gets a spare bowl, as any kitchen has one.
     """
     from kb.scene import Place, Scene, SceneObject
 
     mapping = _mapping(graph, mapping)
     firsts: dict[str, FoonObject] = {}
     for obj in graph.starting_objects:
-        firsts.setdefault(obj.label, obj)
+        if _norm(obj.label) not in _HANDS:  # FOON's hand is the robot's own
+            firsts.setdefault(obj.label, obj)
     for obj in graph.starting_objects:
         for item in obj.ingredients:
             if item not in firsts and item != obj.label:
@@ -1231,9 +1233,6 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
                 continue
             if not any(vocabulary.is_a(c, cls) for c in (*classes.values(), *extra.values())):
                 extra[snake_cls.replace("_", " ")] = cls
-    containers = [c for c in (*classes.values(), *extra.values()) if vocabulary.is_a(c, "Container")]
-    if len(containers) < 2 and "bowl" not in firsts:  # a spare bowl: a unit that pours needs a source
-        extra.setdefault("bowl", "Bowl")              # and a target (see the planner's implied units)
     for label, cls in extra.items():
         if label not in firsts:
             firsts[label] = FoonObject(label)

@@ -18,6 +18,7 @@ from kb.foon import (
     read_foon,
     scene_for,
     to_instructions,
+    translate,
     write_foon,
 )
 from kb.model import FunctionalUnit, HandNode, MotionNode, ObjectNode, Plan
@@ -301,3 +302,18 @@ def test_scene_for_places_starting_objects() -> None:
             assert abs(x - place.center[0]) <= place.size[0] / 2
             assert abs(y - place.center[1]) <= place.size[1] / 2
     assert all(re.fullmatch(r"[a-z0-9_]+", o.name) for o in scene.objects)
+
+
+def test_foon_hand_is_the_robots_own_hand() -> None:
+    """FOON names the hand as an object ("garlic in [hand]"): the translation and the scene leave it
+    to the planner's free hand instead of fetching a "hand" from storage."""
+    text = ("//\nO\thand\nO\tgarlic\nS\twhole\nS\tin\t[hand]\nM\tpress\nO\tgarlic\nS\tcrushed\nS\tin\t[hand]\n//\n"
+            "//\nO\tjar\nS\topen\nM\tclose\nO\tjar\nS\tclosed\n//\n")
+    graph = parse_foon(text)
+    press, close = translate(graph).instructions
+    assert (press.motion, [m.text for m in press.objects]) == ("Press", ["garlic"])
+    assert press.tool is None and press.target is None
+    assert dict(press.params)["result"] == "crushed"
+    # closing, a kind of covering, acts on what FOON closes
+    assert [m.text for m in close.objects] == ["jar"]
+    assert "hand" not in {o.name for o in scene_for(graph).objects}

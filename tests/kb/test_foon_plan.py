@@ -138,9 +138,25 @@ def test_heating_a_vessel_on_the_stove_heats_the_vessel_itself() -> None:
     assert (ins.motion, ins.objects[0].text, ins.target) == ("Heat", "skillet", None)
     assert any("heater" in n for n in translation.notes)
     scene = scene_for(graph)
-    # one container only: a spare bowl is set out as well
-    assert sorted(o.type for o in scene.objects) == ["Bowl", "FryingPan", "Stove"]
+    # the scene holds what FOON names, nothing more
+    assert sorted(o.type for o in scene.objects) == ["FryingPan", "Stove"]
     plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=4))
     final = {n.name: n for n in plan.final}
     assert "hot" in final["skillet"].state
     assert [u.motion.motion for u in plan.main_units] == ["Heat"]
+
+
+def test_divide_portions_the_dish_with_a_knife() -> None:
+    from kb.foon import parse_foon
+    from reasoner.foon_plan import plan_foon
+
+    graph = parse_foon("//\nO\tsandwich\nS\twhole\nS\tin\t[cutting board]\nO\tcutting board\nO\tknife\nM\tdivide\n"
+                       "O\tsandwich\nS\tportioned\nS\tin\t[cutting board]\n//\n")
+    translation = translate(graph)
+    assert translation.dropped == ()
+    [ins] = translation.instructions
+    assert (ins.motion, ins.objects[0].text, ins.tool.text, ins.target.text) == (
+        "Divide", "sandwich", "knife", "cutting board")
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=4))
+    assert [u.motion.motion for u in plan.main_units] == ["Divide"]
+    assert "portioned" in {n.name: n for n in plan.final}["sandwich"].state

@@ -1,6 +1,7 @@
 % FOON main motions that change a food (or a vessel) where it is, with a tool or the hand (seed 000,
 % 3.1: FOON's state-changing units): open (uncover, unwrap), cover (close, wrap), flip, grind, crack,
-% grate, squeeze, shape, roll, press, knead, mash, tear, pierce (poke), clean (wash, rinse, wipe).
+% grate, squeeze, shape, roll, press, knead, mash, tear, pierce (poke), clean (wash, rinse, wipe),
+% divide (portion a dish with a knife).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
@@ -18,6 +19,7 @@ main_motion(mash).
 main_motion(tear).
 main_motion(pierce).
 main_motion(clean).
+main_motion(divide).
 foon_process_motion(open).
 foon_process_motion(cover).
 foon_process_motion(flip).
@@ -33,6 +35,7 @@ foon_process_motion(mash).
 foon_process_motion(tear).
 foon_process_motion(pierce).
 foon_process_motion(clean).
+foon_process_motion(divide).
 foon_process(I) :- instruction(I,M), foon_process_motion(M).
 foon_process_moves(I) :- foon_process(I), param(I,foon,moves), mention(I,target,_).
 default_needs(I,object,physical_object) :- foon_process(I).
