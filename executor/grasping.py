@@ -405,32 +405,7 @@ class Skills:
         if lift > 0:
             up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=lift), 0.02)
             yield from self.straight(hand, up, unit, allow=allow | {"table"}, check=False)
-            self._relocalise(hand, name, unit)
             self.check_held(hand, name, unit)
-
-    def _relocalise(self, hand: str, name: str, unit: str) -> None:
-        """Perceive a marked object again once lifted and plan with where it really sits in the hand.
-
-        Closing the fingers (or a finger brushing the cup's marker plate on the way down) can shift the
-        object in the hand by centimetres; the pour's tilt about the spout and the drop check need the
-        object's relation to the hand as it is (seed 000, 4.1: markers localise tools).  When no camera
-        sees the marker now, the relation from the grasp stays.
-        """
-        w = self.world
-        if w.bodies[name].spec.marker is None or w.holds.get(hand) is None:
-            return
-        det = perceive_object(w, name)
-        if det is None or det.marker < 0:
-            return
-        w.holds[hand].in_ee = compose(invert(w.ee_pose(hand)), det.pose)
-        self.known[name] = det.pose[0]
-        true_pos, true_orn = w.pose(name)
-        d = abs(float(np.dot(true_orn, det.pose[1])))
-        self.perceived[f"{unit}:{name}:in_hand"] = {
-            "error_cm": round(100 * math.dist(true_pos, det.pose[0]), 3),
-            "error_deg": round(math.degrees(2 * math.acos(min(1.0, d))), 2),
-            "marker": det.marker,
-        }
 
     def place_at(
         self, hand: str, obj_pose: Pose, unit: str, *, onto: str | None, retreat: bool = True

@@ -279,3 +279,28 @@ def test_planning_backs_off_when_the_start_touches_a_prop() -> None:
         assert max(abs(a - b) for a, b in zip(end, HOME, strict=True)) < 1e-3
     finally:
         world.close()
+
+
+def test_grasp_whose_descent_hits_the_cup_is_passed_over() -> None:
+    """Seed 000, 3.4: with the fingers open, the side grasp closing across the cup's marker plate would
+    land a finger on the plate on its way down (tipping the cup in the hand); the one closing across the
+    plate's axis descends freely."""
+    import numpy as np
+
+    from executor.grasping import _approach_hits, grasp_world_pose
+    from executor.motion import solve_ik
+    from executor.world import HOME, World
+
+    world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
+    try:
+        others = {n for n in world.bodies if n != "oil_cup"} | {"table"}
+        grasps = {g.label: g for g in world.bodies["oil_cup"].spec.grasps_by_priority()}
+        hits = {}
+        for label in ("g0(p6)", "g1(p5)"):
+            pose = grasp_world_pose(world.pose("oil_cup"), grasps[label])
+            q = solve_ik(world, "left", pose, HOME, rng=np.random.default_rng(0))
+            assert q is not None
+            hits[label] = _approach_hits(world, "left", "oil_cup", pose, q, 0.1, None, others)
+        assert hits == {"g0(p6)": "", "g1(p5)": "arm touches oil_cup"}
+    finally:
+        world.close()
