@@ -71,12 +71,14 @@ def test_cook_fry_recipe_end_to_end_with_video(tmp_path, capsys) -> None:
 
 
 def _example_code() -> str:
-    text = (Path(__file__).resolve().parents[2] / "executor" / "README-api.md").read_text(encoding="utf-8")
-    return re.search(r"```python\n(.*?)```", text, re.S).group(1)
+    """The README's executor example (the Python block that imports ``execute``)."""
+    text = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    return next(b for b in blocks if "from executor import execute" in b)
 
 
 def test_readme_api_example_runs(capsys) -> None:
-    exec(compile(_example_code(), "README-api.md", "exec"), {})
+    exec(compile(_example_code(), "README.md", "exec"), {})
     out = capsys.readouterr().out
     assert "SUCCESS" in out
     assert "bowl:g" in out
