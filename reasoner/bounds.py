@@ -14,7 +14,7 @@ from collections import defaultdict
 
 import clingo
 
-__all__ = ["temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
+__all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
 
 _INF = float("inf")
 
@@ -149,7 +149,7 @@ def relaxed_times(ctl: clingo.Control):
     return earliest, pre, texts
 
 
-class _Landmarks:
+class Landmarks:
     """What every plan must contain, read off the grounded program: the text's units, and for
     each input node of theirs that does not hold at first, the units that can make it true."""
 
@@ -228,16 +228,16 @@ class _Landmarks:
         return chosen
 
 
-def unit_lower_bound(ctl: clingo.Control) -> int:
+def unit_lower_bound(ctl: clingo.Control, marks: Landmarks | None = None) -> int:
     """Fewer units than this cannot make a plan: one per text instruction, one per landmark."""
-    marks = _Landmarks(ctl)
+    marks = marks or Landmarks(ctl)
     needs: dict[str, set[clingo.Symbol]] = {}
     for i in marks.texts:
         needs.update(marks.needed(i))
     return len(marks.texts) + len(marks.distinct(needs, marks.duration))
 
 
-def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
+def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool, marks: Landmarks | None = None) -> int:
     """One-object bound: the units every plan must run on one object are done one after another.
 
     For each object, the text's units that use it and, for each input node of those units that
@@ -245,7 +245,7 @@ def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool) -> int:
     unit (a landmark, seed 000's inserted sub-unit in every plan), add up; the last of them is
     followed by what must come after it (later text units, the release of its tool).
     """
-    marks = _Landmarks(ctl)
+    marks = marks or Landmarks(ctl)
     successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
     for before, later in marks.after:
         successors[before].add(later)

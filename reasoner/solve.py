@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from kb.model import PlanningError
-from reasoner.bounds import resource_lower_bound, temporal_lower_bound, unit_lower_bound
+from reasoner.bounds import Landmarks, resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
 from reasoner.search import Search, all_implied, implied_instructions, makespan_of, schedule
 
@@ -64,7 +64,8 @@ _IMPROVE_UP_TO = 40
 """The longest stage-by-stage plan (in units) that the full search is asked to improve."""
 
 
-def _first_plan(search: Search, max_steps: int, budget: float) -> tuple[str, list[clingo.Symbol] | None, list, bool]:
+def _first_plan(search: Search, max_steps: int, budget: float, fewest_possible: int,
+                ) -> tuple[str, list[clingo.Symbol] | None, list, bool]:
     """The least horizon with a plan.  Horizons below the landmark count cannot have one; a horizon
     whose refutation takes too long is skipped (plans may end early, so a longer horizon still
     holds every shorter plan), and then the least number of units is unproven."""
@@ -72,7 +73,7 @@ def _first_plan(search: Search, max_steps: int, budget: float) -> tuple[str, lis
     step_budget = max(0.5, budget / 20)
     deadline = time.monotonic() + budget
     units_proven = True
-    while search.horizon < min(unit_lower_bound(search.ctl), max_steps) - 1:
+    while search.horizon < min(fewest_possible, max_steps) - 1:
         search.add_step()
     while search.horizon < max_steps and search.remaining() > 0 and time.monotonic() < deadline:
         search.add_step()
@@ -152,8 +153,9 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
     # the text's units run in every plan: their work is the least any plan shares between the hands
     main_work = sum(min((a.symbol.arguments[1].number for a in search.ctl.symbolic_atoms.by_signature("duration", 2)
                          if a.symbol.arguments[0] == clingo.Number(i.index)), default=0) for i in instructions)
+    marks = Landmarks(search.ctl)
     relaxed_bound = max(temporal_lower_bound(search.ctl),
-                        resource_lower_bound(search.ctl, options.hands_free_at_end))
+                        resource_lower_bound(search.ctl, options.hands_free_at_end, marks))
     min_duration = min((s.symbol.arguments[1].number for s in search.ctl.symbolic_atoms.by_signature("duration", 2)
                         if s.symbol.arguments[1].type == clingo.SymbolType.Number), default=1)
     n_objects = sum(1 for _ in search.ctl.symbolic_atoms.by_signature("object", 1))
@@ -165,7 +167,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
     if text_instructions > 8:
         status, best, core, units_proven = "timeout", None, [], False
     else:
-        status, best, core, units_proven = _first_plan(search, max_steps, direct)
+        status, best, core, units_proven = _first_plan(search, max_steps, direct, unit_lower_bound(search.ctl, marks))
     strategy = "direct"
     if best is None and status == "unsat":
         core = search.minimal_core(core)
