@@ -153,7 +153,23 @@ def _place_of(location: str) -> str:
     return location.split(":", 1)[1] if ":" in location else location
 
 
-class SymbolicRobot:
+class Announcing:
+    """Speech and display output (seed 002's convenience nodes): logged, taking the target's time.
+    Shared by every robot, symbolic or simulated."""
+
+    log: list[str]
+    target: Target
+
+    def say(self, text: str) -> float:
+        self.log.append(f"say: {text}")
+        return self.target.duration("say")
+
+    def display(self, text: str) -> float:
+        self.log.append(f"display: {text}")
+        return self.target.duration("display")
+
+
+class SymbolicRobot(Announcing):
     """A robot simulated in symbols, with the target's durations (see the module docstring).
 
     facts: the initial world (condition atoms; e.g. the program's ``pre``).
@@ -256,14 +272,6 @@ class SymbolicRobot:
                                  f"{', '.join(self.arm_at[m] for m in out)} (move it to its safe position first)")
         self.platform_at = to
         return self.target.duration("drive")
-
-    def say(self, text: str) -> float:
-        self.log.append(f"say: {text}")
-        return self.target.duration("say")
-
-    def display(self, text: str) -> float:
-        self.log.append(f"display: {text}")
-        return self.target.duration("display")
 
     def allocate(self, resources: tuple[str, ...]) -> float:
         taken = [r for r in resources if r in self.allocated]

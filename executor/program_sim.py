@@ -37,7 +37,7 @@ from collections.abc import Generator, Mapping
 from typing import Any
 
 from executor.failures import ExecutionFailure
-from executor.program_run import ProgramFailure, ProgramRun, run_program
+from executor.program_run import Announcing, ProgramFailure, ProgramRun, run_program
 from kb.macro import Condition
 from kb.program import Program, ProgramNode
 from kb.scene import Robot, Scene, load_robot, load_scene
@@ -61,7 +61,7 @@ def robot_for_target(target: Target) -> Robot:
     return Robot(target.name, arms, base.source)
 
 
-class PyBulletRobot:
+class PyBulletRobot(Announcing):
     """A :class:`~executor.program_run.ProgramRobot` in a PyBullet world (see the module docstring).
 
     scene: the scene (name or Scene) the world is built from; target: the compiled program's target.
@@ -372,14 +372,6 @@ class PyBulletRobot:
     def drive(self, to: str, params: Mapping[str, str]) -> float:
         raise ProgramFailure(f"the robot {self.target.name} in the simulation stands on a fixed base: "
                              f"it cannot drive to {to}", self.unit)
-
-    def say(self, text: str) -> float:
-        self.log.append(f"say: {text}")
-        return self.target.duration("say")
-
-    def display(self, text: str) -> float:
-        self.log.append(f"display: {text}")
-        return self.target.duration("display")
 
     def allocate(self, resources: tuple[str, ...]) -> float:
         return self.target.duration("allocate")

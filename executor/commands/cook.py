@@ -13,6 +13,8 @@ import json
 import sys
 import time
 
+from executor.commands.run import add_execution_options
+
 __all__ = ["register"]
 
 
@@ -54,9 +56,5 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "simulation: ArUco perception, grasp poses by priority, IK, RRT-Connect; check the final state.",
     )
     parser.add_argument("text", help='the recipe, e.g. "Cut a potato into half, and pour it into a bowl."')
-    parser.add_argument("--scene", help="scene name or YAML file (default: kitchen)")
-    parser.add_argument("--robot", help="robot name or YAML file (default: the scene's robot)")
-    parser.add_argument("--json", action="store_true", help="print the plan and the report as JSON")
-    parser.add_argument("--video", metavar="F.gif", help="write frames of a scene camera as a GIF")
-    parser.add_argument("--seed", type=int, default=0, help="random seed for execution (default 0)")
+    add_execution_options(parser, scene_default="kitchen")
     parser.set_defaults(func=_cook)

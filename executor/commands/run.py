@@ -64,9 +64,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "ArUco perception, grasp poses by priority, IK, RRT-Connect.",
     )
     parser.add_argument("plan", help="plan JSON file")
-    parser.add_argument("--scene", help="scene name or YAML file (default: the plan's scene)")
+    add_execution_options(parser, scene_default="the plan's scene")
+    parser.set_defaults(func=_run)
+
+
+def add_execution_options(parser: argparse.ArgumentParser, scene_default: str) -> None:
+    """The options every command that runs a plan in simulation takes (``sous run``, ``sous cook``)."""
+    parser.add_argument("--scene", help=f"scene name or YAML file (default: {scene_default})")
     parser.add_argument("--robot", help="robot name or YAML file (default: the scene's robot)")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     parser.add_argument("--video", metavar="F.gif", help="write frames of a scene camera as a GIF")
-    parser.add_argument("--seed", type=int, default=0, help="random seed for planning (default 0)")
-    parser.set_defaults(func=_run)
+    parser.add_argument("--seed", type=int, default=0, help="random seed for execution (default 0)")
