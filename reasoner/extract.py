@@ -54,14 +54,18 @@ class _World:
         self.types = types
         self.place: dict[tuple[str, int], str] = {}
         self.states: dict[tuple[str, int], set[str]] = defaultdict(set)
-        self.holds: set[tuple[str, int]] = set()
+        self.holds: set[tuple[clingo.Symbol, int]] = set()
         for s in by[("holds", 2)]:
-            fluent, t = s.arguments[0], s.arguments[1].number
-            self.holds.add((str(fluent), t))
-            if fluent.name == "at":
-                self.place[(name_of(fluent.arguments[0]), t)] = name_of(fluent.arguments[1])
-            elif fluent.name == "state":
-                self.states[(name_of(fluent.arguments[0]), t)].add(name_of(fluent.arguments[1]))
+            fluent, step = s.arguments
+            t = step.number
+            self.holds.add((fluent, t))
+            name = fluent.name
+            if name == "at":
+                obj, where = fluent.arguments
+                self.place[(name_of(obj), t)] = name_of(where)
+            elif name == "state":
+                obj, state = fluent.arguments
+                self.states[(name_of(obj), t)].add(name_of(state))
 
     def where(self, obj: str, t: int) -> str:
         place = self.place[(obj, t)]
@@ -145,7 +149,7 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
 
     # which step first made each fluent true before a later step needed it (Fig. 11 provenance)
     def established_by(fluent: clingo.Symbol, before: int) -> int | None:
-        key = str(fluent)
+        key = fluent
         t = before - 1
         if (key, t) not in world.holds:
             return None

@@ -23,12 +23,6 @@ from reasoner.library import UnitLibrary
 __all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
 
-_PLAN_ATOMS = tuple(f"{name}(" for name in (
-    "holds", "occ", "used", "role", "pre", "add", "del", "motion", "acting", "support", "uses", "main_of",
-    "duration", "action"))
-"""The predicates a plan is built from (reasoner.extract); the rest of a model is left behind."""
-
-
 @functools.cache
 def _encoding(name: str) -> str:
     return (resources.files("reasoner") / "encoding" / name).read_text(encoding="utf-8")
@@ -117,14 +111,12 @@ class Search:
         self.ctl.configuration.solve.opt_mode = "ignore"
         self.set_bound(None)
         found: list[list[clingo.Symbol]] = []
-
-        def keep(model: clingo.Model) -> None:
-            # one C call a symbol (str) instead of several (name, arguments): models are large
-            symbols = model.symbols(atoms=True)
-            found.append([s for s, text in zip(symbols, map(str, symbols), strict=True)
-                          if text.startswith(_PLAN_ATOMS)])
-
-        result = self.ctl.solve(assumptions=fixed, on_model=keep)
+        show = clingo.Function("show_plan")
+        self.ctl.assign_external(show, True)
+        try:
+            result = self.ctl.solve(assumptions=fixed, on_model=lambda model: found.append(model.symbols(shown=True)))
+        finally:
+            self.ctl.assign_external(show, False)
         if not found:
             raise RuntimeError(f"the plan found before does not hold again ({result}); this is a bug")
         return found[0]
@@ -224,16 +216,32 @@ def all_implied(implied: dict[clingo.Symbol, list[str]]) -> list[str]:
     return sorted({f for found in implied.values() for f in found})
 
 
-def _durations(atoms: list[clingo.Symbol]) -> dict[int, int]:
-    """Seconds of the unit of each step: from the shown step_duration/2, or from a full model."""
-    shown = {s.arguments[0].number: s.arguments[1].number for s in atoms
-             if s.name == "step_duration" and len(s.arguments) == 2}
-    if shown:
-        return shown
-    of_action = {str(s.arguments[0]): s.arguments[1].number for s in atoms
-                 if s.name == "duration" and len(s.arguments) == 2 and s.arguments[1].type == clingo.SymbolType.Number}
-    return {s.arguments[1].number: of_action[str(s.arguments[0])] for s in atoms
-            if s.name == "occ" and len(s.arguments) == 2}
+def _read_steps(atoms: list[clingo.Symbol]) -> tuple[list[tuple[int, clingo.Symbol]], dict[int, set[str]],
+                                                   dict[int, int]]:
+    """The steps of a model in one pass: (step, unit) in step order, what each step uses, and the
+    seconds of each step's unit (from the shown step_duration/2, or from duration/2 of a full model)."""
+    occ: list[tuple[int, clingo.Symbol]] = []
+    used: dict[int, set[str]] = {}
+    shown: dict[int, int] = {}
+    of_action: dict[str, int] = {}
+    for s in atoms:
+        name = s.name
+        if name == "occ":
+            a, t = s.arguments
+            occ.append((t.number, a))
+        elif name == "used":
+            r, t = s.arguments
+            used.setdefault(t.number, set()).add(str(r))
+        elif name == "step_duration":
+            t, d = s.arguments
+            shown[t.number] = d.number
+        elif name == "duration":
+            a, d = s.arguments
+            if d.type == clingo.SymbolType.Number:
+                of_action[str(a)] = d.number
+    occ.sort(key=lambda p: p[0])
+    durations = shown or {t: of_action[str(a)] for t, a in occ}
+    return occ, used, durations
 
 
 def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
@@ -241,13 +249,7 @@ def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
     """Earliest start and end of every step: a unit starts when every earlier unit that shares an
     object or a hand with it has ended (the difference constraints of timing.lp, solved exactly),
     and not before a resource's ``ready`` time."""
-    occ = sorted(((s.arguments[1].number, s.arguments[0]) for s in atoms if s.name == "occ"),
-                 key=lambda p: p[0])
-    used: dict[int, set[str]] = {}
-    for s in atoms:
-        if s.name == "used" and len(s.arguments) == 2:
-            used.setdefault(s.arguments[1].number, set()).add(str(s.arguments[0]))
-    durations = _durations(atoms)
+    occ, used, durations = _read_steps(atoms)
     last_end: dict[str, int] = dict(ready or {})
     times: dict[int, tuple[int, int]] = {}
     for t, _action in occ:
@@ -267,10 +269,5 @@ def makespan_of(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None)
 
 def used_by_step(atoms: list[clingo.Symbol]) -> dict[int, frozenset[str]]:
     """What each step touches (objects, hands, and what lies on or in what it moves)."""
-    used: dict[int, set[str]] = {}
-    for s in atoms:
-        if s.name == "used" and len(s.arguments) == 2:
-            used.setdefault(s.arguments[1].number, set()).add(str(s.arguments[0]))
+    _, used, _ = _read_steps(atoms)
     return {t: frozenset(r) for t, r in used.items()}
-
-

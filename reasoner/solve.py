@@ -92,14 +92,14 @@ def _first_plan(search: Search, max_steps: int, budget: float, fewest_possible: 
 
 
 def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Symbol, list[str]], instructions,
-                 options: SolveOptions, explain, budget: float):
-    """A plan built stage by stage (reasoner.staged), as a Solution's atoms."""
-    from reasoner.staged import plan_by_stages
+                 options: SolveOptions, explain, budget: float, full: clingo.Control):
+    """A plan built stage by stage (reasoner.staged), each stage over the objects the full
+    problem's grounding (``full``) says it can use."""
+    from reasoner.staged import Relevance, plan_by_stages
 
     static = [f for f in facts if not f.startswith(("init(", "text(", "instruction(", "mention(", "same_object(",
                                                       "param("))]
-    initial = [f for f in facts if f.startswith("init(")]
-    return plan_by_stages(library, static, initial, instructions, implied, time_limit=budget,
+    return plan_by_stages(library, static, instructions, implied, Relevance.of(full), time_limit=budget,
                           hands_free_at_end=options.hands_free_at_end, explain=explain)
 
 
@@ -173,11 +173,10 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         core = search.minimal_core(core)
         raise PlanningError(explain(core, "done", search.ctl) + f" (searched plans of up to {max_steps} units)")
     if best is None:
+        # the stages run whatever is left: each stage takes at least a second rather than fail
         left = options.time_limit - (time.monotonic() - started)
-        if left <= 0.5:
-            raise PlanningError(f"no plan found within the time limit of {options.time_limit:.0f} s "
-                                f"({search.horizon} units tried); raise --time-limit")
-        stages = _from_stages(library, facts, implied, instructions, options, explain, budget=left * 0.5)
+        stages = _from_stages(library, facts, implied, instructions, options, explain, budget=max(left * 0.5, 0.0),
+                              full=search.ctl)
         units_proven, strategy = False, "stages"
         key = {str(a): k for k, a in enumerate(search.actions)}
         left = options.time_limit - (time.monotonic() - started)

@@ -20,7 +20,7 @@ from reasoner.facts import InstructionFacts, instruction_facts
 from reasoner.library import UnitLibrary
 from reasoner.search import Search, schedule, used_by_step
 
-__all__ = ["Stages", "plan_by_stages", "canonical_order"]
+__all__ = ["Relevance", "Stages", "plan_by_stages", "canonical_order"]
 
 _STAGE_STEPS = 12
 """The most units one instruction may need (its sub-units and implied main units included)."""
@@ -38,6 +38,8 @@ class Stages:
 
 
 _STEPPED = {"occ", "used", "holds"}
+_CARRIED = {"at", "state", "at_type", "accessible", "loose"}
+"""The fluents about an object that a stage which does not know the object keeps as they were."""
 _STATIC = {"action", "motion", "acting", "support", "uses", "pre", "add", "del", "main_of", "role", "duration"}
 
 
@@ -45,17 +47,14 @@ def _shifted(atoms: list[clingo.Symbol], offset: int, last: int, first_stage: bo
     """A stage's atoms as part of the whole plan: steps 1..last become offset+1..offset+last."""
     out = []
     for s in atoms:
-        if s.type != clingo.SymbolType.Function:
-            continue
-        if s.name in _STATIC:
+        name = s.name
+        if name in _STATIC:
             out.append(s)
-            continue
-        if s.name not in _STEPPED or len(s.arguments) != 2:
-            continue
-        t = s.arguments[1].number
-        if t > last or (t == 0 and not first_stage):
-            continue
-        out.append(clingo.Function(s.name, [s.arguments[0], clingo.Number(t + offset)]))
+        elif name in _STEPPED:
+            x, t = s.arguments
+            t = t.number
+            if t <= last and (t > 0 or first_stage):
+                out.append(clingo.Function(name, [x, clingo.Number(t + offset)]))
     return out
 
 
@@ -81,36 +80,116 @@ def _stage_floor(ctl: clingo.Control, group: Sequence[InstructionFacts], ready: 
                 for i in indices), default=0)
 
 
-def _state_facts(atoms: list[clingo.Symbol], horizon: int) -> list[str]:
-    return [f"init({s.arguments[0]})." for s in atoms
-            if s.name == "holds" and len(s.arguments) == 2 and s.arguments[1].number == horizon
-            and s.arguments[0].name in ("at", "state", "done")]
+@dataclass(frozen=True)
+class Relevance:
+    """Which objects each stage has to know about, read off the full problem's grounding.
+
+    objects: every object of the scene.
+    of_instruction: the objects that can fill a role of an instruction (text or implied): its
+        candidates, what the text gives it, what a pronoun refers to.
+    initial: the fluents about each object before the first step (at, state and the derived ones).
+    """
+
+    objects: frozenset[clingo.Symbol]
+    of_instruction: dict[clingo.Symbol, frozenset[clingo.Symbol]]
+    initial: dict[clingo.Symbol, frozenset[clingo.Symbol]]
+
+    @staticmethod
+    def of(ctl: clingo.Control) -> Relevance:
+        objects = frozenset(a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("object", 1))
+        of_instruction: dict[clingo.Symbol, set[clingo.Symbol]] = {}
+        for a in ctl.symbolic_atoms.by_signature("role", 3):
+            index, _, obj = a.symbol.arguments
+            of_instruction.setdefault(index, set()).add(obj)
+        initial: dict[clingo.Symbol, set[clingo.Symbol]] = {}
+        for a in ctl.symbolic_atoms.by_signature("holds", 2):
+            fluent, t = a.symbol.arguments
+            if (t.number == 0 and a.is_fact and fluent.name in _CARRIED and fluent.arguments
+                    and fluent.arguments[0] in objects):
+                initial.setdefault(fluent.arguments[0], set()).add(fluent)
+        return Relevance(objects, {k: frozenset(v) for k, v in of_instruction.items()},
+                         {k: frozenset(v) for k, v in initial.items()})
 
 
-def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
-                   instructions: Sequence[InstructionFacts], implied: dict[clingo.Symbol, list[str]], *,
+def _mentions(symbol: clingo.Symbol) -> set[clingo.Symbol]:
+    """The constants and strings a term is made of (the object names among them)."""
+    if symbol.type == clingo.SymbolType.Function:
+        if not symbol.arguments:
+            return {symbol}
+        return set().union(*(_mentions(a) for a in symbol.arguments))
+    return {symbol} if symbol.type == clingo.SymbolType.String else set()
+
+
+class _Facts:
+    """Facts as text, each with the objects it names, so that a stage takes only those about its
+    own objects."""
+
+    def __init__(self, facts: Sequence[str], objects: frozenset[clingo.Symbol]) -> None:
+        self.items = [(f, frozenset(_mentions(clingo.parse_term(f.rstrip().rstrip("."))) & objects))
+                      for f in facts]
+
+    def about(self, keep: set[clingo.Symbol]) -> list[str]:
+        return [f for f, named in self.items if named <= keep]
+
+
+def _closure(seed: set[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.Symbol]],
+             hands: set[clingo.Symbol]) -> set[clingo.Symbol]:
+    """The stage's objects: those its instructions can use, what lies on or in them and what they
+    lie on or in (moving one moves or frees the other), and whatever a hand holds."""
+    on: dict[clingo.Symbol, clingo.Symbol] = {}
+    for obj, found in fluents.items():
+        for f in found:
+            if f.name == "at" and len(f.arguments) == 2:
+                on[obj] = f.arguments[1]
+    keep = set(seed) | {o for o, x in on.items() if x in hands}
+    changed = True
+    while changed:
+        changed = False
+        for obj, x in on.items():
+            if obj in keep and x in fluents and x not in keep:
+                keep.add(x)
+                changed = True
+            elif x in keep and obj not in keep:
+                keep.add(obj)
+                changed = True
+    return keep
+
+
+def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequence[InstructionFacts],
+                   implied: dict[clingo.Symbol, list[str]], relevance: Relevance, *,
                    time_limit: float, hands_free_at_end: bool,
                    explain: Callable[[list[clingo.Symbol], str, clingo.Control], str], window: int = 2) -> Stages:
     """Plan the instructions in text order, ``window`` at a time, each stage completed and scheduled
-    given the earlier ones.
+    given the earlier ones.  A stage is grounded over its own objects only (:func:`_closure`); the
+    others keep their place and state, and are written into the plan's atoms as such.
 
     Raises PlanningError (with the program's explanation) when a stage has no plan.
     """
     started = time.monotonic()
-    state = list(initial)
+    hands = {clingo.parse_term(f.rstrip(". ")).arguments[0] for f in static if f.startswith("hand(")}
+    static_facts = _Facts(static, relevance.objects)
+    fluents: dict[clingo.Symbol, set[clingo.Symbol]] = {o: set(f) for o, f in relevance.initial.items()}
+    done: list[str] = []
     roles: list[str] = []
     ready: dict[str, int] = {}
     sequence: list[clingo.Symbol] = []
     used: list[frozenset[str]] = []
-    whole: dict[str, clingo.Symbol] = {}
+    whole: set[clingo.Symbol] = set()
     groups = [list(instructions[k:k + window]) for k in range(0, len(instructions), window)]
     for position, group in enumerate(groups):
         last = position == len(groups) - 1
         left = time_limit - (time.monotonic() - started)
         budget = max(1.0, left / (len(groups) - position))
-        facts = (static + state + roles + instruction_facts(group)
-                 + [f"ready({r},{v})." for r, v in sorted(ready.items())]
-                 + [f for ins in group for f in implied.get(clingo.Number(ins.index), [])])
+        implied_facts = [f for ins in group for f in implied.get(clingo.Number(ins.index), [])]
+        ids = [clingo.Number(ins.index) for ins in group]
+        ids += [clingo.parse_term(f[:-1]).arguments[0] for f in implied_facts if f.startswith("instruction(")]
+        seed = set().union(*(relevance.of_instruction.get(i, frozenset()) for i in ids))
+        keep = _closure(seed, fluents, hands)
+        state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
+                 if f.name in ("at", "state")]
+        dynamic = _Facts(roles + [f"ready({r},{v})." for r, v in sorted(ready.items())], relevance.objects)
+        facts = (static_facts.about(keep) + state + done + dynamic.about(keep) + instruction_facts(group)
+                 + implied_facts)
         search = Search(library, sorted(set(facts), key=facts.index), time_limit=budget,
                         hands_free_at_end=last and hands_free_at_end)
         search.ground_base()
@@ -157,6 +236,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
                 atoms = better
         steps, times = schedule(atoms, ready)
         step_used = used_by_step(atoms)
+        offset = len(sequence)
         for t, action in zip(sorted(times), steps, strict=True):
             sequence.append(action)
             used.append(step_used.get(t, frozenset()))
@@ -164,12 +244,27 @@ def plan_by_stages(library: UnitLibrary, static: list[str], initial: list[str],
                 ready[r] = max(ready.get(r, 0), times[t][1])
         horizon = max(times, default=0)
         full = search.full_atoms(atoms)
-        for symbol in _shifted(full, len(sequence) - len(steps), horizon, position == 0):
-            whole.setdefault(str(symbol), symbol)
-        state = _state_facts(full, horizon) if horizon else state
+        whole.update(_shifted(full, offset, horizon, position == 0))
+        # the objects the stage did not know about stay where and as they were
+        first = 0 if position == 0 else 1
+        for obj, found in fluents.items():
+            if obj not in keep:
+                whole.update(clingo.Function("holds", [f, clingo.Number(offset + t)])
+                             for f in found for t in range(first, horizon + 1))
+        if horizon:
+            for obj in keep:
+                fluents[obj] = set()
+            done = []
+            for s in full:
+                if s.name == "holds" and s.arguments[1].number == horizon:
+                    fluent = s.arguments[0]
+                    if fluent.name == "done":
+                        done.append(f"init({fluent}).")
+                    elif fluent.name in _CARRIED and fluent.arguments[0] in keep:
+                        fluents[fluent.arguments[0]].add(fluent)
         indices = {clingo.Number(ins.index) for ins in group}
         roles += [f"{s}." for s in full if s.name == "role" and s.arguments[0] in indices]
-    return Stages(sequence, used, max(ready.values(), default=0), list(whole.values()))
+    return Stages(sequence, used, max(ready.values(), default=0), list(whole))
 
 
 def canonical_order(stages: Stages, key: dict[str, int]) -> list[clingo.Symbol]:

@@ -115,7 +115,22 @@ uses(A,H) :- acting(A,H).
 uses(A,H) :- support(A,H).
 mover(O) :- add(_, at(O,_)).
 
+% --- the plan's atoms, shown only when the driver reads the whole plan (show_plan true) -----
+#external show_plan.
+#show role(I,R,O) : role(I,R,O), show_plan.
+#show action(A) : action(A), show_plan.
+#show motion(A,M) : motion(A,M), show_plan.
+#show acting(A,H) : acting(A,H), show_plan.
+#show support(A,H) : support(A,H), show_plan.
+#show uses(A,O) : uses(A,O), show_plan.
+#show main_of(A,I) : main_of(A,I), show_plan.
+#show duration(A,D) : duration(A,D), show_plan.
+#show pre(A,F) : pre(A,F), show_plan.
+#show add(A,F) : add(A,F), show_plan.
+#show del(A,F) : del(A,F), show_plan.
+
 #program derive(t).
+#show holds(F,t) : holds(F,t), show_plan.
 % derived fluents after step t
 loc(O,X,t) :- holds(at(O,X),t).
 loc(O,P,t) :- holds(at(O,C),t), loc(C,P,t), object(C).
