@@ -39,8 +39,9 @@ class TextSource:
 
 def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list[clingo.Symbol]]:
     by: dict[tuple[str, int], list[clingo.Symbol]] = defaultdict(list)
+    function = clingo.SymbolType.Function
     for s in atoms:
-        if s.type == clingo.SymbolType.Function:
+        if s.type == function:
             by[(s.name, len(s.arguments))].append(s)
     return by
 

@@ -151,13 +151,16 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         raise PlanningError(explain(core, "filled", search.ctl))
     search.settle("filled")
     # the text's units run in every plan: their work is the least any plan shares between the hands
-    main_work = sum(min((a.symbol.arguments[1].number for a in search.ctl.symbolic_atoms.by_signature("duration", 2)
-                         if a.symbol.arguments[0] == clingo.Number(i.index)), default=0) for i in instructions)
+    seconds: dict[clingo.Symbol, int] = {}
+    for a in search.ctl.symbolic_atoms.by_signature("duration", 2):
+        index, duration = a.symbol.arguments
+        if duration.type == clingo.SymbolType.Number:
+            seconds[index] = min(seconds.get(index, duration.number), duration.number)
+    main_work = sum(seconds.get(clingo.Number(i.index), 0) for i in instructions)
     marks = Landmarks(search.ctl)
     relaxed_bound = max(temporal_lower_bound(search.ctl),
                         resource_lower_bound(search.ctl, options.hands_free_at_end, marks))
-    min_duration = min((s.symbol.arguments[1].number for s in search.ctl.symbolic_atoms.by_signature("duration", 2)
-                        if s.symbol.arguments[1].type == clingo.SymbolType.Number), default=1)
+    min_duration = min(seconds.values(), default=1)
     n_objects = sum(1 for _ in search.ctl.symbolic_atoms.by_signature("object", 1))
     max_steps = options.max_steps or (4 * text_instructions + n_objects + 4)
 
@@ -184,7 +187,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         # grounding the full program for a long plan costs more than the search can win back
         if left > 2.0 and len(stages.sequence) <= _IMPROVE_UP_TO and all(str(a) in key for a in stages.sequence):
             improved = _improve_stages(library, facts, stages, key, options, left)
-        if improved is None:
+        def staged_solution() -> Solution:
             span = stages.makespan
             return Solution(
                 steps=stages.sequence, atoms=stages.atoms, horizon=len(stages.sequence), makespan=span,
@@ -192,6 +195,9 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
                 stats={"solves": search.solves, "min_units": None, "horizon": len(stages.sequence),
                        "strategy": "stages", "seconds": round(time.monotonic() - started, 3),
                        "actions": len(search.actions)})
+
+        if improved is None:
+            return staged_solution()
         search, best = improved, improved.incumbent
         strategy = "stages+search"
     else:
@@ -243,6 +249,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
             best_horizon = search.horizon
         fewest = fewest or status == "optimal"
     optimal = proven and fewest
+    if strategy == "stages+search" and not optimal and makespan_of(best) > stages.makespan:
+        return staged_solution()  # the full search did not get back to the stages' schedule in time
     steps, _ = schedule(best)
     return Solution(
         steps=steps,
