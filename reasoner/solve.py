@@ -144,7 +144,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
     started = time.monotonic()
     implied = implied_instructions(library, facts)
     facts = facts + all_implied(implied)
-    search = Search(library, facts, time_limit=options.time_limit, hands_free_at_end=options.hands_free_at_end)
+    search = Search(library, facts, time_limit=options.time_limit - min(1.0, options.time_limit / 10),
+                    hands_free_at_end=options.hands_free_at_end)
     search.ground_base()
     status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
     if status == "unsat":
@@ -182,7 +183,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
                               full=search.ctl)
         units_proven, strategy = False, "stages"
         key = {str(a): k for k, a in enumerate(search.actions)}
-        left = options.time_limit - (time.monotonic() - started)
+        # reading the plan back out of the full program takes time too: keep some for it
+        left = options.time_limit - (time.monotonic() - started) - min(1.0, options.time_limit / 10)
         improved = None
         # grounding the full program for a long plan costs more than the search can win back
         if left > 2.0 and len(stages.sequence) <= _IMPROVE_UP_TO and all(str(a) in key for a in stages.sequence):
