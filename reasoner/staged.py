@@ -190,7 +190,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         dynamic = _Facts(roles + [f"ready({r},{v})." for r, v in sorted(ready.items())], relevance.objects)
         facts = (static_facts.about(keep) + state + done + dynamic.about(keep) + instruction_facts(group)
                  + implied_facts)
-        search = Search(library, sorted(set(facts), key=facts.index), time_limit=budget,
+        search = Search(library, list(dict.fromkeys(facts)), time_limit=budget,
                         hands_free_at_end=last and hands_free_at_end)
         search.ground_base()
         status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
@@ -251,19 +251,26 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
             if obj not in keep:
                 whole.update(clingo.Function("holds", [f, clingo.Number(offset + t)])
                              for f in found for t in range(first, horizon + 1))
+        indices = {clingo.Number(ins.index) for ins in group}
+        final: list[clingo.Symbol] = []
+        for s in full:
+            name = s.name
+            if name == "holds":
+                fluent, t = s.arguments
+                if t.number == horizon:
+                    final.append(fluent)
+            elif name == "role" and s.arguments[0] in indices:
+                roles.append(f"{s}.")
         if horizon:
             for obj in keep:
                 fluents[obj] = set()
             done = []
-            for s in full:
-                if s.name == "holds" and s.arguments[1].number == horizon:
-                    fluent = s.arguments[0]
-                    if fluent.name == "done":
-                        done.append(f"init({fluent}).")
-                    elif fluent.name in _CARRIED and fluent.arguments[0] in keep:
-                        fluents[fluent.arguments[0]].add(fluent)
-        indices = {clingo.Number(ins.index) for ins in group}
-        roles += [f"{s}." for s in full if s.name == "role" and s.arguments[0] in indices]
+            for fluent in final:
+                name = fluent.name
+                if name == "done":
+                    done.append(f"init({fluent}).")
+                elif name in _CARRIED and fluent.arguments[0] in keep:
+                    fluents[fluent.arguments[0]].add(fluent)
     return Stages(sequence, used, max(ready.values(), default=0), list(whole))
 
 
