@@ -55,6 +55,7 @@ class _World:
         self.types = types
         self.place: dict[tuple[str, int], str] = {}
         self.states: dict[tuple[str, int], set[str]] = defaultdict(set)
+        self._held: dict[tuple[str, int], str] | None = None
         self.holds: set[tuple[clingo.Symbol, int]] = set()
         for s in by[("holds", 2)]:
             fluent, step = s.arguments
@@ -76,8 +77,12 @@ class _World:
         return ObjectNode(obj, self.types[obj], self.where(obj, t), tuple(sorted(self.states[(obj, t)])))
 
     def hand_node(self, hand: str, t: int) -> HandNode:
-        held = [o for (o, tt), p in self.place.items() if tt == t and p == hand]
-        return HandNode(hand, held[0] if held else None)
+        if self._held is None:
+            self._held = {}
+            for (o, tt), p in sorted(self.place.items()):
+                if p in self.hands:
+                    self._held.setdefault((p, tt), o)
+        return HandNode(hand, self._held.get((hand, t)))
 
 
 def describe_fluent(fluent: clingo.Symbol) -> str:
