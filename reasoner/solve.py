@@ -131,6 +131,36 @@ def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[st
     return search
 
 
+_WINDOW = 8
+"""Steps a neighbourhood of the large-neighbourhood search re-plans at once."""
+
+
+def _neighbourhoods(search: Search, best: list[clingo.Symbol], lower_bound: int) -> list[clingo.Symbol]:
+    """Large-neighbourhood search over a plan built stage by stage: every unit outside a window
+    of consecutive steps stays as it is, the window is re-planned (other units, order, hands)
+    for a shorter makespan; windows slide over the plan until a whole pass finds nothing better
+    or the time is up.  Each solve is small, so the plan improves in steps where a search over
+    the whole plan at once rarely finishes (the stages' greedy choices, seed 000 Fig. 9, are
+    revised a few at a time)."""
+    horizon = search.horizon
+    window = min(_WINDOW, horizon)
+    improved = True
+    while improved and search.remaining() > 0:
+        improved = False
+        for first in range(1, horizon - window + 2, max(1, window // 2)):
+            span = makespan_of(best)
+            if span <= lower_bound or search.remaining() <= 0:
+                return best
+            occ = {s.arguments[1].number: s.arguments[0] for s in best if s.name == "occ"}
+            fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in occ.items()
+                     if not first <= t < first + window]
+            search.set_bound(span - 1)
+            _, atoms, _ = search.solve(fixed, budget=min(search.remaining(), 0.5))
+            if atoms is not None and makespan_of(atoms) < span:
+                best, improved = atoms, True
+    return best
+
+
 def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: int,
                options: SolveOptions, explain) -> Solution:
     """Find the plan with the least makespan, then the fewest units, then the least hand cost.
@@ -196,11 +226,11 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
                 optimal=False, lower_bound=min(span, relaxed_bound),
                 stats={"solves": search.solves, "min_units": None, "horizon": len(stages.sequence),
                        "strategy": "stages", "seconds": round(time.monotonic() - started, 3),
-                       "actions": len(search.actions)})
+                       "actions": len(search.actions), "stages_makespan": span})
 
         if improved is None:
             return staged_solution()
-        search, best = improved, improved.incumbent
+        search, best = improved, _neighbourhoods(improved, improved.incumbent, relaxed_bound)
         strategy = "stages+search"
     else:
         search.settle("done")
@@ -262,5 +292,6 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         optimal=optimal,
         lower_bound=lower_bound,
         stats={"solves": search.solves, "min_units": min_units, "horizon": search.horizon, "strategy": strategy,
-               "seconds": round(time.monotonic() - started, 3), "actions": len(search.actions)},
+               "seconds": round(time.monotonic() - started, 3), "actions": len(search.actions),
+               **({"stages_makespan": stages.makespan} if strategy == "stages+search" else {})},
     )

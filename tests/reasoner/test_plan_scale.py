@@ -51,3 +51,14 @@ def test_validator_finds_a_broken_plan(paper_plans) -> None:
     problems = plan_problems(broken)
     assert any("(Cut(half)) needs ObjectNode(name='potato'" in p for p in problems)
     assert any("overlap" in p for p in problems)
+
+
+def test_a_long_recipe_is_improved_from_its_stages_never_worsened() -> None:
+    """Twelve main motions go stage by stage (Fig. 9's loop); with time left the full program
+    revises the stages' plan a window of steps at a time: the result replays soundly and is never
+    longer than what the stages built."""
+    plan = plan_recipe(generated_recipe(12, seed=1), "kitchen", options=SolveOptions(time_limit=10))
+    assert plan.stats["strategy"] in ("stages", "stages+search")
+    assert plan_problems(plan) == []
+    assert plan.lower_bound <= plan.makespan <= plan.stats["stages_makespan"]
+    assert len([u for u in plan.main_units if u.source is not None]) == 12
