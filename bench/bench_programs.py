@@ -7,15 +7,22 @@ IROS 2007, Table I: #nodes MO, #nodes FP, mapping time in seconds on their syste
 per node for laying the table with up to 10,000 macro-operator nodes (linear growth).
 Times are the best of ``REPEAT`` runs: wall-clock ms and, beside it, the process's CPU ms (on a
 loaded machine the wall clock counts other processes' time too); the load average is printed first.
+For the 228-node operator a per-phase breakdown follows (``Program.stats["seconds"]``): the phases
+of the fastest of ``PHASE_REPEAT`` runs (they add up to its total) and each phase's best over them.
 Run: ``python bench/bench_programs.py``.
 """
 
 from __future__ import annotations
 
 import os
+import sys
 import time
+from pathlib import Path
 
-from reasoner.program_compile import compile_program, generated_macro
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from reasoner.program_compile import compile_program, generated_macro  # noqa: E402
 
 # Table I of seed 002: (MO name, #nodes MO, #nodes FP, MO mapping time / s)
 TABLE_I = [
@@ -28,7 +35,25 @@ TABLE_I = [
     ("lay table", 228, 721, 19.52),
 ]
 REPEAT = 5
+PHASE_REPEAT = 20
 ROBOTS = ("albert", "dual-panda")
+# Program.stats["seconds"] keys in pipeline order (seed 002, Fig. 2: IV.A, IV.B, IV.C, IV.D)
+PHASES = (
+    ("structure", "IV.A structure mapping"),
+    ("eo_mapping", "IV.B EO mapping"),
+    ("rules_load", "IV.C clingo control + rule program (cached AST)"),
+    ("rules_facts", "IV.C preliminary program as facts (text)"),
+    ("rules_parse", "IV.C clingo parses the facts"),
+    ("rules_ground", "IV.C clingo grounds (the answer set)"),
+    ("rules_solve", "IV.C clingo solve, shown atoms"),
+    ("rules_read", "IV.C model read (printed, split)"),
+    ("rules_free", "IV.C control freed"),
+    ("rules_assemble", "IV.C insertions/removals made in the tree"),
+    ("rules", "IV.C in all (the rules_ rows, checks, report)"),
+    ("parallelisation", "IV.D parallelisation"),
+    ("freeze", "tree to frozen Program nodes"),
+    ("finish", "context, database, stats"),
+)
 
 
 def best(mo, robot: str, repeat: int = REPEAT) -> tuple[float, float, int]:
@@ -41,6 +66,23 @@ def best(mo, robot: str, repeat: int = REPEAT) -> tuple[float, float, int]:
         cpus.append(time.process_time() - c0)
         size = program.size
     return min(walls), min(cpus), size
+
+
+def phase_table(mo) -> None:
+    """Per-phase ms of compiling ``mo``: the fastest run's phases and each phase's best, per robot."""
+    print(f"\nPhases of the {mo.size}-node operator (ms; fastest of {PHASE_REPEAT} runs | each phase's best)")
+    runs: dict[str, list[dict[str, float]]] = {}
+    for r in ROBOTS:
+        runs[r] = [compile_program(mo, r).stats["seconds"] for _ in range(PHASE_REPEAT)]
+    head = f"{'phase':<16}{'':<50}" + "".join(f"{r:>12}{'best':>8}" for r in ROBOTS)
+    print(head)
+    print("-" * len(head))
+    fastest = {r: min(runs[r], key=lambda s: s["total"]) for r in ROBOTS}
+    for key, what in (*PHASES, ("total", "")):
+        row = f"{key:<16}{what:<50}"
+        for r in ROBOTS:
+            row += f"{fastest[r].get(key, 0.0) * 1000:>12.2f}{min(s.get(key, 0.0) for s in runs[r]) * 1000:>8.2f}"
+        print(row)
 
 
 def main() -> None:
@@ -61,6 +103,7 @@ def main() -> None:
             t, c, size = best(mo, r)
             row += f"{size:>16}{t * 1000:>8.1f}{c * 1000:>7.1f}"
         print(row)
+    phase_table(generated_macro("lay table", 228, objects=6))
     print("\nLinear growth: laying the table with N macro-operator nodes (dual-panda)")
     print(f"{'MO nodes':>9}{'objects':>9}{'FP nodes':>10}{'ms':>10}{'cpu ms':>10}{'us/MO node':>12}{'cpu us/node':>13}")
     for nodes in (228, 500, 1000, 2500, 5000, 10000):

@@ -42,6 +42,8 @@ PROGRAM_SCHEMA = "sous.program/1"
 
 RatingFunction = Literal["constant", "duration"]
 
+_new = object.__new__
+
 
 class ProgramError(ValueError):
     """A program (or its JSON) is malformed; the message names the node and what was expected."""
@@ -128,6 +130,14 @@ class Action:
     def param(self, key: str, default: str | None = None) -> str | None:
         return dict(self.params).get(key, default)
 
+    @classmethod
+    def make(cls, command: str, params: tuple[tuple[str, str], ...], program: str | None) -> Action:
+        """``Action(command, params, program)`` without the frozen dataclass's ``__init__`` (see
+        :meth:`ProgramNode.make`)."""
+        action = _new(cls)
+        action.__dict__.update(command=command, params=params, program=program)
+        return action
+
     def to_json(self) -> dict[str, Any]:
         data: dict[str, Any] = {"command": self.command, "params": dict(self.params)}
         if self.program is not None:
@@ -148,6 +158,14 @@ class Seat:
 
     candidates: tuple[ProgramNode, ...]
     group: int = 0
+
+    @classmethod
+    def make(cls, candidates: tuple[ProgramNode, ...], group: int) -> Seat:
+        """``Seat(candidates, group)`` without the frozen dataclass's ``__init__`` (see
+        :meth:`ProgramNode.make`)."""
+        seat = _new(cls)
+        seat.__dict__.update(candidates=candidates, group=group)
+        return seat
 
     def to_json(self) -> dict[str, Any]:
         return {"group": self.group, "candidates": [c.to_json() for c in self.candidates]}
@@ -206,6 +224,15 @@ class ProgramNode:
         for seat in self.seats:
             if not seat.candidates:
                 raise ProgramError(f"node {self.id} ({self.name}): every seat needs at least one candidate")
+
+    @classmethod
+    def make(cls, fields: dict[str, Any]) -> ProgramNode:
+        """``ProgramNode(**fields)`` with every field given, checked the same way, without the frozen
+        dataclass's field-by-field ``__init__`` (a compiler builds thousands of nodes; seed 002, VI.A)."""
+        node = _new(cls)
+        node.__dict__.update(fields)
+        node.__post_init__()
+        return node
 
     @property
     def leaf(self) -> bool:

@@ -246,6 +246,7 @@ def _entry(value: Any, where: str, commands: dict[str, CommandSpec]) -> MappingE
 
 
 _CACHE: dict[tuple[str, float], Target] = {}
+_PACKAGED: dict[str, tuple[Path, str]] = {}  # a packaged target's name: its file and resolved path
 
 
 def load_target(name_or_path: str | Path) -> Target:
@@ -255,17 +256,21 @@ def load_target(name_or_path: str | Path) -> Target:
     component, manipulator, command or rule file.
     """
     path = Path(name_or_path)
+    resolved: str | None = None
     if not (path.suffix in (".yaml", ".yml") or path.exists()):
-        resource = resources.files("kb").joinpath("targets", f"{name_or_path}.yaml")
-        if not resource.is_file():
-            raise TargetError(
-                f"no target robot named {str(name_or_path)!r}; known: {', '.join(target_names())} "
-                "(or give a .yaml file)"
-            )
-        path = Path(str(resource))
+        found = _PACKAGED.get(str(name_or_path))
+        if found is None or not found[0].is_file():
+            resource = resources.files("kb").joinpath("targets", f"{name_or_path}.yaml")
+            if not resource.is_file():
+                raise TargetError(
+                    f"no target robot named {str(name_or_path)!r}; known: {', '.join(target_names())} "
+                    "(or give a .yaml file)"
+                )
+            found = _PACKAGED[str(name_or_path)] = (Path(str(resource)), str(Path(str(resource)).resolve()))
+        path, resolved = found
     src = str(path)
     try:
-        key = (str(path.resolve()), path.stat().st_mtime)
+        key = (resolved or str(path.resolve()), path.stat().st_mtime)
     except OSError as exc:
         raise TargetError(f"{src}: cannot read ({exc.strerror or exc})") from None
     if key in _CACHE:

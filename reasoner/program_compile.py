@@ -23,8 +23,11 @@ number of nodes.
 
 from __future__ import annotations
 
+import gc
+import heapq
 import re
 import time
+from collections import Counter
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from importlib import resources
@@ -70,7 +73,11 @@ class RuleError(ValueError):
 # --- the mutable tree the steps work on ----------------------------------------------------------
 
 
-@dataclass
+_NO_PRE = Precondition()
+_NO_RATING = Rating()
+
+
+@dataclass(slots=True, init=False)
 class _Node:
     id: str
     name: str
@@ -98,6 +105,28 @@ class _Node:
     after: list[tuple[int, _Node]] = field(default_factory=list)
     alternatives: list[_Node] = field(default_factory=list)
 
+    def __init__(self, id: str, name: str, kind: str, command: str | None = None,  # noqa: A002
+                 params: dict[str, str] | None = None, seats: list[list[_Node]] | None = None,
+                 groups: list[int] | None = None, pre: Precondition = _NO_PRE, rating: Rating = _NO_RATING,
+                 reads: list[tuple[str, str]] | None = None, writes: list[tuple[str, str]] | None = None,
+                 resources: tuple[str, ...] = (), effects: tuple[Condition, ...] = (), origin: str = "structure",
+                 source: str | None = None, follows: list[str] | None = None, wraps: str | None = None,
+                 manipulator: str | None = None, topic: str | None = None, length: float | None = None,
+                 op: OperatorNode | None = None, context: dict[str, str] | None = None) -> None:
+        # the dataclass's generated __init__, written out: compiling makes thousands of nodes (VI.A)
+        self.id, self.name, self.kind, self.command = id, name, kind, command
+        self.params = {} if params is None else params
+        self.seats = [] if seats is None else seats
+        self.groups = [] if groups is None else groups
+        self.pre, self.rating = pre, rating
+        self.reads = [] if reads is None else reads
+        self.writes = [] if writes is None else writes
+        self.resources, self.effects, self.origin, self.source = resources, effects, origin, source
+        self.follows = [] if follows is None else follows
+        self.wraps, self.manipulator, self.topic, self.length, self.op = wraps, manipulator, topic, length, op
+        self.context = {} if context is None else context
+        self.before, self.after, self.alternatives = [], [], []
+
     @property
     def leaf(self) -> bool:
         return self.command is not None
@@ -115,43 +144,55 @@ class _Node:
                 stack.extend(reversed(seat))
 
     def freeze(self) -> ProgramNode:
-        # iterative post-order: programs of 10,000+ nodes are deeper than they are wide, but safe anyway
-        done: dict[int, ProgramNode] = {}
-        stack: list[tuple[_Node, bool]] = [(self, False)]
+        return self.frozen()[0]
+
+    def frozen(self) -> tuple[ProgramNode, int]:
+        """The tree as a frozen ProgramNode, and its number of nodes (every candidate counted, as
+        ``sum(1 for _ in node.walk())``)."""
+        # children before parents: the reversed pre-order (iterative: no recursion limit on deep programs)
+        order: list[_Node] = []
+        stack: list[_Node] = [self]
+        pop, push, extend = stack.pop, order.append, stack.extend
         while stack:
-            node, expanded = stack.pop()
-            if not expanded:
-                stack.append((node, True))
-                for seat in node.seats:
-                    for c in seat:
-                        stack.append((c, False))
-                continue
-            seats = tuple(
-                Seat(tuple(done[id(c)] for c in seat), group) for seat, group in zip(node.seats, node.groups,
-                                                                                       strict=True)
-            )
+            node = pop()
+            push(node)
+            for seat in node.seats:
+                extend(seat)
+        done: dict[int, ProgramNode] = {}
+        make, make_seat, make_action = ProgramNode.make, Seat.make, Action.make
+        for node in reversed(order):
+            command = node.command
+            seats = tuple([make_seat(tuple([done[id(c)] for c in seat]), group)
+                           for seat, group in zip(node.seats, node.groups, strict=True)]) if node.seats else ()
             action = None
-            if node.command is not None:
-                action = Action(node.command, tuple(sorted(node.params.items())),
-                                node.params.get("program") if node.command == "call" else None)
-            done[id(node)] = ProgramNode(
-                id=node.id,
-                name=node.name,
-                kind=node.kind,
-                action=action,
-                seats=seats,
-                pre=node.pre,
-                rating=node.rating,
-                reads=tuple(node.reads),
-                writes=tuple(node.writes),
-                resources=node.resources,
-                effects=node.effects,
-                origin=node.origin,
-                source=node.source,
-                follows=tuple(node.follows),
-                wraps=node.wraps,
-            )
-        return done[id(self)]
+            if command is not None:
+                params = node.params
+                action = make_action(command, tuple(sorted(params.items())),
+                                     params.get("program") if command == "call" else None)
+            done[id(node)] = make({
+                "id": node.id, "name": node.name, "kind": node.kind, "action": action, "seats": seats,
+                "pre": node.pre, "rating": node.rating, "reads": tuple(node.reads), "writes": tuple(node.writes),
+                "resources": node.resources, "effects": node.effects, "origin": node.origin,
+                "source": node.source, "follows": tuple(node.follows), "wraps": node.wraps,
+            })
+        return done[id(self)], len(order)
+
+
+def _next_id(root: _Node) -> int:
+    """One more than the largest number of a ``p<number>`` id in the tree (0 for none)."""
+    top = -1
+    stack = [root]
+    pop, extend = stack.pop, stack.extend
+    while stack:
+        n = pop()
+        digits = n.id[1:]
+        if digits.isdigit():
+            k = int(digits)
+            if k > top:
+                top = k
+        for seat in n.seats:
+            extend(seat)
+    return top + 1
 
 
 class _Ids:
@@ -254,7 +295,7 @@ class _Structure:
         ctx["parent_kind"] = context.get("kind", "")
         ctx["kind"] = op.kind
         node = _Node(self.ids(), op.label, op.kind, source=op.id, op=op, context=ctx,
-                     pre=Precondition(op.pre) if op.pre else Precondition())
+                     pre=Precondition(op.pre) if op.pre else _NO_PRE)
         if not op.children:
             return node  # an EO (or a segment without EOs): mapped in IV.B
         if op.precedences is None:
@@ -334,10 +375,16 @@ def map_structure(
     has more than ``max_orderings`` inner ordering nodes, one topological order is kept instead.
     Returns the internal mutable tree (see :func:`compile_program` for a Program).
     """
+    return _map_structure(tree, support, max_orderings, name)[0]
+
+
+def _map_structure(tree: OperatorNode, support: Callable[[OperatorNode, frozenset[int], int], float] | None,
+                   max_orderings: int, name: str | None) -> tuple[_Node, int]:
+    """:func:`map_structure` and the number of the next fresh id (ids ``p0, p1, ...``)."""
     state = _Structure(support, max_orderings)
     root = _Node(state.ids(), name or tree.label, "program", source=None)
     root.add_seat([state.node(tree, {})])
-    return root
+    return root, state.ids.n
 
 
 # --- IV.B EO mapping ------------------------------------------------------------------------------
@@ -385,26 +432,34 @@ def _goal(op: OperatorNode, ctx: dict[str, str], index: int, count: int) -> str 
 
 
 def _leaf_from_entry(entry: MappingEntry, op: OperatorNode, ctx: dict[str, str], man: Manipulator,
-                     target: Target, ids: _Ids, node_id: str | None, source: str | None) -> _Node:
-    assert entry.command is not None
-    params = {k: _substitute(v, ctx, man) for k, v in entry.params}
+                     target: Target, ids: _Ids, node_id: str | None, source: str | None,
+                     into: _Node | None = None) -> _Node:
+    """The leaf of a mapping-table row (IV.B); ``into``: fill that placeholder's action instead of a new
+    node (its command, parameters, reads, resources and name; the caller sets the rest)."""
+    command = entry.command
+    assert command is not None
+    params = {k: (v if v[:1] != "$" else _substitute(v, ctx, man)) for k, v in entry.params}
     params.setdefault("hand", man.name)
-    kind = entry.kind or (op.kind if node_id is not None else entry.command)
-    name = f"{entry.command.replace('_', ' ')}"
-    leaf = _Node(node_id or ids(), name, kind, command=entry.command, params=params, origin="eo_mapping",
-                 source=source, manipulator=man.name)
-    obj = ctx.get("object")
-    if entry.command in ("close_hand", "open_hand") and obj:
-        leaf.params.setdefault("object", obj)
-    if entry.command == "move_arm" and "goal" not in leaf.params:
-        leaf.params["goal"] = ctx.get("goal") or f"waypoint:{op.id}"
-    if entry.command == "move_arm":
-        goal = leaf.params["goal"]
+    if into is None:
+        kind = entry.kind or (op.kind if node_id is not None else command)
+        leaf = _Node(node_id or ids(), command, kind, command=command, params=params, origin="eo_mapping",
+                     source=source, manipulator=man.name)
+    else:
+        leaf = into
+        leaf.command, leaf.params, leaf.reads = command, params, []
+    if command == "move_arm":
+        goal = params.get("goal")
+        if goal is None:
+            goal = params["goal"] = ctx.get("goal") or f"waypoint:{op.id}"
         if goal and ":" not in goal and goal != "safe":
             leaf.reads.append(("target", f"pose_{goal}"))
-    if entry.command == "drive" and leaf.params.get("to"):
-        leaf.reads.append(("to", f"pose_{leaf.params['to']}"))
-    leaf.resources = target.resources_of(entry.command, man)
+    elif command in ("close_hand", "open_hand"):
+        obj = ctx.get("object")
+        if obj:
+            params.setdefault("object", obj)
+    elif command == "drive" and params.get("to"):
+        leaf.reads.append(("to", f"pose_{params['to']}"))
+    leaf.resources = target.resources_of(command, man)
     leaf.name = _leaf_name(leaf)
     return leaf
 
@@ -432,7 +487,7 @@ def _leaf_name(leaf: _Node) -> str:
     return c.replace("_", " ")
 
 
-def map_elementary(root: _Node, target: Target) -> _Node:
+def map_elementary(root: _Node, target: Target, *, first_id: int | None = None) -> _Node:
     """EO mapping (seed 002, IV.B): replace every elementary operator by its leaf or subtree.
 
     The mapping table is the target's ``mapping.elementary`` (by EO kind); a segment without EOs
@@ -441,10 +496,11 @@ def map_elementary(root: _Node, target: Target) -> _Node:
     the demonstrating hand to the robot's manipulator, ``position`` into the robot's frame, the grasp
     type through ``mapping.grasps``, the goal of each move from its place in the hierarchy, and moves
     to an object read its pose from the database slot ``pose_<object>``.
+    ``first_id``: the number of the first fresh id (default: one above the tree's largest).
     Raises CompileError for an EO kind the table does not map.
     """
     ids = _Ids()
-    ids.n = 1 + max(int(n.id[1:]) for n in root.walk() if n.id[1:].isdigit())
+    ids.n = _next_id(root) if first_id is None else first_id
     stack: list[tuple[_Node, dict[str, str]]] = [(root, {})]
     while stack:
         node, parent_ctx = stack.pop()
@@ -532,9 +588,8 @@ def _map_leaf(node: _Node, op: OperatorNode, ctx: dict[str, str], man: Manipulat
                 leaf.follows = [node.seats[-1][0].id]
             node.add_seat([leaf])
         return
-    leaf = _leaf_from_entry(entry, op, leaf_ctx, man, target, ids, node.id, op.id)
-    node.command, node.params, node.resources = leaf.command, leaf.params, leaf.resources
-    node.reads, node.name, node.origin = leaf.reads, leaf.name, "eo_mapping"
+    _leaf_from_entry(entry, op, leaf_ctx, man, target, ids, node.id, op.id, into=node)
+    node.origin = "eo_mapping"
     node.kind = entry.kind or op.kind
     node.effects = effects
     for key in ("length", "radius"):
@@ -557,13 +612,26 @@ def _map_leaf(node: _Node, op: OperatorNode, ctx: dict[str, str], man: Manipulat
 
 def _annotate_positions(root: _Node) -> None:
     """Give each operator placeholder its index among its siblings (for move goals)."""
-    for node in root.walk():
+    numbers = [str(i) for i in range(16)]
+    stack = [root]
+    pop, extend = stack.pop, stack.extend
+    while stack:
+        node = pop()
+        seats = node.seats
+        if not seats:
+            continue
+        for seat in seats:
+            extend(seat)
         if node.op is None:
             continue
-        children = [seat[0] for seat in node.seats if seat and seat[0].op is not None]
+        children = [seat[0] for seat in seats if seat and seat[0].op is not None]
+        count = str(len(children))
+        while len(numbers) < len(children):
+            numbers.append(str(len(numbers)))
         for i, c in enumerate(children):
-            c.context["index"] = str(i)
-            c.context["siblings"] = str(len(children))
+            context = c.context
+            context["index"] = numbers[i]
+            context["siblings"] = count
 
 
 # --- IV.C rule-based tree manipulation --------------------------------------------------------------
@@ -583,6 +651,7 @@ class RuleReport:
     depends_on: tuple[tuple[str, str], ...]
     consumes: tuple[tuple[str, str], ...]
     seconds: float = 0.0
+    phases: dict[str, float] = field(default_factory=dict)  # seconds of each part (rules_load, ...)
 
 
 def _q(value: str) -> str:
@@ -603,12 +672,20 @@ _PARAM_KEY = re.compile(r"\bt?param\(\s*[A-Z_][A-Za-z0-9_]*\s*,\s*([a-z][A-Za-z0
 def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> str:
     """The preliminary program as facts; ``param/3`` only for ``keys``.
 
-    One compact fact a node (``i/3`` for an inner node, ``l/6`` for a leaf), from which
-    ``reasoner/encoding/tree_rules.lp`` derives the facts it lists (node, parent, kind, leaf, ...):
+    One compact fact a node (``i/3`` for an inner node, ``l/7`` for a leaf and each component it
+    uses), from which ``reasoner/encoding/tree_rules.lp`` derives the facts it lists (node, parent, kind, leaf, ...):
     clingo parses a third of the text (seed 002, VI.A: the mapping time).
     """
-    q = _q
+    quoted: dict[str, str] = {}
+    kinds: dict[str, str] = {}
     ident = _IDENT.match
+
+    def q(value: str) -> str:
+        got = quoted.get(value)
+        if got is None:
+            got = quoted[value] = _q(value)
+        return got
+
     mo_root = root.seats[0][0]
     out: list[str] = [f"root({root.id}).node({root.id}).inner({root.id}).mo_root({mo_root.id})."]
     add = out.append
@@ -621,13 +698,19 @@ def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> s
             for c in seat:
                 push(c)
                 i = c.id
-                kind = c.kind if ident(c.kind) else "0"
-                if c.command is not None:
+                kind = kinds.get(c.kind)
+                if kind is None:
+                    kind = kinds[c.kind] = c.kind if ident(c.kind) else "0"
+                command = c.command
+                if command is not None:
                     man = q(c.manipulator) if c.manipulator else "0"
-                    mm = int(round(c.length * 1000)) if c.command == "move_arm" and c.length is not None else -1
-                    add(f"l({i},{pid},{kind},{c.command},{man},{mm}).")
-                    for r in c.resources:
-                        add(f"uses({i},{q(r)}).")
+                    mm = int(round(c.length * 1000)) if command == "move_arm" and c.length is not None else -1
+                    head = f"l({i},{pid},{kind},{command},{man},{mm},"
+                    if c.resources:
+                        for r in c.resources:
+                            add(f"{head}{q(r)}).")
+                    else:
+                        add(f"{head}0).")
                 else:
                     add(f"i({i},{pid},{kind}).")
                     for r in c.resources:
@@ -672,6 +755,14 @@ def _check_rules(rule_files: dict[str, Path]) -> frozenset[str]:
 
 
 _PARSED: dict[tuple[Any, ...], tuple[list[Any], frozenset[str]]] = {}
+_ENGINE: list[Path] = []
+
+
+def _engine_path() -> Path:
+    """``reasoner/encoding/tree_rules.lp`` (package data), looked up once."""
+    if not _ENGINE:
+        _ENGINE.append(Path(str(resources.files("reasoner").joinpath("encoding", "tree_rules.lp"))))
+    return _ENGINE[0]
 
 
 def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None]) -> tuple[list[Any], frozenset[str]]:
@@ -679,7 +770,7 @@ def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None
     and the parameter keys the rules read; parsed again when a file changes."""
     from clingo import ast
 
-    paths = [Path(str(resources.files("reasoner").joinpath("encoding", "tree_rules.lp"))), *rule_files.values()]
+    paths = [_engine_path(), *rule_files.values()]
     key = (tuple(rule_files),) + tuple((str(p), st.st_mtime_ns, st.st_size) for p in paths for st in [p.stat()])
     hit = _PARSED.get(key)
     if hit is not None:
@@ -717,8 +808,17 @@ def _term_args(text: str) -> tuple[str, list[str]]:
     if open_at < 0:
         return text, []
     name, body = text[:open_at], text[open_at + 1 : -1]
-    if '"' not in body and "(" not in body:  # a one-tuple's trailing comma ends no argument
-        return name, body.removesuffix(",").split(",") if body else []
+    if '"' not in body:
+        if "(" not in body:  # a one-tuple's trailing comma ends no argument
+            return name, body.removesuffix(",").split(",") if body else []
+        commas = body.count(",")
+        if commas == 0:  # one argument
+            return name, [body]
+        if commas == 1:  # two arguments when the comma is outside the parentheses
+            at = body.find(",")
+            first = body[:at]
+            if first.count("(") == first.count(")"):
+                return name, [first, body[at + 1 :]]
     args: list[str] = []
     cur = ""
     depth = 0
@@ -772,23 +872,39 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     def logger(code: Any, message: str) -> None:
         messages.append(message)
 
+    phases: dict[str, float] = {}
     ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
     try:
         keys = _load_rules(ctl, files, logger)
-        ctl.add("base", [], _facts(root, target, keys))
+        t1 = time.perf_counter()
+        phases["rules_load"] = t1 - t0
+        facts = _facts(root, target, keys)
+        t2 = time.perf_counter()
+        phases["rules_facts"] = t2 - t1
+        ctl.add("base", [], facts)
+        t3 = time.perf_counter()
+        phases["rules_parse"] = t3 - t2
         ctl.ground([("base", [])])
     except RuntimeError as exc:
         raise RuleError(_clingo_message(messages, exc)) from None
-    model: list[Any] = []
-    ctl.solve(on_model=lambda m: model.extend(m.symbols(shown=True)))
+    t4 = time.perf_counter()
+    phases["rules_ground"] = t4 - t3
+    models: list[Any] = []  # the stratified program has one model
+    ctl.solve(on_model=lambda m: models.append(m.symbols(shown=True)))
+    t5 = time.perf_counter()
+    phases["rules_solve"] = t5 - t4
     by: dict[str, list[Any]] = {}
-    for sym in model:  # one call into clingo a symbol: its printed form, split here
-        name, args = _term_args(str(sym))
+    for text in (str(symbol) for symbols in models for symbol in symbols):  # each shown atom, split here
+        name, args = _term_args(text)
         got = by.get(name)
         if got is None:
             by[name] = [args]
         else:
             got.append(args)
+    t6 = time.perf_counter()
+    phases["rules_read"] = t6 - t5
+    del ctl  # the ground program is not needed any more: free it here, timed
+    phases["rules_free"] = time.perf_counter() - t6
     classes = {a[0]: a[1] for a in by.get("rule", [])}
     deps = tuple(sorted((a[0], a[1]) for a in by.get("depends_on", [])))
     consumes = tuple(sorted((a[0], a[1]) for a in by.get("consumes", [])))
@@ -801,7 +917,9 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
                         f"depends_on({r}, {r2}).")
     order = _dependency_order(tuple(files), deps)
     applied = {a[0] for a in by.get("applied", [])}
+    t7 = time.perf_counter()
     _assemble(root, target, by)
+    phases["rules_assemble"] = time.perf_counter() - t7
     added: dict[str, int] = {}
     for rule, _node in {(a[0], a[1]) for a in by.get("insert", [])}:  # origin/2, not shown: from insert/5
         added[rule] = added.get(rule, 0) + 1
@@ -818,6 +936,7 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
         depends_on=deps,
         consumes=consumes,
         seconds=time.perf_counter() - t0,
+        phases=phases,
     )
 
 
@@ -831,18 +950,40 @@ def _clingo_message(messages: list[str], exc: Exception) -> str:
 
 
 def _dependency_order(rules: Sequence[str], deps: Sequence[tuple[str, str]]) -> tuple[str, ...]:
-    """Rules in dependency order: a rule after every rule it depends on (ties: as the target lists them)."""
-    import networkx as nx
+    """Rules in dependency order: a rule after every rule it depends on (ties: as the target lists them).
 
-    g = nx.DiGraph()
-    g.add_nodes_from(rules)
-    g.add_edges_from((b, a) for a, b in deps if a in g and b in g)
+    The lexicographical topological order by the rules' ranks (Kahn's algorithm with a heap; a few
+    rules: no graph library needed); rules on a dependency cycle are left out.
+    """
     rank = {r: i for i, r in enumerate(rules)}
-    return tuple(nx.lexicographical_topological_sort(g, key=lambda r: rank[r]))
+    after: dict[str, list[str]] = {r: [] for r in rules}
+    indegree = dict.fromkeys(rules, 0)
+    for a, b in dict.fromkeys(deps):  # a depends on b: b first
+        if a in rank and b in rank:
+            after[b].append(a)
+            indegree[a] += 1
+    ready = [(rank[r], r) for r in rules if indegree[r] == 0]
+    heapq.heapify(ready)
+    order: list[str] = []
+    while ready:
+        _, r = heapq.heappop(ready)
+        order.append(r)
+        for a in after[r]:
+            indegree[a] -= 1
+            if indegree[a] == 0:
+                heapq.heappush(ready, (rank[a], a))
+    return tuple(order)
 
 
 def _assemble(root: _Node, target: Target, by: dict[str, list[Any]]) -> None:
-    index = {n.id: n for n in root.walk()}
+    index: dict[str, _Node] = {}
+    stack = [root]
+    pop, extend = stack.pop, stack.extend
+    while stack:  # every node by its id (ids are unique in a program)
+        n = pop()
+        index[n.id] = n
+        for seat in n.seats:
+            extend(seat)
     new: dict[str, _Node] = {}
 
     def get(key: str) -> _Node:
@@ -985,12 +1126,20 @@ def _allowed_kinds(target: Target) -> tuple[set[tuple[str, str]], set[str], set[
     return pairs, anything, commenters
 
 
-@dataclass
+@dataclass(slots=True)
 class _Unit:
     seats: list[list[_Node]]
     core: _Node
     explicit: int | None
     resources: frozenset[str] = frozenset()
+
+
+def _rank(item: tuple[int, _Node]) -> int:
+    return item[0]
+
+
+def _minus_rank(item: tuple[int, _Node]) -> int:
+    return -item[0]
 
 
 def parallelise(root: _Node, target: Target) -> int:
@@ -1008,24 +1157,35 @@ def parallelise(root: _Node, target: Target) -> int:
     exclusive = target.exclusive
     formed = 0
     ids = _Ids()
-    ids.n = 1 + max((int(n.id[1:]) for n in root.walk() if n.id[1:].isdigit()), default=0)
+    ids.n = _next_id(root)
     stack = [root]
     seen: set[int] = set()
     res_cache: dict[int, frozenset[str]] = {}
 
+    own_cache: dict[tuple[str, ...], frozenset[str]] = {}
+
     def res(n: _Node) -> frozenset[str]:
-        key = id(n)
-        if key not in res_cache:
-            out = set(r for r in n.resources if r in exclusive)
-            for seat in n.seats:
-                for c in seat:
-                    out |= res(c)
-            for _, b in n.before + n.after:
-                out |= res(b)
-            for a in n.alternatives:
-                out |= res(a)
-            res_cache[key] = frozenset(out)
-        return res_cache[key]
+        got = res_cache.get(id(n))
+        if got is None:
+            own = own_cache.get(n.resources)
+            if own is None:
+                own = own_cache[n.resources] = frozenset(r for r in n.resources if r in exclusive)
+            if n.seats or n.before or n.after or n.alternatives:
+                out = set(own)
+                for seat in n.seats:
+                    for c in seat:
+                        out |= res(c)
+                for _, b in n.before:
+                    out |= res(b)
+                for _, b in n.after:
+                    out |= res(b)
+                for a in n.alternatives:
+                    out |= res(a)
+                got = frozenset(out)
+            else:
+                got = own
+            res_cache[id(n)] = got
+        return got
 
     def kind_of(n: _Node) -> str:
         return n.command if (n.command and n.origin not in ("structure", "eo_mapping")) else n.kind
@@ -1056,13 +1216,23 @@ def parallelise(root: _Node, target: Target) -> int:
             units: list[_Unit] = []
             for seat, g in zip(node.seats, node.groups, strict=True):
                 core = seat[0]
+                if not (core.before or core.after or core.alternatives):
+                    # the common case: nothing inserted around the ingress, its seat is its unit
+                    for c in seat:
+                        if c.alternatives and c is not core:
+                            c.alternatives = []
+                    if len(seat) == 1:
+                        units.append(_Unit([[core]], core, g, res(core)))
+                    else:
+                        units.append(_Unit([list(seat)], core, g, frozenset().union(*(res(c) for c in seat))))
+                    continue
                 core_seat = [core, *seat[1:], *core.alternatives]
-                chunk = [[b, *b.alternatives] for _, b in sorted(core.before, key=lambda x: x[0])]
+                chunk = [[b, *b.alternatives] for _, b in sorted(core.before, key=_rank)]
                 chunk.append(core_seat)
-                chunk += [[a, *a.alternatives] for _, a in sorted(core.after, key=lambda x: -x[0])]
+                chunk += [[a, *a.alternatives] for _, a in sorted(core.after, key=_minus_rank)]
                 for s in chunk:
                     for c in s:
-                        if c is not core:
+                        if c.alternatives and c is not core:
                             c.alternatives = []
                 core.before, core.after, core.alternatives = [], [], []
                 if len(chunk) > 1 and len(core_seat) > 1:
@@ -1078,20 +1248,30 @@ def parallelise(root: _Node, target: Target) -> int:
             groups: list[list[_Unit]] = []
             last_g: int | None = None
             for u in units:
-                if groups and u.explicit == last_g and not any(u.resources & v.resources for v in groups[-1]):
-                    groups[-1].append(u)
-                else:
-                    groups.append([u])
+                if groups and u.explicit == last_g:
+                    ur = u.resources
+                    current = groups[-1]
+                    if not any(ur & v.resources for v in current):
+                        current.append(u)
+                        continue
+                groups.append([u])
                 last_g = u.explicit
             # declared parallelisms: greedy joining of adjacent groups
             merged: list[list[_Unit]] = []
+            merged_res: list[frozenset[str]] = []  # the union of each merged group's resources
             for grp in groups:
-                if merged and all(allowed(a, b) for a in merged[-1] for b in grp) and not any(
-                    kind_of(u.core) in commenters for u in grp + merged[-1]
-                ):
-                    merged[-1].extend(grp)
-                else:
-                    merged.append(grp)
+                grp_res = frozenset().union(*(u.resources for u in grp)) if len(grp) > 1 else grp[0].resources
+                if merged:
+                    previous = merged[-1]
+                    # every pair across disjoint <=> the unions disjoint (allowed's first test, at once)
+                    if not (merged_res[-1] & grp_res) and all(allowed(a, b) for a in previous for b in grp) and not any(
+                        kind_of(u.core) in commenters for u in grp + previous
+                    ):
+                        previous.extend(grp)
+                        merged_res[-1] = merged_res[-1] | grp_res
+                        continue
+                merged.append(grp)
+                merged_res.append(grp_res)
             seats: list[list[_Node]] = []
             gids: list[int] = []
             gid = 0
@@ -1107,29 +1287,41 @@ def parallelise(root: _Node, target: Target) -> int:
                         gids.append(gid)
                         gid += 1
             # commenters join their topic's group
-            position = {s[0].id: k for k, s in enumerate(seats)}
-            busy: dict[int, set[str]] = {}
-            for s, g in zip(seats, gids, strict=True):
-                busy.setdefault(g, set()).update(res(s[0]))
-            for k, s in enumerate(seats):
-                c = s[0]
-                if len(s) == 1 and c.topic and kind_of(c) in commenters and c.topic in position:
-                    g = gids[position[c.topic]]
-                    if not res(c) & busy[g]:
-                        gids[k] = g
-                        busy[g] |= res(c)
+            movers = [k for k, s in enumerate(seats) if len(s) == 1 and s[0].topic and kind_of(s[0]) in commenters]
+            if movers:
+                position = {s[0].id: k for k, s in enumerate(seats)}
+                busy: dict[int, set[str]] = {}
+                for s, g in zip(seats, gids, strict=True):
+                    got = busy.get(g)
+                    if got is None:
+                        busy[g] = set(res(s[0]))
+                    else:
+                        got.update(res(s[0]))
+                for k in movers:
+                    c = seats[k][0]
+                    if c.topic in position:
+                        g = gids[position[c.topic]]
+                        if not res(c) & busy[g]:
+                            gids[k] = g
+                            busy[g] |= res(c)
             # keep the seats of a group consecutive, groups in order of their first seat
-            first_pos: dict[int, int] = {}
-            for k, g in enumerate(gids):
-                first_pos.setdefault(g, k)
-            order = sorted(range(len(seats)), key=lambda k: (first_pos[gids[k]], k))
             renumber: dict[int, int] = {}
-            node.seats = [seats[k] for k in order]
-            node.groups = [renumber.setdefault(gids[k], len(renumber)) for k in order]
-            sizes: dict[int, int] = {}
-            for g in node.groups:
-                sizes[g] = sizes.get(g, 0) + 1
-            formed += sum(1 for v in sizes.values() if v > 1)
+            distinct = len(set(gids))
+            if gids == sorted(gids):  # already so: number the groups 0, 1, ... (they are unless a commenter moved)
+                node.seats = seats
+                if gids[0] == 0 and gids[-1] == distinct - 1:
+                    node.groups = gids
+                else:
+                    node.groups = [renumber.setdefault(g, len(renumber)) for g in gids]
+            else:
+                first_pos: dict[int, int] = {}
+                for k, g in enumerate(gids):
+                    first_pos.setdefault(g, k)
+                order = sorted(range(len(seats)), key=lambda k: (first_pos[gids[k]], k))
+                node.seats = [seats[k] for k in order]
+                node.groups = [renumber.setdefault(gids[k], len(renumber)) for k in order]
+            if distinct < len(gids):
+                formed += sum(1 for v in Counter(node.groups).values() if v > 1)
         for seat in node.seats:
             for c in seat:
                 stack.append(c)
@@ -1202,7 +1394,23 @@ def compile_program(
     >>> program = compile_program(generated_macro("approach", 5), "dual-panda")
     >>> program.root.kind, program.stats["mo_nodes"]
     ('program', 5)
+
+    Python's cyclic garbage collector is paused while compiling (and restored after): the compiler
+    allocates tens of thousands of short-lived, acyclic objects, and the collections they trigger
+    traverse every live object, which grows faster than linearly with the operator (VI.A: mapping time).
     """
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _compile(source, target, rules, parallel, rule_files, max_orderings)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _compile(source: Any, target: Target | str, rules: bool, parallel: bool, rule_files: dict[str, Path] | None,
+             max_orderings: int) -> Program:
+    """:func:`compile_program`'s four steps."""
     t0 = time.perf_counter()
     tgt = load_target(target) if isinstance(target, str) else target
     support = None
@@ -1212,11 +1420,11 @@ def compile_program(
         tree = operator_tree(source)
     name = tree.label
     times: dict[str, float] = {}
-    root = map_structure(tree, support=support, max_orderings=max_orderings, name=name)
+    root, first_id = _map_structure(tree, support, max_orderings, name)
     _annotate_positions(root)
     t1 = time.perf_counter()
     times["structure"] = t1 - t0
-    map_elementary(root, tgt)
+    map_elementary(root, tgt, first_id=first_id)
     t2 = time.perf_counter()
     times["eo_mapping"] = t2 - t1
     report = None
@@ -1224,21 +1432,30 @@ def compile_program(
         report = apply_rules(root, tgt, rule_files)
     t3 = time.perf_counter()
     times["rules"] = t3 - t2
+    if report is not None:
+        times.update(report.phases)
     groups = parallelise(root, tgt) if parallel else 0
     if not parallel:
         _flatten_inserts(root)
     t4 = time.perf_counter()
     times["parallelisation"] = t4 - t3
-    frozen = root.freeze()
+    frozen, fp_nodes = root.frozen()
     t5 = time.perf_counter()
-    times["total"] = t5 - t0
+    times["freeze"] = t5 - t4
     man_names = {m.name for m in tgt.manipulators.values()}
     tree_pre, tree_post = _context(tree)
     post = tuple(c for c in _rename_hands(tree_post, tgt) if c.predicate != "holding")
     pre = tuple(c for c in _rename_hands(tree_pre, tgt) if c.predicate != "holding")
     # the environment model knows the places (objects must be localised): their slots start filled
-    places = sorted({c.args[1] for n in tree.walk() for c in (*n.pre, *n.post) if c.predicate == "at"
-                     and len(c.args) == 2} | {n.target for n in tree.walk() if n.kind == "transport" and n.target})
+    place_set: set[str] = set()
+    for n in tree.walk():
+        for conds in (n.pre, n.post):
+            for c in conds:
+                if c.predicate == "at" and len(c.args) == 2:
+                    place_set.add(c.args[1])
+        if n.kind == "transport" and n.target:
+            place_set.add(n.target)
+    places = sorted(place_set)
     program = Program(
         name=name,
         robot=tgt.name,
@@ -1248,7 +1465,7 @@ def compile_program(
         post=post,
         stats={
             "mo_nodes": tree.size,
-            "fp_nodes": sum(1 for _ in frozen.walk()),
+            "fp_nodes": fp_nodes,
             "seconds": times,
             "parallel_groups": groups,
             "manipulators": sorted(man_names),
@@ -1262,6 +1479,9 @@ def compile_program(
             },
         },
     )
+    t6 = time.perf_counter()
+    times["finish"] = t6 - t5
+    times["total"] = t6 - t0
     return program
 
 

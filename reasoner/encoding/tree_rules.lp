@@ -44,23 +44,26 @@
 % --- the preliminary program from its compact facts ---------------------------------------------
 % reasoner/program_compile.py writes one fact a node (clingo parses a third of the text):
 %   i(N, P, K)               inner node N, a candidate of a seat of P, of kind K (0: none)
-%   l(N, P, K, C, M, L)      leaf N under P, kind K, command C, manipulator M (0: none), path length
-%                            L in mm of an arm move (-1: none)
+%   l(N, P, K, C, M, L, R)   leaf N under P, kind K, command C, manipulator M (0: none), path length
+%                            L in mm of an arm move (-1: none), using component R (0: none; a leaf
+%                            using several components has one fact for each)
 %   nomo(N)                  N was not mapped from the macro operator
-% besides root/1, node/1, inner/1 (the root), mo_root/1, has_pre/1, param/3, uses/2 and the target.
+% besides root/1, node/1, inner/1 (the root), mo_root/1, has_pre/1, param/3, uses/2 (of inner
+% nodes) and the target.
 node(N) :- i(N, _, _).
-node(N) :- l(N, _, _, _, _, _).
+node(N) :- l(N, _, _, _, _, _, _).
 parent(N, P) :- i(N, P, _).
-parent(N, P) :- l(N, P, _, _, _, _).
+parent(N, P) :- l(N, P, _, _, _, _, _).
 inner(N) :- i(N, _, _).
-leaf(N) :- l(N, _, _, _, _, _).
+leaf(N) :- l(N, _, _, _, _, _, _).
 kind(N, K) :- i(N, _, K), K != 0.
-kind(N, K) :- l(N, _, K, _, _, _), K != 0.
-command(N, C) :- l(N, _, _, C, _, _).
-manipulator_of(N, M) :- l(N, _, _, _, M, _), M != 0.
-length_mm(N, L) :- l(N, _, _, move_arm, _, L), L >= 0.
+kind(N, K) :- l(N, _, K, _, _, _, _), K != 0.
+command(N, C) :- l(N, _, _, C, _, _, _).
+manipulator_of(N, M) :- l(N, _, _, _, M, _, _), M != 0.
+length_mm(N, L) :- l(N, _, _, move_arm, _, L, _), L >= 0.
+uses(N, R) :- l(N, _, _, _, _, _, R), R != 0.
 mo(N) :- i(N, _, _), not nomo(N).
-mo(N) :- l(N, _, _, _, _, _), not nomo(N).
+mo(N) :- l(N, _, _, _, _, _, _), not nomo(N).
 
 % --- the tree after every rule ------------------------------------------------------------------
 removed(N) :- remove(_, N).

@@ -71,3 +71,21 @@ def test_target_errors_name_file_and_key(tmp_path):
         load_target(bad)
     with pytest.raises(TargetError, match="no target robot named 'r2d2'"):
         load_target("r2d2")
+
+
+def test_fast_constructors_equal_the_dataclass_ones_and_check_the_same():
+    # ProgramNode.make / Seat.make / Action.make: what the compiler builds programs with (seed 002, VI.A)
+    action = Action.make("open_hand", (("hand", "right"),), None)
+    fields = {"id": "p1", "name": "open", "kind": "open_hand", "action": action, "seats": (), "pre": Precondition(),
+              "rating": Rating(), "reads": (), "writes": (), "resources": ("right_hand",), "effects": (),
+              "origin": "structure", "source": None, "follows": (), "wraps": None}
+    leaf = ProgramNode.make(fields)
+    assert leaf == ProgramNode("p1", "open", "open_hand", action=Action("open_hand", (("hand", "right"),)),
+                               resources=("right_hand",))
+    assert hash(leaf.action) == hash(Action("open_hand", (("hand", "right"),)))
+    inner = ProgramNode.make(fields | {"id": "p0", "action": None, "seats": (Seat.make((leaf,), 0),)})
+    assert inner == ProgramNode("p0", "open", "open_hand", seats=(Seat((leaf,)),), resources=("right_hand",))
+    with pytest.raises(ProgramError, match="inner node needs at least one seat"):
+        ProgramNode.make(fields | {"action": None})
+    with pytest.raises(ProgramError, match="every seat needs at least one candidate"):
+        ProgramNode.make(fields | {"action": None, "seats": (Seat.make((), 0),)})

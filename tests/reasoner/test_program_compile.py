@@ -149,3 +149,68 @@ def test_cli_compile_reports_rule_file_errors_with_exit_2(tmp_path, capsys):
     assert code == 0 and "(1/2) p2 [ordering]: order from a" in out
     assert (tmp_path / "fig3-panda.png").stat().st_size > 1000
     assert Program.from_json(__import__("json").loads((tmp_path / "fig3-panda.json").read_text())).robot == "panda"
+
+
+def test_model_atoms_split_into_their_arguments():
+    # the model's atoms are read from their printed form: strings with commas, quotes and
+    # parentheses, nested terms, negative numbers and tuples keep their arguments whole
+    import clingo
+
+    from reasoner.program_compile import _term_args
+
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], 'a(p1, f(g(h, "q,\\"(")), -3, "line\\nbreak", ("cup",)). b. c("ü").')
+    ctl.ground([("base", [])])
+    models: list = []
+    ctl.solve(on_model=lambda m: models.append([str(s) for s in m.symbols(shown=True)]))
+    (printed,) = models
+    a = next(t for t in printed if t.startswith("a("))
+    assert _term_args(a) == ("a", ["p1", 'f(g(h,"q,\\"("))', "-3", '"line\\nbreak"', '("cup",)'])
+    assert _term_args("b") == ("b", [])
+    assert _term_args('c("ü")') == ("c", ['"ü"'])
+
+
+def test_dependency_order_keeps_the_targets_order_between_independent_rules():
+    from reasoner.program_compile import _dependency_order
+
+    assert _dependency_order(("c", "b", "a"), (("c", "a"),)) == ("b", "a", "c")
+    # a after d and c, b after d: c and d first (in the listed order), then a before b
+    assert _dependency_order(("a", "b", "c", "d"), (("a", "d"), ("b", "d"), ("a", "c"))) == ("c", "d", "a", "b")
+
+
+def test_term_splitting_matches_a_character_by_character_reading():
+    # the model's atoms are split at top-level commas with string operations and fast paths;
+    # checked against the plain reading of every character on generated terms (quotes, nesting)
+    import random
+
+    from reasoner.program_compile import _term_args
+
+    def reference(text):
+        name, _, body = text[:-1].partition("(")
+        args, cur, depth, quoted, escaped = [], "", 0, False, False
+        for ch in body:
+            if quoted:
+                escaped, quoted = (False, quoted) if escaped else (ch == "\\", ch != '"')
+            elif ch == '"':
+                quoted = True
+            elif ch in "()":
+                depth += 1 if ch == "(" else -1
+            elif ch == "," and depth == 0:
+                args.append(cur)
+                cur = ""
+                continue
+            cur += ch
+        return name, args + [cur] if cur else args
+
+    rng = random.Random(7)
+
+    def term(depth):
+        r = rng.random()
+        if depth > 3 or r < 0.4:
+            return rng.choice(["a", "p1", "-42", '"x,y"', '"q(\\")"', "b_c", '"a\\\\"'])
+        inner = ",".join(term(depth + 1) for _ in range(rng.randint(2 if r < 0.55 else 1, 3)))
+        return f"({inner})" if r < 0.55 else f"{rng.choice(['f', 'say', 'handler'])}({inner})"
+
+    for _ in range(3000):
+        text = f"{rng.choice(['insert', 'new_kind'])}({','.join(term(0) for _ in range(rng.randint(1, 5)))})"
+        assert _term_args(text) == reference(text), text
