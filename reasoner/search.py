@@ -35,6 +35,17 @@ def _timing_ast() -> tuple[clingo.ast.AST, ...]:
     return tuple(statements)
 
 
+@functools.lru_cache(maxsize=8)
+def _program_ast(library: UnitLibrary) -> tuple[clingo.ast.AST, ...]:
+    """The planning encoding and the unit library, parsed once per library (a stage-by-stage plan
+    builds a Control per stage; adding parsed statements is three times faster than parsing)."""
+    statements: list[clingo.ast.AST] = []
+    clingo.ast.parse_string(_encoding("planning.lp"), statements.append)
+    for _, text in library.program():
+        clingo.ast.parse_string(text, statements.append)
+    return tuple(statements)
+
+
 class Search:
     def __init__(self, library: UnitLibrary, facts: list[str], *, time_limit: float, hands_free_at_end: bool = True,
                  heuristic: bool = False) -> None:
@@ -49,9 +60,8 @@ class Search:
         with clingo.ast.ProgramBuilder(self.ctl) as builder:
             for stm in _timing_ast():
                 self.theory.rewrite_ast(stm, builder.add)
-        self.ctl.add("base", [], _encoding("planning.lp"))
-        for _, text in library.program():
-            self.ctl.add("base", [], text)
+            for stm in _program_ast(library):
+                builder.add(stm)
         self.ctl.add("base", [], "\n".join(facts))
         self.horizon = 0
         self.started = time.monotonic()
