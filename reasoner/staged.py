@@ -155,6 +155,34 @@ def _closure(seed: set[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.S
     return keep
 
 
+def _plans(library: UnitLibrary, facts: list[str], hands_free_at_end: bool, steps: int) -> bool:
+    """Whether the instructions among ``facts`` have a plan of at most ``steps`` units (a diagnosis
+    when a stage has none: the same stage from another configuration)."""
+    search = Search(library, list(dict.fromkeys(facts)), time_limit=max(2.0, steps / 4),
+                    hands_free_at_end=hands_free_at_end)
+    search.ground_base()
+    search.settle("filled")
+    while search.horizon < steps and search.remaining() > 0:
+        search.add_step()
+        status, _, _ = search.solve(search.assumptions("done"))
+        if status in ("sat", "optimal"):
+            return True
+    return False
+
+
+def _changes(relevance: Relevance, fluents: dict[clingo.Symbol, set[clingo.Symbol]], keep: set[clingo.Symbol]) -> str:
+    """What the earlier instructions changed about the stage's objects, in words."""
+    from reasoner.extract import describe_fluent
+
+    now: list[str] = []
+    for obj in sorted(keep, key=str):
+        before = {f for f in relevance.initial.get(obj, ()) if f.name in ("at", "state")}
+        after = {f for f in fluents.get(obj, ()) if f.name in ("at", "state")}
+        now += [describe_fluent(f) for f in sorted(after - before, key=str)]
+        now += [f"no longer {describe_fluent(f)}" for f in sorted(before - after, key=str)]
+    return "; ".join(now) or "nothing about its objects"
+
+
 def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequence[InstructionFacts],
                    implied: dict[clingo.Symbol, list[str]], relevance: Relevance, *,
                    time_limit: float, hands_free_at_end: bool,
@@ -213,7 +241,18 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
             atoms = None
         if atoms is None:
             if status == "unsat" and search.horizon >= _STAGE_STEPS * len(group):
-                raise PlanningError(explain(search.minimal_core(core), "done", search.ctl))
+                core = search.minimal_core(core)
+                why = explain(core, "done", search.ctl)
+                if position > 0:
+                    initially = [f"init({f})." for o in sorted(keep, key=str)
+                                 for f in sorted(relevance.initial.get(o, ()), key=str) if f.name in ("at", "state")]
+                    others = [f for f in facts if not f.startswith("init(")]
+                    if _plans(library, others + initially, last and hands_free_at_end, _STAGE_STEPS * len(group)):
+                        failing = {c.arguments[0].arguments[0] for c in core if c.name == "check"}
+                        own = set().union(*(relevance.of_instruction.get(i, frozenset()) for i in failing))
+                        why += ("; it could be done in the scene as it was at first, not after the earlier "
+                                "instructions, which left " + _changes(relevance, fluents, own & keep))
+                raise PlanningError(why)
             raise PlanningError(f"no plan found for instructions {group[0].index + 1}-{group[-1].index + 1} "
                                 f"within {budget:.1f} s; raise --time-limit")
         search.settle("done")

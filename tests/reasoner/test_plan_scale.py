@@ -62,3 +62,38 @@ def test_a_long_recipe_is_improved_from_its_stages_never_worsened() -> None:
     assert plan_problems(plan) == []
     assert plan.lower_bound <= plan.makespan <= plan.stats["stages_makespan"]
     assert len([u for u in plan.main_units if u.source is not None]) == 12
+
+
+def test_a_stage_that_cannot_follow_the_earlier_ones_says_what_they_changed(tmp_path) -> None:
+    """A long recipe whose last instruction needs a whole potato after an earlier one cut it: the
+    explanation names the instruction and what the earlier instructions changed about its objects."""
+    from kb.model import PlanningError
+    from kb.scene import load_robot, load_scene
+    from reasoner.facts import InstructionFacts
+    from reasoner.library import load_library
+    from reasoner.plan import plan_instructions
+
+    (tmp_path / "carve.lp").write_text(
+        "% Main motion Carve: a knife cuts a pattern into a whole food on the cutting board.\n"
+        "main_motion(carve).\n"
+        "default_needs(I,object,food) :- instruction(I,carve).\n"
+        "default_needs(I,tool,knife) :- instruction(I,carve).\n"
+        "default_needs(I,target,cutting_board) :- instruction(I,carve).\n"
+        "pre(I,held(tool)) :- instruction(I,carve).\n"
+        "pre(I,on(object,target)) :- instruction(I,carve).\n"
+        "pre(I,state(object,whole)) :- instruction(I,carve).\n"
+        "effect(I,state(object,carved)) :- instruction(I,carve).\n"
+        "duration(I,8) :- instruction(I,carve).\n")
+    vegetables = ["Carrot", "Onion", "Garlic", "Cucumber", "Tomato", "Zucchini"]
+    steps = [InstructionFacts(k, "peel" if k % 2 else "cut", (("object", v),)) for k, v in enumerate(vegetables)]
+    steps += [InstructionFacts(6, "cut", (("object", "Potato"),), params=(("manner", "half"),)),
+              InstructionFacts(7, "peel", (("object", "Carrot"),)),
+              InstructionFacts(8, "peel", (("object", "Onion"),)),
+              InstructionFacts(9, "carve", (("object", "Potato"),))]  # a stage after the cut's
+    with pytest.raises(PlanningError) as error:
+        plan_instructions(steps, load_scene("kitchen"), load_robot("dual-panda"), library=load_library([tmp_path]),
+                          options=SolveOptions(time_limit=10))
+    message = str(error.value)
+    assert "carve(Potato) (instruction 10) cannot be carried out" in message
+    assert "not after the earlier instructions, which left " in message
+    assert "potato cut_half" in message and "no longer potato whole" in message
