@@ -51,7 +51,7 @@ def plan_goal(index: int, time_limit: float) -> dict:
         start = time.perf_counter()
         try:
             plan = plan_task_tree(tree, hands=hands, options=SolveOptions(time_limit=time_limit))
-        except (PlanningError, ValueError) as exc:
+        except (PlanningError, ValueError, RuntimeError) as exc:  # RuntimeError: a planner bug, listed too
             row[f"error{hands}"] = f"{type(exc).__name__}: {exc}"
         else:
             row.update({f"makespan{hands}": plan.makespan, f"optimal{hands}": plan.optimal,

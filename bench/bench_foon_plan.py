@@ -1,6 +1,7 @@
 """Plan every FOON-111 subgraph for two hands (and one), as ``sous plan --foon`` does (seed 000, 3.2-3.3).
 
-Run: ``python bench/bench_foon_plan.py [--time-limit S] [--jobs N] [FILE...]`` (needs ``../shared/data/foon``).
+Run: ``python bench/bench_foon_plan.py [--time-limit S] [--jobs N] [--two-hands-only] [FILE...]``
+(needs ``../shared/data/foon``).
 Prints one row per file (instructions, FOON units dropped, units inserted, two-hand and one-hand
 makespan, optimal or best within the limit, seconds), the failures with the planner's reason in
 domain words, and the summary: share planned, time per recipe (median, 90th percentile, max), and
@@ -22,8 +23,8 @@ sys.path.insert(0, str(ROOT))
 DATA = ROOT / "../shared/data/foon"
 
 
-def plan_file(path: str, time_limit: float) -> dict:
-    """Plan one file for two hands and for one; the figures of both."""
+def plan_file(path: str, time_limit: float, hand_counts: tuple[int, ...] = (2, 1)) -> dict:
+    """Plan one file for two hands and for one (or the hand counts given); the figures of each."""
     from kb.foon import read_foon, translate
     from kb.model import PlanningError
     from reasoner.foon_plan import plan_foon
@@ -34,11 +35,11 @@ def plan_file(path: str, time_limit: float) -> dict:
     translation = translate(graph)
     row.update(foon_units=len(graph.units), instructions=len(translation.instructions),
                dropped=len(translation.dropped), notes=len(translation.notes))
-    for hands in (2, 1):
+    for hands in hand_counts:
         start = time.perf_counter()
         try:
             plan = plan_foon(graph, hands=hands, options=SolveOptions(time_limit=time_limit))
-        except (PlanningError, ValueError) as exc:
+        except (PlanningError, ValueError, RuntimeError) as exc:  # RuntimeError: a planner bug, listed too
             row[f"error{hands}"] = f"{type(exc).__name__}: {exc}"
             row[f"seconds{hands}"] = time.perf_counter() - start
             continue
@@ -63,6 +64,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("files", nargs="*")
     parser.add_argument("--time-limit", type=float, default=10.0)
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--two-hands-only", action="store_true",
+                        help="plan for two hands only (no one-hand makespan to compare; half the time)")
     parser.add_argument("--json", type=Path, help="also write every row (with the errors) to this file")
     args = parser.parse_args(argv)
     files = [Path(f) for f in args.files] or sorted((DATA / "FOON-111").glob("*.txt"))
@@ -72,7 +75,9 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     print(f"{'file':<44}{'ins':>4}{'drop':>5}{'ins+':>5}{'2h s':>7}{'1h s':>7}{'opt':>5}{'time':>7}")
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        for row in pool.map(plan_file, [str(f) for f in files], [args.time_limit] * len(files)):
+        counts = (2,) if args.two_hands_only else (2, 1)
+        for row in pool.map(plan_file, [str(f) for f in files], [args.time_limit] * len(files),
+                            [counts] * len(files)):
             rows.append(row)
             ok = "makespan2" in row
             print(f"{row['file'][:43]:<44}{row['instructions']:>4}{row['dropped']:>5}"

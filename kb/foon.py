@@ -47,6 +47,7 @@ __all__ = [
     "object_from_json",
     "Dropped",
     "FoonTranslation",
+    "dependency_order",
     "translate",
     "foon_unit_dir",
     "to_instructions",
@@ -137,6 +138,8 @@ class FoonObject:
         for s in self.states:
             if s.label in CONTAINMENT and s.related:
                 where = s.related
+            elif s.label in CONTAINMENT and s.ingredients and len(s.ingredients) == 1:
+                where = s.ingredients[0]  # FOON-111 also writes "on {pizza dough}"
         return where
 
     @property
@@ -158,7 +161,7 @@ class FoonObject:
         for s in self.states:
             if s.label == INGREDIENT_STATE and (s.ingredients is not None or s.related):
                 continue
-            if s.label in CONTAINMENT and s.related:
+            if s.label in CONTAINMENT and (s.related or (s.ingredients and len(s.ingredients) == 1)):
                 continue
             if s.related:
                 out.append(f"{s.label} {s.related}")
@@ -674,7 +677,8 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     containers: set[str] = set()
     ingredients: set[str] = set()
     sources: dict[tuple[str, str], str] = {}
-    for g in graphs:
+    for raw in graphs:
+        g = _with_full_labels(raw, _shortened(raw))  # "ribs" in the sets is the node "rib"
         for unit in g.units:
             motions[unit.motion.label] += 1
             sources.setdefault(("motion", unit.motion.label), g.source)
@@ -826,6 +830,7 @@ def _default_needs() -> dict[str, tuple[tuple[str, str], ...]]:
 
 
 _HANDS = frozenset({"hand", "hands"})
+_IN_PLACE_UNITS = frozenset({"mix", "stir"})  # units that work the foods where they are
 _HEATER_UNITS = frozenset({"heat", "boil", "stir_fry"})  # units whose heater role is the stove
 
 
@@ -919,6 +924,210 @@ def _product_role(antecedent: Any, cls: str | None) -> str:
     return "object"
 
 
+def _bears_food(mapping: FoonMapping, obj: FoonObject) -> bool:
+    """The node is a food (or seasoning) somewhere, or a container holding some: what a unit's
+    order matters for (an appliance's or a tool's state, such as the faucet off, recurs in FOON)."""
+    return bool(obj.ingredients) or (obj.container is not None and _is(mapping, obj.label, "Food", "Seasoning"))
+
+
+def _shortened(graph: FoonGraph) -> dict[str, str]:
+    """Objects FOON writes under another label than their node's, mapped to the node's label: a
+    related object or an ingredient no node has that is a node's label in the singular or plural
+    (the course FOON's "ribs" for its node "rib"), an ingredient named by the head noun of the one
+    node in its container (the box holds {foil}: the aluminium foil), or a related object cut short (``in [muff]`` for
+    the muffin pan, ``in [pan]`` for the cooking pan) -- it starts (cut inside a word) or ends (its
+    head noun) the label of exactly one node that every object said to be in it could be in (not
+    itself: the muffin cup in the muff is not the muff)."""
+    labels = {o.label for o in graph.objects}
+    by_norm: dict[str, set[str]] = {}
+    by_head: dict[str, set[str]] = {}
+    for x in labels:
+        by_norm.setdefault(_norm(x), set()).add(x)
+        words = _norm(x).split(" ")
+        if len(words) > 1:
+            by_head.setdefault(words[-1], set()).add(x)
+    inside_of: dict[str, set[str]] = {}  # container -> the labels of the nodes FOON puts in it
+    for o in graph.objects:
+        if o.container:
+            inside_of.setdefault(o.container, set()).add(o.label)
+    vocabulary = _terms().vocabulary
+    candidates: dict[str, set[str]] = {}
+    plurals: set[str] = set()
+    for o in graph.objects:
+        for st in o.states:
+            for item in (*(st.ingredients or ()), *((st.related,) if st.related else ())):
+                if item in labels or item in plurals:
+                    continue
+                word = _norm(item)
+                forms = (word + "s", word + "es", word[:-1] if word.endswith("s") else "",
+                         word[:-2] if word.endswith("es") else "")
+                plural = {x for f in forms if f for x in by_norm.get(f, ())}
+                if st.ingredients and item in st.ingredients and not plural:  # the box holds {foil}:
+                    plural = {x for x in inside_of.get(o.label, ())  # the aluminium foil in the box
+                              if _norm(x).endswith(" " + word)}
+                if len(plural) == 1:
+                    candidates[item] = plural
+                    plurals.add(item)
+            short = st.related
+            if not short or st.label not in CONTAINMENT or short in labels or short in plurals or len(short) < 3:
+                continue
+            word = _norm(short)
+            words = word.split(" ")
+            full = {x for x in by_head.get(words[-1], ()) if x != o.label and _norm(x).endswith(" " + word)}
+            # cut short inside a word; a word of its own ("pan" beside a pancake) is no such cut
+            if not any(vocabulary.is_object_word(w) for w in words):
+                full |= {x for x in labels if x != o.label and _norm(x).startswith(word)}
+            candidates[short] = candidates[short] & full if short in candidates else full
+    return {short: next(iter(full)) for short, full in candidates.items() if len(full) == 1}
+
+
+def _with_full_labels(graph: FoonGraph, shortened: dict[str, str]) -> FoonGraph:
+    """The graph with each object FOON names by another label written with its node's label (see
+    :func:`_shortened`), in related objects and ingredient sets."""
+    if not shortened:
+        return graph
+
+    def fix(o: FoonObject) -> FoonObject:
+        states = tuple(FoonState(st.label, shortened.get(st.related, st.related),
+                                 None if st.ingredients is None
+                                 else tuple(dict.fromkeys(shortened.get(i, i) for i in st.ingredients)), st.id)
+                       for st in o.states)
+        return FoonObject(o.label, states, o.in_motion, o.id, o.dish_type) if states != o.states else o
+
+    units = tuple(FoonUnit(tuple(map(fix, u.inputs)), u.motion, tuple(map(fix, u.outputs)), u.line)
+                  for u in graph.units)
+    return FoonGraph(units, graph.source, graph.comments, graph.problems)
+
+
+def _products(graph: FoonGraph) -> set[str]:
+    """Labels a unit makes (the egg white and yolk of a cracked egg, the pizza dough of a fermented
+    dough): first seen as an output that is none of the unit's inputs nor in them.  A container's
+    ingredient set that names one later is no starting object."""
+    made: set[str] = set()
+    seen: set[str] = set()
+    for unit in graph.units:
+        had = {o.label for o in unit.inputs} | {i for o in unit.inputs for i in o.ingredients}
+        seen.update(o.label for o in unit.inputs)
+        made.update(o.label for o in unit.outputs if o.label not in had and o.label not in seen)
+        seen.update(o.label for o in unit.outputs)
+    return made
+
+
+def dependency_order(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonGraph:
+    """The graph with its units in an order where each unit comes after the units that make its
+    inputs (seed 000, 3.1: a FOON subgraph is a network, its file order only one way to write it).
+
+    FOON-111 files are written in the order the video shows, which sometimes lists a unit after the
+    one that uses its output (basil scooped into a spoon written after the spoon is poured into the
+    bowl).  A unit ``C`` whose input node (food or a container holding food, by key) no earlier
+    unit makes but a later unit ``P`` does is moved after ``P`` -- unless ``P`` depends on ``C``
+    (then the node is a starting node FOON writes again, such as green beans on their plate at the
+    start and at the end) or the video's times do not show ``P`` starting before ``C`` ends --
+    and every unit keeps its file order otherwise.  ``unit.line`` keeps the file line.
+    """
+    import heapq
+
+    mapping = _mapping(graph, mapping)
+    units = graph.units
+    producers: dict[ObjectKey, list[int]] = {}
+    for k, unit in enumerate(units):
+        for o in unit.outputs:
+            producers.setdefault(o.key, []).append(k)
+    after: list[set[int]] = [set() for _ in units]  # after[c]: the units c must follow
+    late: list[tuple[int, int]] = []
+    for c, unit in enumerate(units):
+        for o in unit.inputs:
+            made_by = [p for p in producers.get(o.key, ()) if p != c]
+            earlier = [p for p in made_by if p < c]
+            if earlier:
+                after[c].add(max(earlier))
+            elif made_by and _bears_food(mapping, o):
+                late.append((c, min(made_by)))
+    if not late:
+        return graph
+
+    def reaches(start: int, goal: int) -> bool:
+        """Does ``start`` depend on ``goal`` (through the constraints so far)?"""
+        stack, seen = [start], {start}
+        while stack:
+            k = stack.pop()
+            if k == goal:
+                return True
+            for j in after[k]:
+                if j not in seen:
+                    seen.add(j)
+                    stack.append(j)
+        return False
+
+    def seconds(text: str | None) -> float | None:
+        parts = (text or "").split(":")
+        try:
+            return sum(float(x) * 60 ** k for k, x in enumerate(reversed(parts))) if text else None
+        except ValueError:  # FOON-111 writes "Assumed" for a unit the video does not show
+            return None
+
+    def shown_before(p: int, c: int) -> bool:
+        """The video shows ``p`` start before ``c`` ends (else ``p`` makes another node of the same
+        key: FOON's one label "bowl" for two bowls).  Without the video's times (the course dialect,
+        a retrieved task tree, "Assumed") the written order stands."""
+        start, end = seconds(units[p].motion.start), seconds(units[c].motion.end)
+        return start is not None and end is not None and start < end
+
+    moved = False
+    for c, p in late:
+        if shown_before(p, c) and not reaches(p, c):
+            after[c].add(p)
+            moved = True
+    if not moved:
+        return graph
+    waiting = [len(a) for a in after]
+    followers: list[list[int]] = [[] for _ in units]
+    for c, deps in enumerate(after):
+        for p in deps:
+            followers[p].append(c)
+    ready = [k for k, n in enumerate(waiting) if n == 0]
+    heapq.heapify(ready)
+    order: list[int] = []
+    while ready:
+        k = heapq.heappop(ready)
+        order.append(k)
+        for c in followers[k]:
+            waiting[c] -= 1
+            if waiting[c] == 0:
+                heapq.heappush(ready, c)
+    if len(order) < len(units):  # a cycle of forward constraints (FOON takes its own output): keep it
+        return graph
+    return FoonGraph(tuple(units[k] for k in order), graph.source, graph.comments, graph.problems)
+
+
+def _stands_for(antecedent: Any, label: str, cls: str) -> str:
+    """The class a mention of an earlier instruction's product carries, so that the planner takes
+    it for the right object of that instruction (seed 000, 3.2: a product is the food it was made
+    from).  ``reasoner.plan`` resolves the mention to the antecedent's role of the mention's class,
+    else to its first object that refers further back.
+
+    The product is the antecedent's object of the same label (the chocolate chips mixed with
+    flour are the chocolate chips), else its first food (:func:`translate` writes foods before
+    seasonings, poured ones last): the meat mix of ground beef, wine and sauces is the beef, which
+    a hand can carry to the grill, not the hot sauce.
+    """
+    vocabulary = _terms().vocabulary
+    objects = antecedent.objects
+    named = [m.cls for m in (*objects, antecedent.tool, antecedent.target)
+             if m is not None and m.refers_to is None]
+    meant = next((m for m in objects if m.text == label), None)
+    if meant is None:
+        meant = next((m for m in objects if m.cls is not None and vocabulary.is_a(m.cls, "Food")), None)
+    if meant is None or meant.cls is None:
+        return cls
+    if meant.refers_to is None:
+        return meant.cls
+    first = next((m for m in objects if m.refers_to is not None), None)
+    if first is meant and cls in named:  # the class would pick another role: one no role has
+        return next((c for c in ("Food", "PhysicalObject") if c not in named), cls)
+    return cls
+
+
 def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTranslation:
     """Translate a FOON graph into recipe instructions for the sous planner (seed 000, 3.2: the
     main motions of the text become main units; FOON's own units are the recipe's steps).
@@ -926,28 +1135,37 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
     Per FOON unit: the motion label maps to an ontology MainMotion class; a class with no unit in
     the library (nor in FOON's extra units, :func:`foon_unit_dir`), is realised by the closest
     motion its effect names (an ingredient that lands in another container: Place) or dropped
-    with the reason; pick-and-place is a sub-motion, which the planner inserts itself.  Roles:
+    with the reason; pick-and-place is a sub-motion, which the planner inserts itself; a unit that
+    changes only FOON's hand (a wet hand) is dropped.  A motion that works foods in place (mix, stir) but only
+    moves one food out of its container (paprika shaken into the mortar) is a Pour.  Roles:
     ``object``, ``object2``... the unit's input foods (or, when it names only a container, what the
     container holds; or what the unit changes, such as a jar it opens), ``tool`` its utensil,
     ``target`` the container the food lands in or is worked in; an appliance is the object of
-    turning on and off.  A food an earlier instruction made refers to it (``refers_to``).  Pour,
+    turning on and off.  A food an earlier instruction made refers to it (``refers_to``), with the
+    class of the object it stands for (:func:`_stands_for`).  Labels FOON writes short or in the
+    plural are read as their nodes' (:func:`_shortened`, recorded in the notes).  Pour,
     place and season move one ingredient each: a unit moving several becomes one per ingredient.
-    The states a unit gives its objects are its ``result`` parameters.
+    The states a unit gives its objects are its ``result`` parameters.  Units are taken in
+    :func:`dependency_order` (a unit after the units that make its inputs), not always the file's.
     """
     from kb.recipe import Instruction, Mention
 
     mapping = _mapping(graph, mapping)
+    shortened = _shortened(graph)
+    graph = dependency_order(_with_full_labels(graph, shortened), mapping)
     vocabulary = _terms().vocabulary
     text = ""
     out: list[Any] = []
     unit_of: list[int] = []
     dropped: list[Dropped] = []
-    notes: list[str] = []
+    notes: list[str] = [f"'{short}' read as '{full}' (no node has that label; it is short for this one)"
+                        for short, full in shortened.items()]
     made: dict[str, int] = {}
     starting = {o.label for o in graph.starting_objects}
     known = set(starting)
+    products = _products(graph)
     for o in graph.starting_objects:
-        known.update(o.ingredients)
+        known.update(i for i in o.ingredients if i not in products)
     needed: dict[str, FoonObject] = {}
     switched: dict[str, str] = {}  # appliance -> on/off, as the instructions leave it
     where: dict[str, str] = {}  # object -> the object it is in or on, as the units leave it
@@ -965,7 +1183,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         seen = set()
         while label is not None and label not in seen and _is(mapping, label, "Food", "Seasoning"):
             seen.add(label)
-            label = where.get(label)
+            label = here.get(label) or where.get(label)  # a product of this unit: where it is made
         return None if label in seen else label
 
     locate(graph.starting_objects)
@@ -983,7 +1201,8 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         if refers is None and label not in known:
             needed.setdefault(label, FoonObject(label))
             known.add(label)
-        return Mention(label, (start, start + len(label)), cls_of(label), words[-1] if words else label,
+        cls = cls_of(label) if refers is None else _stands_for(out[refers], label, cls_of(label))
+        return Mention(label, (start, start + len(label)), cls, words[-1] if words else label,
                        None, refers)
 
     def emit(verb: str, motion: str, params: tuple[tuple[str, str], ...], objects: list[str],
@@ -991,6 +1210,9 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         nonlocal text
         start = len(text)
         text += verb
+        # the foods first, poured ones last: what the unit's product stands for (the beef of a meat
+        # mix, not the wine or the sauce poured over it)
+        objects = sorted(objects, key=lambda o: (not vocabulary.is_a(cls_of(o), "Food"), o in poured))
         objs = []
         for k, label in enumerate(objects):
             text += " and " if k else " "
@@ -1018,11 +1240,19 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
                                params=tuple(sorted(set(params))), sentence=(start, len(text))))
         unit_of.append(unit.line)
         text += "\n"
+        if motion in ("Pour", "Season"):
+            poured.update(objects)
 
     previous: tuple[FoonObject, ...] = ()
+    here: dict[str, str] = {}  # product -> where this unit makes it
+    left: dict[str, str] = {}  # food -> where the last unit that moved it left it
+    poured: set[str] = set()  # what an instruction poured (a liquid or a powder, not a solid food)
     for unit in graph.units:
         locate(previous)
+        left.update((i, o.label) for o in previous for i in o.ingredients if i != o.label)
+        left.update((o.label, o.container) for o in previous if o.container)
         previous = unit.outputs
+        here = {o.label: o.container for o in unit.outputs if o.container}
         label = unit.motion.label.rstrip("*").strip()
         after = {}
         for o in unit.outputs:
@@ -1043,8 +1273,18 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
             if o.label not in after:
                 into.update((o.label, c.label) for c in unit.outputs
                             if o.label in c.ingredients and c.label not in (o.label, o.container))
+        # a food that becomes a new product somewhere else lands there (the egg cracked into the bowl
+        # is the egg white and yolk in the bowl)
+        own_labels = {o.label for o in unit.inputs}
+        new_foods = [c for c in unit.outputs if c.label not in own_labels and c.container
+                     and _is(mapping, c.label, "Food", "Seasoning")]
+        for o in foods:
+            if o.label not in after and o.label not in into and new_foods:
+                if new_foods[0].container not in (o.label, o.container):
+                    into[o.label] = new_foods[0].container
         moved += [o for o in foods if o.label in into and o not in moved]
-        if not moved:  # a container-less unit: what went into which container (contains {...})
+        reworked = any(o.label not in after or after[o.label] != o for o in foods)
+        if not moved and not reworked:  # a container-less unit: what went into which container
             moved = [o for o in inputs if o not in tools and o not in appliances
                      and after.get(o.label) is not None and after[o.label].container
                      and after[o.label].container != o.container and after[o.label].container != o.label]
@@ -1058,6 +1298,11 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
                 if makers and o.label not in own and o.label not in known:
                     made[o.label] = max(makers)
 
+        if unit.outputs and all(_norm(o.label) in _HANDS for o in unit.outputs):
+            what = ", ".join(" ".join(o.state_labels) or "as it was" for o in unit.outputs)
+            dropped.append(Dropped(unit.line, label, f"it changes only the hand ({what}), the robot's own "
+                                                     "gripper, whose state the planner does not model"))
+            continue
         if cls is not None and vocabulary.is_a(cls, "SubMotion"):
             dropped.append(Dropped(unit.line, label, f"{cls} is a sub-motion: the planner inserts it "
                                                      "wherever an object must be somewhere"))
@@ -1086,6 +1331,12 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
                                        f"moves no ingredient (its outputs: {what})"))
                 carry()
                 continue
+        if (_unit_of(motion) in _IN_PLACE_UNITS and len(moved) == 1 and foods == moved
+                and moved[0].container is not None):
+            # one food shaken out of its shaker into the mortar: a transfer, not a mix in place
+            notes.append(f"line {unit.line}: {label}: it only moves {moved[0].label} out of the "
+                         f"{moved[0].container}; realised as Pour")
+            motion, params = "Pour", (*params, ("variant", _snake(motion)))
         # --- roles
         if motion in ("TurnOn", "TurnOff"):
             device = appliances[0].label if appliances else "stove"
@@ -1125,7 +1376,8 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         if target is not None and _unit_of(motion) in _HEATER_UNITS and _is(mapping, target, "Appliance"):
             notes.append(f"line {unit.line}: {label}: the {target} is the heater, not a vessel (heated itself)")
             target = None
-        sources = {o.container for o in moved}
+        sources = {o.container for o in moved}  # where the food comes from is no tool (the foil it lies on)
+        sources |= {o.label for o in inputs if any(m.label in o.ingredients for m in moved)}
         tool = next((o.label for o in tools if o.label != target and o.label not in sources
                      and o.label not in objects), None)
         results = []
@@ -1134,7 +1386,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
             if name in after:
                 results += _result_states(mapping, before, after[name])
         params = (*params, *(("result", r) for r in dict.fromkeys(results)))
-        if landing and target == landing[0]:
+        if landing and target is not None and target == vessel(landing[0]):
             params = (*params, ("foon", "moves"))
         if not objects:
             dropped.append(Dropped(unit.line, label, "it acts on no object the planner can name "
@@ -1145,7 +1397,8 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         groups = [[o] for o in objects] if one_each else [objects]
         for group in groups:
             m = motion
-            source = next((o.container for o in foods if o.label == group[0]), None)
+            # where the earlier units left it (scooped into the serving spoon), else where FOON says
+            source = left.get(group[0]) or next((o.container for o in foods if o.label == group[0]), None)
             if m in ("Pour", "Season") and not (source and _is(mapping, source, "Container")):
                 notes.append(f"line {unit.line}: {label}: {group[0]} is not in a container "
                              f"({source or 'loose'}); realised as Place")
@@ -1209,13 +1462,29 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     from kb.scene import Place, Scene, SceneObject
 
     mapping = _mapping(graph, mapping)
+    graph = dependency_order(_with_full_labels(graph, _shortened(graph)), mapping)
     firsts: dict[str, FoonObject] = {}
     for obj in graph.starting_objects:
         if _norm(obj.label) not in _HANDS:  # FOON's hand is the robot's own
             firsts.setdefault(obj.label, obj)
+    inside_of: dict[str, set[str]] = {}  # container -> the labels of the nodes FOON puts in it
+    for o in graph.objects:
+        if o.container:
+            inside_of.setdefault(o.container, set()).add(o.label)
+
+    def named_by(item: str, holder: str) -> bool:
+        """A node in the container that the ingredient set names for short ("rice" for the white
+        rice in the measuring cup): one object, not two."""
+        cls = _class_of(mapping, item)
+        return any(_norm(x).endswith(" " + _norm(item)) or (cls not in ("Food", "PhysicalObject")
+                                                           and _class_of(mapping, x) == cls)
+                   for x in inside_of.get(holder, ()) if x != item)
+
+    made_here = _products(graph)
     for obj in graph.starting_objects:
         for item in obj.ingredients:
-            if item not in firsts and item != obj.label:
+            if (item not in firsts and item != obj.label and item not in made_here
+                    and not named_by(item, obj.label)):
                 firsts[item] = FoonObject(item, (FoonState("in", related=obj.label),))
     for obj in translate(graph, mapping).needed:
         firsts.setdefault(obj.label, obj)
@@ -1237,10 +1506,22 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
         if label not in firsts:
             firsts[label] = FoonObject(label)
             classes[label] = cls
+
+    def chain(cls: str) -> set[str]:
+        try:
+            found = (cls, *vocabulary.superclasses(cls))
+        except KeyError:
+            found = (cls,)
+        return {re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", c).lower() for c in found}
+
+    kinds = {label: chain(classes.get(label) or _class_of(mapping, label)) for label in firsts}
     names: dict[str, str] = {}
     for label in firsts:
         base = _snake(label)
-        name, k = base, 2
+        # an object is not named as a class another object is of (FOON's "container" beside a bowl):
+        # the planner's facts name classes and objects alike (isa(bowl,container))
+        clash = any(base in kinds[other] for other in firsts if other != label)
+        name, k = (f"{base}_1", 2) if clash else (base, 2)
         while name in names.values() or name in _PLACES:
             name, k = f"{base}_{k}", k + 1
         names[label] = name

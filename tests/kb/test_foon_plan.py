@@ -4,6 +4,7 @@ planner inserts the sub-units, gives work to both hands and reaches FOON's goal 
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -160,3 +161,256 @@ def test_divide_portions_the_dish_with_a_knife() -> None:
     plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=4))
     assert [u.motion.motion for u in plan.main_units] == ["Divide"]
     assert "portioned" in {n.name: n for n in plan.final}["sandwich"].state
+
+
+# -- translation cases found in FOON-111 and the course FOON (each a kind of input, planned for real) --
+
+def _foon(*units: str) -> str:
+    """FOON text from units written one line per node: ``O label | state | in [x]`` ... ``M motion``."""
+    lines = ["//"]
+    for unit in units:
+        for part in unit.strip().splitlines():
+            head, *states = [p.strip() for p in part.split("|")]
+            kind, label = head.split(" ", 1)
+            label, _, times = label.partition(" @")  # M pour @0:39-0:55: the video's times
+            lines.append("\t".join([kind, label, *times.split("-")]) if times else f"{kind}\t{label}")
+            for st in states:
+                word, _, extra = st.partition(" ")
+                lines.append(f"S\t{word}\t{extra}" if extra else f"S\t{word}")
+        lines.append("//")
+    return "\n".join(lines) + "\n"
+
+
+def _plan(text: str):
+    from kb.foon import parse_foon
+    from reasoner.foon_plan import plan_foon
+
+    graph = parse_foon(text)
+    return graph, translate(graph), plan_foon(graph, hands=2, options=SolveOptions(time_limit=6))
+
+
+def _final(plan) -> dict[str, ObjectNode]:
+    return {n.name: n for n in plan.final if isinstance(n, ObjectNode)}
+
+
+def test_units_written_after_the_unit_that_uses_their_output_come_first() -> None:
+    """FOON-111 lists the scooping of the basil into the spoon after the spoon is emptied into the
+    bowl; the translation puts a unit after the units that make its inputs when the video's times
+    show that unit begin before the other ends."""
+    from kb.foon import dependency_order, parse_foon
+
+    text = _foon(
+        """O bowl | empty
+        O spoon | contains {basil}
+        O basil | dried | in [spoon]
+        M pour @0:39-0:55
+        O bowl | contains {basil}
+        O basil | dried | in [bowl]""",
+        """O jar | contains {basil}
+        O basil | dried | in [jar]
+        O spoon | empty
+        M scoop @0:46-0:47
+        O spoon | contains {basil}
+        O basil | dried | in [spoon]""")
+    graph = parse_foon(text)
+    assert [u.motion.label for u in dependency_order(graph).units] == ["scoop", "pour"]
+    # without the video's times (the course dialect, a retrieved task tree) the written order stands
+    untimed = parse_foon(re.sub(r"\t\d+:\d+\t\d+:\d+", "", text))
+    assert dependency_order(untimed) is untimed
+    _, translation, plan = _plan(text)
+    assert [(i.verb, i.target.text) for i in translation.instructions] == [("scoop", "spoon"), ("pour", "bowl")]
+    # the basil starts in its jar (not in the spoon FOON's first unit shows) and ends in the bowl
+    assert {o.name: o.place for o in scene_for(graph).objects}["basil"] == "jar"
+    assert [u.motion.motion for u in plan.main_units] == ["Scoop", "Place"]
+    assert _final(plan)["basil"].place == "bowl"
+
+
+def test_the_same_key_made_later_in_the_video_is_another_node() -> None:
+    """Two bowls under one label: a unit is not moved after a later one the video shows afterwards."""
+    from kb.foon import dependency_order, parse_foon
+
+    graph = parse_foon("//\nO\tbowl\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[bowl]\nO\tpot\nS\tempty\n"
+                       "M\tpour\t0:10\t0:12\nO\tpot\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[pot]\n//\n"
+                       "O\tshaker\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[shaker]\nO\tbowl\nS\tempty\n"
+                       "M\tpour\t2:00\t2:05\nO\tbowl\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[bowl]\n//\n")
+    assert dependency_order(graph) is graph
+
+
+def test_a_product_stands_for_the_food_it_was_made_from() -> None:
+    """The meat mix of ground beef and poured sauce is the beef: shaped and cooked on the grill, it
+    is the beef a hand carries there, not the hot sauce (FOON-111 0057's flip of the patty)."""
+    _, translation, plan = _plan(_foon(
+        """O bottle | contains {hot sauce}
+        O hot sauce | in [bottle]
+        O bowl | contains {ground beef}
+        M pour
+        O bowl | contains {ground beef,hot sauce}
+        O hot sauce | in [bowl]""",
+        """O bowl | contains {ground beef,hot sauce}
+        O hot sauce | in [bowl]
+        O ground beef | raw | in [bowl]
+        M mix
+        O bowl | contains {meat mix}
+        O meat mix | in [bowl]""",
+        """O grill | on
+        O meat mix | in [bowl]
+        O turner
+        M flip
+        O meat mix | flipped | on [grill]"""))
+    mix = translation.instructions[1]
+    assert [m.text for m in mix.objects] == ["ground beef", "hot sauce"]  # the food first, the poured sauce last
+    assert mix.target.text == "bowl"  # where the meat mix is made
+    flip = plan.main_units[-1]
+    assert flip.motion.motion == "Flip" and "ground_beef" in flip.objects
+    final = _final(plan)
+    assert final["ground_beef"].place == "grill" and "flipped" in final["ground_beef"].state
+    assert final["hot_sauce"].place == "bowl"
+
+
+def test_a_unit_that_changes_only_the_hand_is_dropped_with_its_reason() -> None:
+    graph, translation, plan = _plan(_foon(
+        """O container | contains {water}
+        O water | in [container]
+        O hand | clean
+        M dip
+        O hand | wet""",
+        """O bowl | contains {rice}
+        O rice | cooked | in [bowl]
+        M shape
+        O rice | shaped | in [bowl]"""))
+    [dropped] = translation.dropped
+    assert dropped.motion == "dip" and "only the hand" in dropped.reason
+    assert [u.motion.motion for u in plan.main_units] == ["Shape"]
+    assert "shaped" in _final(plan)["rice"].state
+
+
+def test_objects_named_like_a_class_stay_apart_from_their_instances() -> None:
+    """FOON's generic "container" beside a bowl: the scene names it container_1, so that a stage
+    that does not use it still knows the bowl is a container."""
+    graph, _, plan = _plan(_foon(
+        """O container | contains {flour}
+        O flour | in [container]
+        O bowl | empty
+        M pour
+        O bowl | contains {flour}
+        O flour | in [bowl]"""))
+    names = {o.name: o.type for o in scene_for(graph).objects}
+    assert names["container_1"] == "Container" and names["bowl"] == "Bowl" and "container" not in names
+    assert _final(plan)["flour"].place == "bowl"
+
+
+def test_cracking_an_egg_into_a_bowl_acts_on_the_egg() -> None:
+    """FOON-111's crack: the egg disappears and its white and yolk are in the bowl (FOON also says
+    the bowl is under the mixer); the egg is cracked into the bowl and then beaten there."""
+    _, translation, plan = _plan(_foon(
+        """O bowl | contains {sugar}
+        O egg | uncracked
+        M crack
+        O bowl | contains {sugar,egg white and yolk} | in [mixer]
+        O egg white and yolk | in [bowl]""",
+        """O bowl | contains {sugar,egg white and yolk}
+        O egg white and yolk | in [bowl]
+        O whisk
+        M beat
+        O egg white and yolk | beaten | in [bowl]"""))
+    crack, beat = translation.instructions
+    assert (crack.objects[0].text, crack.target.text) == ("egg", "bowl")
+    assert beat.objects[0].refers_to == 0 and beat.target.text == "bowl"
+    assert [u.motion.motion for u in plan.main_units][0] == "Crack"
+    final = _final(plan)
+    assert final["egg"].place == "bowl" and "beaten" in final["egg"].state
+    assert "egg_white_and_yolk" not in final  # what the cracking makes is no starting object
+
+
+def test_labels_foon_writes_short_or_in_the_plural_are_the_nodes_they_name() -> None:
+    """``in [muff]`` is the muffin pan, ``in [pan]`` the cooking pan, ``{ribs}`` the node "rib"."""
+    graph, translation, plan = _plan(_foon(
+        """O muffin pan | empty
+        O bowl | contains {batter}
+        O batter | in [bowl]
+        M pour
+        O batter | in [muff]
+        O muffin pan | contains {batter}""",
+        """O tray | contains {ribs}
+        O rib | raw | in [tray]
+        O bowl | contains {salt}
+        O salt | in [bowl]
+        M sprinkle
+        O rib | raw | contains {salt} | in [tray]
+        O salt | in [ribs]"""))
+    assert translation.instructions[0].target.text == "muffin pan"
+    assert any("'muff' read as 'muffin pan'" in n for n in translation.notes)
+    assert any("'ribs' read as 'rib'" in n for n in translation.notes)
+    assert "muff" not in {o.name for o in scene_for(graph).objects}
+    final = _final(plan)
+    assert final["batter"].place == "muffin_pan"
+    assert final["salt"].place == "tray"  # the salt sprinkled on the rib lands with it on the tray
+
+
+def test_food_put_on_another_food_and_poured_from_a_spoon() -> None:
+    """``on {pizza dough}`` (FOON-111's braces) is where the sauce goes; the sauce scooped into a
+    serving spoon is put there from the spoon, not poured from the bowl FOON's node still names."""
+    _, translation, plan = _plan(_foon(
+        """O bowl | contains {pizza sauce}
+        O pizza sauce | in [bowl]
+        O serving spoon | empty
+        M scoop
+        O serving spoon | contains {pizza sauce}""",
+        """O pizza pan | contains {pizza dough}
+        O pizza dough | flattened | on [pizza pan]
+        O serving spoon | contains {pizza sauce}
+        O pizza sauce | in [bowl]
+        M pour
+        O pizza dough | contains {pizza sauce} | on [pizza pan]
+        O pizza sauce | on {pizza dough}"""))
+    scoop, put = translation.instructions
+    assert put.motion == "Place" and dict(put.params)["variant"] == "pour"
+    assert put.objects[0].refers_to == 0 and put.target.text == "pizza pan"
+    assert _final(plan)["pizza_sauce"].place == "pizza_pan"
+
+
+def test_shaking_a_spice_out_of_its_shaker_pours_it() -> None:
+    """FOON's shake moves the paprika out of its shaker into the mortar: a transfer (Pour), not a
+    mix in place (the ontology's Shake is a kind of Mix)."""
+    _, translation, plan = _plan(_foon(
+        """O mortar | contains {curry paste}
+        O shaker | contains {paprika}
+        O paprika | ground | in [shaker]
+        M shake
+        O paprika | ground | in [mortar]
+        O mortar | contains {curry paste,paprika}"""))
+    [ins] = translation.instructions
+    assert ins.motion == "Pour" and dict(ins.params)["variant"] == "shake"
+    assert [u.motion.motion for u in plan.main_units] == ["Pour"]
+    assert _final(plan)["paprika"].place == "mortar"
+
+
+def test_seasoning_sprinkled_into_a_dish_lands_in_it() -> None:
+    """The salt sprinkled into the salad bowl is in it afterwards (FOON's output node says so), and
+    FOON's pick-and-place of the diced tomato into the bowl is left to the planner, which inserts it."""
+    _, translation, plan = _plan(_foon(
+        """O cutting board | contains {tomato}
+        O tomato | diced | on [cutting board]
+        O bowl | empty
+        M pick-and-place
+        O bowl | contains {tomato}
+        O tomato | diced | in [bowl]""",
+        """O shaker | contains {salt}
+        O salt | in [shaker]
+        O bowl | contains {tomato}
+        M sprinkle
+        O salt | in [bowl]
+        O bowl | contains {tomato,salt}""",
+        """O bowl | contains {tomato,salt}
+        O tomato | diced | in [bowl]
+        O salt | in [bowl]
+        O spoon
+        M mix
+        O bowl | contains {salad}
+        O salad | in [bowl]"""))
+    assert [d.motion for d in translation.dropped] == ["pick-and-place"]
+    assert [u.motion.motion for u in plan.main_units] == ["Season", "Mix"]  # no pour: the salt is there
+    assert "PickAndPlace" in {u.motion.motion for u in plan.sub_units}
+    final = _final(plan)
+    assert final["tomato"].place == "bowl" and final["salt"].place == "bowl"
+    assert "seasoned" in final["bowl"].state and "mixed" in final["salt"].state
