@@ -38,7 +38,7 @@ class Stages:
 
 
 _STEPPED = {"occ", "used", "holds"}
-_CARRIED = {"at", "state", "at_type", "accessible", "loose"}
+_CARRIED = {"at", "state", "at_type", "accessible", "loose", "prepared"}
 """The fluents about an object that a stage which does not know the object keeps as they were."""
 _STATIC = {"action", "motion", "acting", "support", "uses", "pre", "add", "del", "main_of", "role", "duration"}
 
@@ -111,12 +111,19 @@ class Relevance:
                          {k: frozenset(v) for k, v in initial.items()})
 
 
+_NOT_OBJECTS = {"isa": (1,), "role": (1,), "given": (1,), "mention": (1, 2), "needs": (1, 2), "object_role": (0,)}
+"""Argument positions that hold a class or a role name, never an object (a class may be named
+like an object: FOON's ``container`` beside a bowl that is a container)."""
+
+
 def _mentions(symbol: clingo.Symbol) -> set[clingo.Symbol]:
-    """The constants and strings a term is made of (the object names among them)."""
+    """The constants and strings a fact is made of where an object can stand (the object names
+    among them)."""
     if symbol.type == clingo.SymbolType.Function:
         if not symbol.arguments:
             return {symbol}
-        return set().union(*(_mentions(a) for a in symbol.arguments))
+        skip = _NOT_OBJECTS.get(symbol.name, ())
+        return set().union(*(_mentions(a) for k, a in enumerate(symbol.arguments) if k not in skip))
     return {symbol} if symbol.type == clingo.SymbolType.String else set()
 
 
@@ -204,7 +211,10 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
     used: list[frozenset[str]] = []
     whole: set[clingo.Symbol] = set()
     groups = [list(instructions[k:k + window]) for k in range(0, len(instructions), window)]
-    for position, group in enumerate(groups):
+    position = -1
+    while position + 1 < len(groups):
+        position += 1
+        group = groups[position]
         last = position == len(groups) - 1
         left = time_limit - (time.monotonic() - started)
         budget = max(1.0, left / (len(groups) - position))
@@ -213,8 +223,9 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         ids += [clingo.parse_term(f[:-1]).arguments[0] for f in implied_facts if f.startswith("instruction(")]
         seed = set().union(*(relevance.of_instruction.get(i, frozenset()) for i in ids))
         keep = _closure(seed, fluents, hands)
+        # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
         state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
-                 if f.name in ("at", "state")]
+                 if f.name in ("at", "state", "prepared")]
         dynamic = _Facts(roles + [f"ready({r},{v})." for r, v in sorted(ready.items())], relevance.objects)
         facts = (static_facts.about(keep) + state + done + dynamic.about(keep) + instruction_facts(group)
                  + implied_facts)
@@ -242,19 +253,28 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         if atoms is None:
             if status == "unsat" and search.horizon >= _STAGE_STEPS * len(group):
                 core = search.minimal_core(core)
+                if not any(c.name == "check" for c in core):  # no instruction to blame: the stage's own
+                    core = [clingo.Function("check", [clingo.Function("done", [i])]) for i in ids[:len(group)]]
                 why = explain(core, "done", search.ctl)
-                if position > 0:
+                steps = _STAGE_STEPS * len(group)
+                if last and hands_free_at_end and _plans(library, facts, False, steps):
+                    why += "; it could be done if the robot did not have to end with both hands empty"
+                elif position > 0:
                     initially = [f"init({f})." for o in sorted(keep, key=str)
                                  for f in sorted(relevance.initial.get(o, ()), key=str) if f.name in ("at", "state")]
                     others = [f for f in facts if not f.startswith("init(")]
-                    if _plans(library, others + initially, last and hands_free_at_end, _STAGE_STEPS * len(group)):
+                    if _plans(library, others + initially, last and hands_free_at_end, steps):
                         failing = {c.arguments[0].arguments[0] for c in core if c.name == "check"}
                         own = set().union(*(relevance.of_instruction.get(i, frozenset()) for i in failing))
                         why += ("; it could be done in the scene as it was at first, not after the earlier "
                                 "instructions, which left " + _changes(relevance, fluents, own & keep))
                 raise PlanningError(why)
-            raise PlanningError(f"no plan found for instructions {group[0].index + 1}-{group[-1].index + 1} "
-                                f"within {budget:.1f} s; raise --time-limit")
+            if len(group) > 1:  # out of time: the same instructions one stage each are smaller problems
+                groups[position:position + 1] = [[ins] for ins in group]
+                position -= 1
+                continue
+            raise PlanningError(f"no plan found for instruction {group[0].index + 1} within "
+                                f"{search.time_limit:.1f} s; raise --time-limit")
         search.settle("done")
         # tighten this stage's end (bisection on the bound), then prefer fewer units and the nearer hand
         low, span = _stage_floor(search.ctl, group, ready), _stage_end(atoms, ready)
