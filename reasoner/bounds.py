@@ -67,14 +67,16 @@ def relaxed_times(ctl: clingo.Control):
         if action.type == clingo.SymbolType.Function and d.type == clingo.SymbolType.Number:
             duration[action] = d.number
     main_of = {}
+    units_of: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
     for a in atoms.by_signature("main_of", 2):
-        main_of[a.symbol.arguments[0]] = a.symbol.arguments[1]
+        action, index = a.symbol.arguments
+        main_of[action] = index
+        units_of[index].append(action)
     for a in atoms.by_signature("after", 2):
         if a.is_fact:
             before, later = a.symbol.arguments
-            for action, index in main_of.items():
-                if index == later:
-                    pre[action].append(clingo.Function("done", [before]))
+            for action in units_of.get(later, ()):
+                pre[action].append(clingo.Function("done", [before]))
     place_type: dict[str, set[str]] = defaultdict(set)
     for a in atoms.by_signature("place_type", 2):
         place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
@@ -156,40 +158,51 @@ class Landmarks:
     def __init__(self, ctl: clingo.Control) -> None:
         atoms = ctl.symbolic_atoms
         actions = {a.symbol.arguments[0] for a in atoms.by_signature("action", 1)}
-        self.duration = {a.symbol.arguments[0]: a.symbol.arguments[1].number
-                         for a in atoms.by_signature("duration", 2) if a.symbol.arguments[0] in actions}
+        self.duration: dict[clingo.Symbol, int] = {}
+        for a in atoms.by_signature("duration", 2):
+            action, seconds = a.symbol.arguments
+            if action in actions:
+                self.duration[action] = seconds.number
         self.uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
         for a in atoms.by_signature("uses", 2):
-            if a.symbol.arguments[0] in actions:
-                self.uses[a.symbol.arguments[0]].add(str(a.symbol.arguments[1]))
+            action, obj = a.symbol.arguments
+            if action in actions:
+                self.uses[action].add(str(obj))
         self.adders: dict[str, set[clingo.Symbol]] = defaultdict(set)
         for a in atoms.by_signature("add", 2):
-            if a.symbol.arguments[0] in actions:
-                self.adders[str(a.symbol.arguments[1])].add(a.symbol.arguments[0])
+            action, fluent = a.symbol.arguments
+            if action in actions:
+                self.adders[str(fluent)].add(action)
         self.initial = {str(a.symbol.arguments[0]) for a in atoms.by_signature("init", 1)}
         self.place_type: dict[str, set[str]] = defaultdict(set)
         for a in atoms.by_signature("place_type", 2):
-            self.place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
+            place, kind = a.symbol.arguments
+            self.place_type[str(place)].add(str(kind))
         hands = {str(a.symbol.arguments[0]) for a in atoms.by_signature("hand", 1)}
         self.texts = {a.symbol.arguments[0] for a in atoms.by_signature("text", 1)}
         self.roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
         for a in atoms.by_signature("role", 3):
             if a.is_fact:
-                self.roles[a.symbol.arguments[0]].add(str(a.symbol.arguments[2]))
-        self.after = {(a.symbol.arguments[0], a.symbol.arguments[1])
-                      for a in atoms.by_signature("after", 2) if a.is_fact}
+                index, _, obj = a.symbol.arguments
+                self.roles[index].add(str(obj))
+        self.after = {tuple(a.symbol.arguments) for a in atoms.by_signature("after", 2) if a.is_fact}
         self.variants: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
         for a in atoms.by_signature("main_of", 2):
-            if a.symbol.arguments[1] in self.texts:
-                self.variants[a.symbol.arguments[1]].append(a.symbol.arguments[0])
+            action, index = a.symbol.arguments
+            if index in self.texts:
+                self.variants[index].append(action)
         self.pre_facts: dict[clingo.Symbol, set[str]] = defaultdict(set)
         self.held: dict[clingo.Symbol, set[str]] = defaultdict(set)
         for a in atoms.by_signature("pre", 2):
+            if not a.is_fact:
+                continue
             action, fluent = a.symbol.arguments
-            if action in actions and a.is_fact:
+            if action in actions:
                 self.pre_facts[action].add(str(fluent))
-                if fluent.name == "at" and str(fluent.arguments[1]) in hands:
-                    self.held[action].add(str(fluent.arguments[0]))
+                if fluent.name == "at":
+                    obj, where = fluent.arguments
+                    if str(where) in hands:
+                        self.held[action].add(str(obj))
         self.release = min((d for a, d in self.duration.items() if a.name == "release"), default=0)
         self.text_duration = {i: min(self.duration.get(v, 0) for v in self.variants[i])
                               for i in self.texts if self.variants[i]}
