@@ -11,9 +11,10 @@ import math
 
 import pybullet as p
 
+from executor.props import PropSpec
 from executor.world import DT, World
 
-__all__ = ["cut_in_half", "switch_stove", "update_heat", "in_container", "HOT", "FRY_TEMP"]
+__all__ = ["cut_in_half", "switch_stove", "update_heat", "in_container", "rim_height", "HOT", "FRY_TEMP"]
 
 HOT = 120.0
 """Degrees C above which a pan (or what is in it) counts as ``hot``."""
@@ -21,8 +22,13 @@ FRY_TEMP = 140.0
 """Food in a pan with oil at least this hot accumulates frying time."""
 
 
-def cut_in_half(world: World, name: str) -> list[str]:
-    """Replace a food body by its two halves, a small gap apart along its long axis (Cut(half))."""
+def cut_in_half(world: World, name: str, at: float = 0.0) -> list[str]:
+    """Replace a food body by its two halves, a small gap apart along its long axis (Cut(half)).
+
+    ``at`` is where the blade came down, along the food's long axis from its centre (the knife cuts
+    where it is, not where perception put the food's centre); the two pieces are split there, at most
+    0.4 of the food's half-length from the centre.
+    """
     body = world.bodies[name]
     spec = body.spec
     pos, orn = world.pose(name)
@@ -31,16 +37,18 @@ def cut_in_half(world: World, name: str) -> list[str]:
     ax = (rot[0], rot[3], rot[6])
     world.remove_body(name)
     pieces = []
+    part = spec.parts[0]
+    at = max(-0.4 * part.dims[0], min(0.4 * part.dims[0], at)) if part.shape == "ellipsoid" else 0.0
     for k, half in enumerate(("+x", "-x")):
         sign = 1.0 if half == "+x" else -1.0
-        at = tuple(pos[i] + sign * ax[i] * gap / 2 for i in range(3))
         piece = f"{name}#{k + 1}"
-        if spec.parts[0].shape == "ellipsoid":
-            world.build_body(piece, spec, at, orn, mesh_half=half, piece_of=name)  # type: ignore[arg-type]
+        if part.shape == "ellipsoid":
+            where = tuple(pos[i] + sign * ax[i] * gap / 2 for i in range(3))
+            mesh = f"{half}{at:.4f}" if abs(at) >= 1e-4 else half
+            world.build_body(piece, spec, where, orn, mesh_half=mesh, piece_of=name)  # type: ignore[arg-type]
         else:
-            from executor.props import Part, PropSpec
+            from executor.props import Part
 
-            part = spec.parts[0]
             dims = (part.dims[0] / 2, part.dims[1], part.dims[2])
             half_part = Part(part.shape, dims, (part.at[0], part.at[1], part.at[2]), part.color)
             hspec = PropSpec(**{**spec.__dict__, "parts": (half_part,), "mass": spec.mass / 2})
@@ -67,20 +75,46 @@ def switch_stove(world: World, name: str, on: bool, level: str = "high") -> None
     p.changeVisualShape(body.id, -1, shapeIndex=1, rgbaColor=color, physicsClientId=world.sim)
 
 
-def in_container(world: World, body_id: int, container: str) -> bool:
-    """Whether a body's centre lies inside a container's wall, above its bottom."""
+def rim_height(spec: PropSpec) -> float:
+    """Height of a container's rim above its frame: the top of its wall (a ring part), else its top."""
+    rings = [part.top for part in spec.parts if part.shape == "ring"]
+    return max(rings) if rings else spec.height
+
+
+def in_container(world: World, body_id: int, container: str, *, upright: bool = True) -> bool:
+    """Whether a body lies inside a container (seed 000, 3.1.1: the object node's place "in").
+
+    Inside means: the container stands upright, the centre of the body's bounding box lies within the
+    container's inner radius (in the container's frame), and the bottom of the box lies on or above the
+    top of the container's floor and below its rim (so what is heaped on other contents still counts).
+    A body under the container (a saucer under a cup) or above it (drops still in a cup held over a pan)
+    is not inside it.  ``upright=False`` tests the same in a tilted container (what is still in a cup
+    being poured out).
+    """
     if container not in world.bodies:
         return False
     spec = world.bodies[container].spec
     radius = spec.inner_radius
     if radius is None:
         return False
-    (cx, cy, cz), corn = world.pose(container)
-    (x, y, z), _ = p.getBasePositionAndOrientation(body_id, physicsClientId=world.sim)
-    up = p.getMatrixFromQuaternion(corn)[8]
-    if up < 0.8:
+    cpos, corn = world.pose(container)
+    if upright and p.getMatrixFromQuaternion(corn)[8] < 0.8:
         return False
-    return math.hypot(x - cx, y - cy) < radius and cz - 0.01 < z < cz + spec.height + 0.03
+    lo, hi = p.getAABB(body_id, physicsClientId=world.sim)
+    inv_pos, inv_orn = p.invertTransform(cpos, corn)
+    centre = tuple((a + b) / 2 for a, b in zip(lo, hi, strict=True))
+    (x, y, _), _ = p.multiplyTransforms(inv_pos, inv_orn, centre, (0, 0, 0, 1))
+    if math.hypot(x, y) >= radius:
+        return False
+    # the box's lowest corner in the container's frame (its bottom when upright)
+    bottom = min(
+        p.multiplyTransforms(inv_pos, inv_orn, (cx, cy, cz), (0, 0, 0, 1))[0][2]
+        for cx in (lo[0], hi[0])
+        for cy in (lo[1], hi[1])
+        for cz in (lo[2], hi[2])
+    )
+    floor = (spec.support or (0.0, 0.0, 0.0))[2]
+    return floor - 0.006 < bottom < rim_height(spec)
 
 
 def _on_burner(world: World, stove: str, pan: str) -> bool:

@@ -136,6 +136,12 @@ def choose_grasp(
     raise IKUnsolvable(f"no grasp pose of {name} is reachable by the {hand} hand", unit=unit, obj=name)
 
 
+def _near_box(point: tuple[float, float, float], box: tuple[np.ndarray, np.ndarray], margin: float) -> bool:
+    """Whether a point lies within ``margin`` of an axis-aligned box."""
+    lo, hi = box
+    return all(lo[i] - margin <= point[i] <= hi[i] + margin for i in range(3))
+
+
 def _approach_hits(
     world: World,
     hand: str,
@@ -359,16 +365,24 @@ class Skills:
         """Solve ``fn`` (grasp choice or IK); while it fails and the other arm is away, wait and retry.
 
         Seed 000, 3.3: two hands share the work space; a pose blocked by the other arm is free again
-        once that arm has gone on (it is tried every 0.5 s, up to ``timeout`` simulated seconds).
+        once that arm has gone on.  It is tried again only once the other arm has moved (by 0.05 rad
+        in some joint; checked every 0.25 s): the same world would give the same answer.  Up to
+        ``timeout`` simulated seconds.
         """
-        end = self.world.time + timeout
+        w = self.world
+        end = w.time + timeout
         while True:
             try:
                 return self._timed(unit, fn)
             except (IKUnsolvable, NoCollisionFreeGrasp):
-                if not self._other_away(hand) or self.world.time > end:
+                if not self._other_away(hand) or w.time > end:
                     raise
+            others = {h: np.array(w.arm_q(h)) for h in w.arms if h != hand}
             yield Wait(0.5)
+            while w.time <= end and all(
+                float(np.max(np.abs(np.array(w.arm_q(h)) - q))) < 0.05 for h, q in others.items()
+            ):
+                yield Wait(0.25)
 
     # --- skills --------------------------------------------------------------------------------------
 
@@ -440,12 +454,27 @@ class Skills:
         down = interpolate_poses(w.ee_pose(hand), offset(ee_goal, dz=0.008), 0.01)
         yield from self.straight(hand, down, unit, allow=allow)
         self.check_held(hand, name, unit)
-        yield Fingers(hand, 0.08, 0.5)
-        w.detach(hand)
+        yield from self._open_hand(hand, name, 0.5)
         yield Wait(0.3)
-        if retreat:
-            up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
-            yield from self.straight(hand, up, unit, allow=allow | {name}, check=False)
+        try:
+            if retreat:
+                up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
+                yield from self.straight(hand, up, unit, allow=allow | {name}, check=False)
+        finally:
+            w.finger_collisions(hand, name, True)
+
+    def _open_hand(self, hand: str, name: str | None, seconds: float) -> SkillGen:
+        """Open the hand and let go of the held object (the constraint is removed).
+
+        Fingers that a PyBullet contact lock keeps shut on the object (see ``World.fingers_stuck``)
+        stop colliding with it until the hand has retreated, as the fingers of a real gripper open.
+        """
+        w = self.world
+        yield Fingers(hand, 0.08, seconds)
+        w.detach(hand)
+        if name is not None and w.fingers_stuck(hand, name):
+            w.finger_collisions(hand, name, False)
+            yield Wait(0.2)
 
     def _contents(self, container: str | None) -> list[str]:
         if container is None:
@@ -599,26 +628,38 @@ class Skills:
             allow=allow,
             speed=0.15,
         )
-        cut_in_half(w, food)
-        yield Wait(0.2)
-        depth = (top - bottom) + 0.002
-        cur = w.ee_pose(hand)
-        yield from self.straight(
-            hand,
-            interpolate_poses(cur, offset(cur, dz=-depth), 0.01),
-            unit,
-            allow=allow | set(w.pieces.get(food, [])),
-            speed=0.1,
-            check=False,
-        )
-        cur = w.ee_pose(hand)
-        yield from self.straight(
-            hand,
-            interpolate_poses(cur, offset(cur, dz=0.1), 0.02),
-            unit,
-            allow=allow | set(w.pieces.get(food, [])),
-            check=False,
-        )
+        # the knife cuts where its blade is: the blade's centre along the food's long axis
+        blade_at = compose(w.pose(knife), (tuple(blade["at"]), (0, 0, 0, 1)))[0]  # type: ignore[arg-type]
+        fpos, forn = w.pose(food)
+        m = p.getMatrixFromQuaternion(forn)
+        along = sum((blade_at[i] - fpos[i]) * m[3 * i] for i in range(3))
+        cut_in_half(w, food, along)
+        # the blade goes on down in the cut it makes: it does not push the pieces (which, freshly
+        # apart, lean into the gap) until it is out of them again
+        w.pair_collisions(knife, food, False)
+        try:
+            yield Wait(0.2)
+            depth = (top - bottom) - 0.004  # down through the food, stopping short of the board
+            cur = w.ee_pose(hand)
+            yield from self.straight(
+                hand,
+                interpolate_poses(cur, offset(cur, dz=-depth), 0.01),
+                unit,
+                allow=allow | set(w.pieces.get(food, [])),
+                speed=0.1,
+                check=False,
+            )
+            cur = w.ee_pose(hand)
+            yield from self.straight(
+                hand,
+                interpolate_poses(cur, offset(cur, dz=0.1), 0.02),
+                unit,
+                allow=allow | set(w.pieces.get(food, [])),
+                check=False,
+            )
+        finally:
+            w.pair_collisions(knife, food, True)
+        yield Wait(0.05)  # contacts (the fingers' on the knife) are found again at the next steps
         self.check_held(hand, knife, unit)
 
     def pour(
@@ -657,13 +698,24 @@ class Skills:
             # a round source pours over any point of its rim: try pouring away from the arm first,
             # then sideways, whichever the wrist can tilt to
             base_ang = math.atan2(near[1], near[0])
-            dirs = [base_ang + math.radians(a) for a in (0.0, 45.0, -45.0, 90.0, -90.0)]
-            angles = [tilt_deg] if tilt_deg is not None else [115.0, 100.0, 90.0]
+            dirs = [base_ang + math.radians(a) for a in (0.0, 45.0, -45.0, 90.0, -90.0, 180.0, 135.0, -135.0)]
+            # tilting about one of the gripper's own horizontal axes is one wrist joint's motion (the
+            # roll of a side grasp, the flex of a slanted one): try those directions first
+            m = p.getMatrixFromQuaternion(w.ee_pose(hand)[1])
+            wrist = []
+            for ax in ((m[2], m[5]), (m[1], m[4]), (m[0], m[3])):
+                if math.hypot(*ax) > 0.5:
+                    a0 = math.atan2(ax[1], ax[0])
+                    wrist += [a0 + math.pi / 2, a0 - math.pi / 2] if ax == (m[2], m[5]) else [a0, a0 + math.pi]
+            dirs = wrist + dirs
+            # past 90 degrees: at 90 the wall lies level and the drops stay in the cup
+            angles = [tilt_deg] if tilt_deg is not None else [115.0, 100.0]
         else:
             away = np.array([tpose[0][0] - sx, tpose[0][1] - sy])
             dirs = [math.atan2(away[1], away[0])]
             angles = [tilt_deg] if tilt_deg is not None else [55.0, 45.0]
         main = sspec.parts[0]
+        finger_boxes = self._finger_boxes(hand, source)
         found, poses, tried = None, [], 0
         for over in self._pour_points(hand, tpose, near, radius, rim, top, sspec, bool(spout)):
             for ang_w in dirs:
@@ -674,6 +726,8 @@ class Skills:
                     a_l = math.atan2(dl[1], dl[0])
                     r = math.hypot(spout[0], spout[1])
                     edge = (r * math.cos(a_l), r * math.sin(a_l), spout[2])
+                    if any(_near_box(edge, box, 0.012) for box in finger_boxes):
+                        continue  # a finger lies over this part of the rim and would dam the pour
                 else:
                     x0, x1, y0, y1 = main.footprint()
                     tx = (x1 if dl[0] > 0 else x0) / dl[0] if abs(dl[0]) > 1e-6 else math.inf
@@ -721,7 +775,14 @@ class Skills:
         yield from self.goto(hand, q_level, unit, allow=set(contents))
         vmax = w.arms[hand].max_velocity
         yield Move(time_parameterise(hand, tilt, vmax, speed=0.3))
+        # hold the tilt until the contents have left the source (drops roll slowly off a shallow
+        # slope), at least 1.2 s and at most 4 s
+        ids = [i for n in contents for i in w.ids_of(n)]
         yield Wait(1.2)
+        for _ in range(14):
+            if not any(in_container(w, i, source, upright=False) for i in ids):
+                break
+            yield Wait(0.2)
         yield Move(time_parameterise(hand, list(reversed(tilt)), vmax, speed=0.3))
         self.check_held(hand, source, unit)
         ids = [i for n in contents for i in w.ids_of(n)]
@@ -740,6 +801,24 @@ class Skills:
         onto = support_of(w, -1) if False else None
         yield from self.place_at(hand, back, unit, onto=onto)  # type: ignore[arg-type]
         yield from self.go_home(hand, unit)
+
+    def _finger_boxes(self, hand: str, source: str) -> list[tuple[np.ndarray, np.ndarray]]:
+        """The bounding boxes of the hand's fingers in the held source's frame (they move with it)."""
+        from executor.world import FINGERS
+
+        w = self.world
+        inv = p.invertTransform(*w.pose(source))
+        boxes = []
+        for j in FINGERS:
+            lo, hi = p.getAABB(w.arms[hand].body, j, physicsClientId=w.sim)
+            corners = [
+                p.multiplyTransforms(inv[0], inv[1], (x, y, z), (0, 0, 0, 1))[0]
+                for x in (lo[0], hi[0])
+                for y in (lo[1], hi[1])
+                for z in (lo[2], hi[2])
+            ]
+            boxes.append((np.min(corners, axis=0), np.max(corners, axis=0)))
+        return boxes
 
     def _pour_points(
         self,
@@ -844,10 +923,13 @@ class Skills:
     def let_go(self, hand: str, unit: str) -> SkillGen:
         w = self.world
         name = self.held(hand)
-        yield Fingers(hand, 0.08, 0.4)
-        w.detach(hand)
+        yield from self._open_hand(hand, name, 0.4)
         up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
-        yield from self.straight(hand, up, unit, allow={name or "", "table"}, check=False)
+        try:
+            yield from self.straight(hand, up, unit, allow={name or "", "table"}, check=False)
+        finally:
+            if name is not None:
+                w.finger_collisions(hand, name, True)
         yield from self.go_home(hand, unit)
 
     def stir(self, hand: str, pan: str, unit: str, *, loops: int = 2) -> SkillGen:

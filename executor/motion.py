@@ -138,6 +138,13 @@ class CollisionChecker:
         self.held_twin = world.bodies[held].twin if held is not None and held in world.bodies else -1
         self.table_allowed = "table" in allow
         self.checks = 0
+        # Broad phase: the obstacles, the other arm and the table stand still while this checker plans
+        # (a snapshot of the twin taken above), so their bounding boxes are computed once; an exact
+        # distance query runs only for the pairs whose boxes come within the margin.
+        self.table_box = _body_box(world.table[1], self.c)
+        self.other_boxes = [(o, _body_box(o, self.c)) for o in self.others]
+        self.obstacle_boxes = [(ob, _body_box(ob, self.c)) for ob in self.obstacles]
+        self.base_box = p.getAABB(self.arm.twin, -1, physicsClientId=self.c)
 
     def _held_by_other(self, name: str) -> bool:
         h = self.world.holder_of(name)
@@ -189,33 +196,44 @@ class CollisionChecker:
         if held >= 0 and self.held_rel is not None:
             pos, orn = compose(self.ee(), self.held_rel)
             p.resetBasePositionAndOrientation(held, pos, orn, physicsClientId=c)
-        if not self.table_allowed:
+        boxes = {-1: self.base_box}
+        for link in range(_ARM_LINKS):
+            boxes[link] = p.getAABB(arm, link, physicsClientId=c)
+        arm_box = _union(boxes.values())
+        if not self.table_allowed and _overlap(arm_box, self.table_box, m):
             for pt in self._near(arm, self.world.table[1], m):
                 if pt[3] not in (-1, 0, 1):
                     self._last = f"arm link {pt[3]} touches the table"
                     return False
         for a, b in _SELF_PAIRS:
-            if p.getClosestPoints(arm, arm, 0.0, linkIndexA=a, linkIndexB=b, physicsClientId=c):
+            if _overlap(boxes[a], boxes[b], 0.0) and p.getClosestPoints(
+                arm, arm, 0.0, linkIndexA=a, linkIndexB=b, physicsClientId=c
+            ):
                 self._last = f"self collision of links {a} and {b}"
                 return False
-        for other in self.others:
-            if self._near(arm, other, m + 0.01):
+        for other, box in self.other_boxes:
+            if _overlap(arm_box, box, m + 0.01) and self._near(arm, other, m + 0.01):
                 self._last = "the other arm"
                 return False
-        for ob in self.obstacles:
-            if self._near(arm, ob, m):
+        for ob, box in self.obstacle_boxes:
+            if _overlap(arm_box, box, m) and self._near(arm, ob, m):
                 self._last = f"arm touches {self._name(ob)}"
                 return False
         if held >= 0:
-            if not self.table_allowed and self._near(held, self.world.table[1], 0.0):
+            held_box = _body_box(held, c)
+            if (
+                not self.table_allowed
+                and _overlap(held_box, self.table_box, 0.0)
+                and self._near(held, self.world.table[1], 0.0)
+            ):
                 self._last = f"held {self.held} touches the table"
                 return False
-            for other in self.others:
-                if self._near(held, other, m):
+            for other, box in self.other_boxes:
+                if _overlap(held_box, box, m) and self._near(held, other, m):
                     self._last = f"held {self.held} touches the other arm"
                     return False
-            for ob in self.obstacles:
-                if self._near(held, ob, 0.0):
+            for ob, box in self.obstacle_boxes:
+                if _overlap(held_box, box, 0.0) and self._near(held, ob, 0.0):
                     self._last = f"held {self.held} touches {self._name(ob)}"
                     return False
             for pt in self._near(held, arm, 0.0):
@@ -223,6 +241,32 @@ class CollisionChecker:
                     self._last = f"held {self.held} touches its arm's link {pt[4]}"
                     return False
         return True
+
+
+_ARM_LINKS = 12
+"""Links of a Panda from ``pybullet_data`` (seven arm links, flange, hand, two fingers, grasp point)."""
+
+Box = tuple[tuple[float, float, float], tuple[float, float, float]]
+
+
+def _body_box(body: int, client: int) -> Box:
+    """The axis-aligned bounding box of a body with all its links."""
+    boxes = [p.getAABB(body, -1, physicsClientId=client)]
+    for link in range(p.getNumJoints(body, physicsClientId=client)):
+        boxes.append(p.getAABB(body, link, physicsClientId=client))
+    return _union(boxes)
+
+
+def _union(boxes: Iterable[Box]) -> Box:
+    boxes = list(boxes)
+    lo = tuple(min(b[0][i] for b in boxes) for i in range(3))
+    hi = tuple(max(b[1][i] for b in boxes) for i in range(3))
+    return lo, hi  # type: ignore[return-value]
+
+
+def _overlap(a: Box, b: Box, margin: float) -> bool:
+    """Whether two boxes come within ``margin`` of each other (a conservative broad phase)."""
+    return all(a[0][i] - margin <= b[1][i] and b[0][i] - margin <= a[1][i] for i in range(3))
 
 
 def solve_ik(
@@ -249,6 +293,7 @@ def solve_ik(
     ranges = list(upper - lower)
     for s in seeds:
         q = np.clip(s, lower, upper)
+        close = False
         for _ in range(4):
             for j, v in zip(ARM_JOINTS, q, strict=True):
                 p.resetJointState(arm.twin, j, float(v), physicsClientId=c)
@@ -267,13 +312,19 @@ def solve_ik(
                 physicsClientId=c,
             )
             q = np.clip(np.array(sol[:7]), lower, upper)
-        for j, v in zip(ARM_JOINTS, q, strict=True):
-            p.resetJointState(arm.twin, j, float(v), physicsClientId=c)
-        st = p.getLinkState(arm.twin, EE_LINK, computeForwardKinematics=True, physicsClientId=c)
-        err = math.dist(st[4], pose[0])
-        d = abs(float(np.dot(st[5], pose[1])))
-        ang = math.degrees(2 * math.acos(min(1.0, d)))
-        if err < tol and ang < tol_deg and (checker is None or checker.valid(q)):
+            for j, v in zip(ARM_JOINTS, q, strict=True):
+                p.resetJointState(arm.twin, j, float(v), physicsClientId=c)
+            # refine from the solution until the grasp point is there (usually one call from a near seed)
+            st = p.getLinkState(arm.twin, EE_LINK, computeForwardKinematics=True, physicsClientId=c)
+            err = math.dist(st[4], pose[0])
+            d = abs(float(np.dot(st[5], pose[1])))
+            ang = math.degrees(2 * math.acos(min(1.0, d)))
+            if err < tol / 4 and ang < tol_deg / 4:
+                close = True
+                break
+        if not close and not (err < tol and ang < tol_deg):
+            continue
+        if checker is None or checker.valid(q):
             return tuple(float(v) for v in q)
     return None
 

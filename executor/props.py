@@ -281,8 +281,14 @@ def scene_props(scene: Scene) -> dict[str, PropSpec]:
 def write_ellipsoid_obj(
     path: Path, axes: tuple[float, float, float], half: str = "", n_lat: int = 8, n_lon: int = 14
 ) -> Path:
-    """A (half) ellipsoid as an OBJ mesh centred at the origin; ``half`` is '', '+x' or '-x'."""
+    """A (half) ellipsoid as an OBJ mesh centred at the origin; ``half`` is '', '+x' or '-x'.
+
+    A half may name the cut plane's offset along x after the sign (``'+x0.004'``: the part with
+    x >= 0.004), for a cut that is not through the centre.
+    """
     ax, ay, az = axes
+    cut = float(half[2:]) if len(half) > 2 else 0.0
+    half = half[:2]
     verts: list[tuple[float, float, float]] = []
     for i in range(n_lat + 1):
         theta = math.pi * i / n_lat
@@ -292,9 +298,9 @@ def write_ellipsoid_obj(
             y = ay * math.sin(theta) * math.sin(phi)
             z = az * math.cos(theta)
             if half == "+x":
-                x = max(x, 0.0)
+                x = max(x, cut)
             elif half == "-x":
-                x = min(x, 0.0)
+                x = min(x, cut)
             verts.append((x, y, z))
     faces = []
     for i in range(n_lat):

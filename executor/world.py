@@ -151,7 +151,10 @@ class World:
         orn = p.getQuaternionFromEuler((0, 0, math.pi / 2))
         ids = []
         for c in (self.sim, self.plan):
-            body = p.loadURDF(model, base, orn, useFixedBase=True, physicsClientId=c)
+            # the planning twin needs no visual shapes (loading the Panda's meshes is most of its cost);
+            # the second arm in the simulation reuses the first one's graphics shapes
+            flags = p.URDF_IGNORE_VISUAL_SHAPES if c == self.plan else p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES
+            body = p.loadURDF(model, base, orn, useFixedBase=True, flags=flags, physicsClientId=c)
             for j, q in zip(ARM_JOINTS, HOME, strict=True):
                 p.resetJointState(body, j, q, physicsClientId=c)
             for j in FINGERS:
@@ -489,6 +492,31 @@ class World:
         for j in FINGERS:
             touching.append(any(p.getContactPoints(arm.body, b, j, physicsClientId=self.sim) for b in ids))
         return touching[0], touching[1]
+
+    def fingers_stuck(self, hand: str, name: str) -> bool:
+        """Whether an opened hand's fingers are still held shut against an object.
+
+        PyBullet's contact between a finger's and a mesh's convex hulls can lock: the contact points of
+        the squeeze persist with flipped normals and the finger motors cannot open the hand, so the
+        object would be carried away by fingers that a real gripper would have opened.
+        """
+        arm = self.arms[hand]
+        widths = [p.getJointState(arm.body, j, physicsClientId=self.sim)[0] for j in FINGERS]
+        return min(widths) < FINGER_OPEN - 0.004 and any(self.finger_contacts(hand, name))
+
+    def finger_collisions(self, hand: str, name: str, enable: bool) -> None:
+        """Enable or disable contact between a hand's fingers and an object (its pieces, its particles)."""
+        arm = self.arms[hand]
+        for b in self.ids_of(name):
+            for j in FINGERS:
+                p.setCollisionFilterPair(arm.body, b, j, -1, int(enable), physicsClientId=self.sim)
+
+    def pair_collisions(self, a: str, b: str, enable: bool) -> None:
+        """Enable or disable contact between two objects (every body, piece and particle of each)."""
+        for i in self.ids_of(a):
+            for k in self.ids_of(b):
+                for li in range(-1, p.getNumJoints(i, physicsClientId=self.sim)):
+                    p.setCollisionFilterPair(i, k, li, -1, int(enable), physicsClientId=self.sim)
 
     def ids_of(self, name: str) -> list[int]:
         """Sim body ids of an object: its body, its pieces' bodies, or its particles."""

@@ -127,8 +127,10 @@ Cup:
     - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 90], priority: 5}
     - {at: [0.0, 0.0, 0.045], rpy: [0, 90, -90], priority: 4}
     - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 180], priority: 3}
-    - {at: [0.0, 0.0, 0.05], rpy: [180, 0, 0], priority: 2}
-    - {at: [0.0, 0.0, 0.05], rpy: [180, 0, 180], priority: 1}
+    # from the top, the fingertips pinching the wall near the rim: the palm then stands clear of the
+    # mouth, so a pour from this grasp is not dammed by the hand
+    - {at: [0.0, 0.0, 0.065], rpy: [180, 0, 0], priority: 2}
+    - {at: [0.0, 0.0, 0.065], rpy: [180, 0, 180], priority: 1}
 Stove:
   kind: appliance
   fixed: true

@@ -306,3 +306,60 @@ def test_grasp_whose_descent_hits_the_cup_is_passed_over() -> None:
         assert hits == {"g0(p6)": "", "g1(p5)": "arm touches oil_cup"}
     finally:
         world.close()
+
+
+def test_in_container_means_within_footprint_above_floor_below_rim() -> None:
+    """Seed 000, 3.1.1 (an object node's place): a body is in a container only inside its wall, resting
+    on or above its floor and starting below its rim; a body under it (the plate under a cup standing on
+    it) or above it (a drop held over the pan) is not."""
+    import pybullet as p
+
+    from executor.effects import in_container, rim_height
+    from executor.observe import support_of
+    from executor.world import World
+
+    world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
+    try:
+        sim = world.sim
+        drops = world.particles["oil"]
+        assert all(in_container(world, i, "oil_cup") for i in drops)
+        assert not any(in_container(world, i, "frying_pan") for i in drops)
+        # the cup stands on the plate (the pork put aside): the plate is under the cup, not in it
+        (px, py, pz), _ = world.pose("plate")
+        p.resetBasePositionAndOrientation(world.bodies["pork"].id, (0.3, 0.1, 0.001), (0, 0, 0, 1), physicsClientId=sim)
+        cup = world.bodies["oil_cup"].id
+        floor = world.bodies["plate"].spec.support[2]
+        p.resetBasePositionAndOrientation(cup, (px, py, pz + floor + 0.001), (0, 0, 0, 1), physicsClientId=sim)
+        for k, i in enumerate(drops):
+            at = (px + 0.01 * (k % 2), py + 0.01 * (k // 2 - 1), pz + floor + 0.02)
+            p.resetBasePositionAndOrientation(i, at, (0, 0, 0, 1), physicsClientId=sim)
+        world.settle(0.5)
+        plate = world.bodies["plate"].id
+        assert not in_container(world, plate, "oil_cup")
+        assert support_of(world, cup) == "plate"
+        assert all(in_container(world, i, "oil_cup") for i in drops)
+        # a drop over the pan's opening, 3 cm above its rim, is not in it; on its floor it is
+        (fx, fy, fz), _ = world.pose("frying_pan")
+        pan = world.bodies["frying_pan"].spec
+        drop = drops[0]
+        above = (fx, fy, fz + rim_height(pan) + 0.03)
+        p.resetBasePositionAndOrientation(drop, above, (0, 0, 0, 1), physicsClientId=sim)
+        assert not in_container(world, drop, "frying_pan")
+        on_floor = (fx, fy, fz + pan.support[2] + 0.008)
+        p.resetBasePositionAndOrientation(drop, on_floor, (0, 0, 0, 1), physicsClientId=sim)
+        assert in_container(world, drop, "frying_pan")
+        # beside the pan at the height of its floor: outside its footprint
+        p.resetBasePositionAndOrientation(
+            drop, (fx + pan.inner_radius + 0.03, fy, fz + pan.support[2] + 0.008), (0, 0, 0, 1), physicsClientId=sim
+        )
+        assert not in_container(world, drop, "frying_pan")
+        # a cup lying on its side holds nothing upright; what is still in it counts with upright=False
+        p.resetBasePositionAndOrientation(drop, on_floor, (0, 0, 0, 1), physicsClientId=sim)
+        side = p.getQuaternionFromEuler((1.6, 0, 0))
+        p.resetBasePositionAndOrientation(world.bodies["frying_pan"].id, (fx, fy, fz), side, physicsClientId=sim)
+        assert not in_container(world, drop, "frying_pan")
+        inside = p.multiplyTransforms((fx, fy, fz), side, (0, 0, pan.support[2] + 0.01), (0, 0, 0, 1))[0]
+        p.resetBasePositionAndOrientation(drop, inside, (0, 0, 0, 1), physicsClientId=sim)
+        assert in_container(world, drop, "frying_pan", upright=False)
+    finally:
+        world.close()
