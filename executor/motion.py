@@ -552,24 +552,40 @@ def trajectories_conflict(
     a_start: float,
     b: Trajectory,
     b_start: float,
-    held: dict[str, str | None],
     dt: float = 0.05,
 ) -> float | None:
-    """The first time the two arms (with what they hold) come closer than 1 cm, or None.
+    """The first time the two arms, with what each holds, come closer than 1 cm, or None.
 
     Seed 000, 3.3: two hands acting at once; their synchronised trajectories must not collide.
+    A held object follows its hand at the pose it was grasped in (``World.holds``).
     """
     c = world.plan
     world.sync_twin()
     t0, t1 = max(a_start, b_start), min(a_start + a.duration, b_start + b.duration)
     arms = {a.hand: world.arms[a.hand].twin, b.hand: world.arms[b.hand].twin}
+    carried = {}
+    for hand in arms:
+        hold = world.holds.get(hand)
+        twin = world.bodies[hold.name].twin if hold is not None and hold.name in world.bodies else -1
+        if twin >= 0:
+            carried[hand] = (twin, hold.in_ee)
+    # what can touch what: each arm and its load against the other arm and its load
+    parts = {hand: [arms[hand]] + ([carried[hand][0]] if hand in carried else []) for hand in arms}
+    pairs = [(x, y) for x in parts[a.hand] for y in parts[b.hand]]
     t = t0
     while t <= t1 + 1e-9:
         for tr, st in ((a, a_start), (b, b_start)):
             q, _ = tr.sample(t - st)
             for j, v in zip(ARM_JOINTS, q, strict=True):
                 p.resetJointState(arms[tr.hand], j, float(v), physicsClientId=c)
-        if p.getClosestPoints(arms[a.hand], arms[b.hand], 0.01, physicsClientId=c):
+            if tr.hand in carried:
+                body, (rel_pos, rel_orn) = carried[tr.hand]
+                ee = p.getLinkState(arms[tr.hand], EE_LINK, computeForwardKinematics=True, physicsClientId=c)
+                pos, orn = p.multiplyTransforms(ee[4], ee[5], rel_pos, rel_orn)
+                p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=c)
+        if any(p.getClosestPoints(x, y, 0.01, physicsClientId=c) for x, y in pairs):
+            world.sync_twin()  # the twin back as the world is
             return t
         t += dt
+    world.sync_twin()
     return None

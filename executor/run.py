@@ -163,7 +163,7 @@ class Executor:
                                 continue
                             if (
                                 trajectories_conflict(
-                                    world, action.traj, world.time, other.action.traj, other.t0, {}
+                                    world, action.traj, world.time, other.action.traj, other.t0
                                 )
                                 is not None
                             ):

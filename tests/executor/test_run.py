@@ -363,3 +363,29 @@ def test_in_container_means_within_footprint_above_floor_below_rim() -> None:
         assert in_container(world, drop, "frying_pan", upright=False)
     finally:
         world.close()
+
+
+def test_arms_moving_at_once_are_checked_with_what_they_hold() -> None:
+    """Seed 000, 3.3: two hands acting at once must not collide -- the arms and what each holds. Both
+    arms keep still, apart; a board held out towards the other hand makes the two collide."""
+    import numpy as np
+    import pybullet as pb
+
+    from executor.motion import Trajectory, trajectories_conflict
+    from executor.world import Hold, World
+
+    world = World(load_scene("paper-potato"), load_robot("dual-panda"), seed=0)
+    try:
+        still = {h: Trajectory(h, np.array([0.0, 1.0]), np.array([world.arm_q(h)] * 2)) for h in ("left", "right")}
+        assert trajectories_conflict(world, still["left"], 0.0, still["right"], 0.0) is None
+        left, right = world.ee_pose("left"), world.ee_pose("right")
+        inv = pb.invertTransform(*left)
+        towards_right = pb.multiplyTransforms(inv[0], inv[1], *right)  # the board at the right hand's grip
+        world.holds["left"] = Hold("cutting_board", -1, (tuple(towards_right[0]), tuple(towards_right[1])))
+        assert trajectories_conflict(world, still["left"], 0.0, still["right"], 0.0) == 0.0
+        # the twin is left as the world is: the board back on its place
+        twin = world.bodies["cutting_board"].twin
+        assert np.allclose(pb.getBasePositionAndOrientation(twin, physicsClientId=world.plan)[0],
+                           world.pose("cutting_board")[0])
+    finally:
+        world.close()
