@@ -32,6 +32,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from kb.names import snake
+
 __all__ = [
     "FoonError",
     "FoonProblem",
@@ -842,7 +844,7 @@ def _unit_of(cls: str) -> str | None:
     except KeyError:
         chain = (cls,)
     for c in chain:
-        name = re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", c).lower()
+        name = snake(c)
         if name in _unit_motions():
             return name
     return None
@@ -854,7 +856,7 @@ def _has_unit(cls: str) -> bool:
         chain = (cls, *vocabulary.superclasses(cls))
     except KeyError:
         chain = (cls,)
-    snake_case = (re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", c).lower() for c in chain)
+    snake_case = (snake(c) for c in chain)
     return any(s in _unit_motions() for s in snake_case)
 
 
@@ -1512,7 +1514,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
             found = (cls, *vocabulary.superclasses(cls))
         except KeyError:
             found = (cls,)
-        return {re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", c).lower() for c in found}
+        return {snake(c) for c in found}
 
     kinds = {label: chain(classes.get(label) or _class_of(mapping, label)) for label in firsts}
     names: dict[str, str] = {}

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import clingo
 
+from kb.names import camel, snake
 from kb.scene import Robot, Scene, hand_costs
 
 __all__ = [
@@ -32,16 +33,6 @@ OBJECT_ROLES = ("object",) + tuple(f"object{k}" for k in range(2, 10))
 """Role names for the ingredients of an instruction, in the order the text names them."""
 
 PLACE_TYPES = {"StorageSpace": "storage", "WorkSpace": "work_space", "StoveArea": "stove"}
-
-
-def snake(name: str) -> str:
-    """``CuttingBoard`` -> ``cutting_board``; ``StirFry`` -> ``stir_fry``."""
-    return re.sub(r"(?<=[a-z0-9])([A-Z])", r"_\1", name).lower()
-
-
-def camel(name: str) -> str:
-    """``cutting_board`` -> ``CuttingBoard``: the inverse of :func:`snake`."""
-    return "".join(part[:1].upper() + part[1:] for part in name.split("_"))
 
 
 def term(name: str) -> clingo.Symbol:
