@@ -121,7 +121,7 @@ def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[st
         search.add_step()
     search.settle("done")
     fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(sequence, start=1)]
-    status, atoms, _ = search.solve(fixed, budget=max(search.remaining(), 1.0))
+    _, atoms, _ = search.solve(fixed, budget=max(search.remaining(), 1.0))
     if atoms is None:
         # a timeout, or a plan the full program's pruning rules refuse: the stages' plan stands
         return None

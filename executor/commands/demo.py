@@ -48,7 +48,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run_script(args: argparse.Namespace) -> int:
-    from kb.demonstration import demonstrate_pouring, demonstrate_table_setting, write_trace
+    from kb.demonstration import demonstrate_pouring, demonstrate_table_setting
 
     if args.scenario == "table":
         hands = {}
@@ -60,10 +60,7 @@ def run_script(args: argparse.Namespace) -> int:
         trace, record = demonstrate_table_setting(tuple(args.order.split(",")), seed=args.seed, hands=hands)
     else:
         trace, record = demonstrate_pouring(seed=args.seed)
-    write_trace(trace, args.out)
-    if args.truth:
-        with open(args.truth, "w", encoding="utf-8") as handle:
-            json.dump(asdict(record), handle, indent=2)
+    _save(trace, record, args)
     print(
         f"{args.out}: {len(trace.times)} frames, {len(record.segments)} segments, "
         f"{len(record.events)} grasp/release events"
@@ -71,9 +68,18 @@ def run_script(args: argparse.Namespace) -> int:
     return 0
 
 
+def _save(trace, record, args: argparse.Namespace) -> None:
+    """The trace to ``--out`` and, with ``--truth``, the ground-truth segments and events as JSON."""
+    from kb.demonstration import write_trace
+
+    write_trace(trace, args.out)
+    if args.truth:
+        with open(args.truth, "w", encoding="utf-8") as handle:
+            json.dump(asdict(record), handle, indent=2)
+
+
 def run_record(args: argparse.Namespace) -> int:
     from executor.demo_record import record_pouring, record_table_setting
-    from kb.demonstration import write_trace
 
     if not 1.0 <= args.rate <= 240.0:
         raise ValueError(f"--rate {args.rate}: expected a recording rate between 1 and 240 Hz")
@@ -81,10 +87,7 @@ def run_record(args: argparse.Namespace) -> int:
         trace, record = record_table_setting(tuple(args.order.split(",")), seed=args.seed, rate=args.rate)
     else:
         trace, record = record_pouring(seed=args.seed, rate=args.rate)
-    write_trace(trace, args.out)
-    if args.truth:
-        with open(args.truth, "w", encoding="utf-8") as handle:
-            json.dump(asdict(record), handle, indent=2)
+    _save(trace, record, args)
     print(
         f"{args.out}: {len(trace.times)} frames at {trace.rate:g} Hz, {len(record.segments)} segments, "
         f"{len(record.events)} grasp/release events"
