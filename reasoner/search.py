@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 import time
 from collections.abc import Sequence
 from importlib import resources
@@ -36,14 +37,61 @@ def _timing_ast() -> tuple[clingo.ast.AST, ...]:
 
 
 @functools.lru_cache(maxsize=8)
-def _program_ast(library: UnitLibrary) -> tuple[clingo.ast.AST, ...]:
+def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, str | None], ...]:
     """The planning encoding and the unit library, parsed once per library (a stage-by-stage plan
-    builds a Control per stage; adding parsed statements is three times faster than parsing)."""
+    builds a Control per stage; adding parsed statements is three times faster than parsing),
+    each statement with the main motion that guards it (see :func:`_guard`)."""
     statements: list[clingo.ast.AST] = []
     clingo.ast.parse_string(_encoding("planning.lp"), statements.append)
     for _, text in library.program():
         clingo.ast.parse_string(text, statements.append)
-    return tuple(statements)
+    # a guard is only sound while no rule derives instructions: then the facts name them all
+    derives_instructions = any(_head_name(stm) == "instruction" for stm in statements
+                               if stm.ast_type == clingo.ast.ASTType.Rule)
+    return tuple((stm, None if derives_instructions else _guard(stm)) for stm in statements)
+
+
+def _head_name(rule: clingo.ast.AST) -> str | None:
+    atom = getattr(rule.head, "atom", None)
+    symbol = getattr(atom, "symbol", None)
+    return getattr(symbol, "name", None)
+
+
+def _guard(stm: clingo.ast.AST) -> str | None:
+    """The main motion M of a rule whose body holds ``instruction(I,M)`` for a constant M: the rule
+    of a unit file that only applies to instructions of that motion (``pre(I,held(tool)) :-
+    instruction(I,cut).``)."""
+    if stm.ast_type != clingo.ast.ASTType.Rule:
+        return None
+    for literal in stm.body:
+        if literal.ast_type != clingo.ast.ASTType.Literal or literal.sign != clingo.ast.Sign.NoSign:
+            continue
+        atom = literal.atom
+        if atom.ast_type != clingo.ast.ASTType.SymbolicAtom:
+            continue
+        term = atom.symbol
+        if (term.ast_type == clingo.ast.ASTType.Function and term.name == "instruction"
+                and len(term.arguments) == 2 and term.arguments[1].ast_type == clingo.ast.ASTType.SymbolicTerm):
+            motion = term.arguments[1].symbol
+            if motion.type == clingo.SymbolType.Function and not motion.arguments:
+                return motion.name
+    return None
+
+
+@functools.lru_cache(maxsize=64)
+def _program_ast(library: UnitLibrary, motions: frozenset[str] | None = None) -> tuple[clingo.ast.AST, ...]:
+    """The statements a problem needs: every rule guarded by a main motion that none of its
+    instructions asks for can never apply and is left out (a stage of a long recipe grounds a
+    few of the library's units, not all of them)."""
+    return tuple(stm for stm, guard in _parsed(library) if motions is None or guard is None or guard in motions)
+
+
+_MOTION = re.compile(r"^instruction\((?:.*),\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.\s*$")
+
+
+def motions_in(facts: Sequence[str]) -> frozenset[str]:
+    """The main motions that the instruction/2 facts among ``facts`` ask for."""
+    return frozenset(m.group(1) for f in facts if f.startswith("instruction(") and (m := _MOTION.match(f)))
 
 
 class Search:
@@ -60,7 +108,7 @@ class Search:
         with clingo.ast.ProgramBuilder(self.ctl) as builder:
             for stm in _timing_ast():
                 self.theory.rewrite_ast(stm, builder.add)
-            for stm in _program_ast(library):
+            for stm in _program_ast(library, motions_in(facts)):
                 builder.add(stm)
         self.ctl.add("base", [], "\n".join(facts))
         self.horizon = 0
@@ -116,6 +164,7 @@ class Search:
         """Every atom of the plan the shown atoms describe (its steps fixed), for building the plan."""
         occ = {s.arguments[1].number: s.arguments[0] for s in shown if s.name == "occ"}
         fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in occ.items()]
+        fixed += [(s, True) for s in shown if s.name == "role"]  # the objects the units worked on
         fixed += [(clingo.Function("busy", [clingo.Number(t)]), False)
                   for t in range(1, self.horizon + 1) if t not in occ]
         self.ctl.configuration.solve.opt_mode = "ignore"
@@ -197,9 +246,9 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.
     as facts (implied units answer only the text's needs; they do not chain).
     """
     ctl = clingo.Control(["--warn=none"])
-    ctl.add("base", [], _encoding("planning.lp"))
-    for _, text in library.program():
-        ctl.add("base", [], text)
+    with clingo.ast.ProgramBuilder(ctl) as builder:
+        for stm in _program_ast(library, motions_in(facts)):
+            builder.add(stm)
     ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])])
     establishes = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("establishes", 2)]

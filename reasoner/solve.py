@@ -97,8 +97,9 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
     problem's grounding (``full``) says it can use."""
     from reasoner.staged import Relevance, plan_by_stages
 
+    # what an instruction asks (its facts, its implied units' given/3) comes in with its stage
     static = [f for f in facts if not f.startswith(("init(", "text(", "instruction(", "mention(", "same_object(",
-                                                      "param("))]
+                                                      "param(", "given("))]
     return plan_by_stages(library, static, instructions, implied, Relevance.of(full), time_limit=budget,
                           hands_free_at_end=options.hands_free_at_end, explain=explain)
 

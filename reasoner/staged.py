@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import clingo
 
@@ -86,29 +86,65 @@ class Relevance:
 
     objects: every object of the scene.
     of_instruction: the objects that can fill a role of an instruction (text or implied): its
-        candidates, what the text gives it, what a pronoun refers to.
+        candidates, what the text gives it, what a pronoun refers to -- except for the sources.
+    sources: per instruction, each role the text leaves open that holds another role's object
+        before the unit (pour's source, ``pre(I,on(object,source))``): its candidates and the
+        candidates of what it must hold.  A stage knows only the candidates that hold it then.
     initial: the fluents about each object before the first step (at, state and the derived ones).
     """
 
     objects: frozenset[clingo.Symbol]
     of_instruction: dict[clingo.Symbol, frozenset[clingo.Symbol]]
     initial: dict[clingo.Symbol, frozenset[clingo.Symbol]]
+    sources: dict[clingo.Symbol, tuple[tuple[frozenset[clingo.Symbol], frozenset[clingo.Symbol]], ...]] = (
+        field(default_factory=dict))
 
     @staticmethod
     def of(ctl: clingo.Control) -> Relevance:
-        objects = frozenset(a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("object", 1))
+        atoms = ctl.symbolic_atoms
+        objects = frozenset(a.symbol.arguments[0] for a in atoms.by_signature("object", 1))
+        candidates: dict[tuple[clingo.Symbol, clingo.Symbol], set[clingo.Symbol]] = {}
+        for a in atoms.by_signature("role", 3):
+            index, role, obj = a.symbol.arguments
+            candidates.setdefault((index, role), set()).add(obj)
+        settled = {tuple(a.symbol.arguments) for a in atoms.by_signature("settled", 2)}
+        holds_in: dict[tuple[clingo.Symbol, clingo.Symbol], clingo.Symbol] = {}
+        for a in atoms.by_signature("pre", 2):
+            index, fluent = a.symbol.arguments
+            if fluent.name == "on" and len(fluent.arguments) == 2 and (index, fluent.arguments[1]) not in settled:
+                holds_in[(index, fluent.arguments[1])] = fluent.arguments[0]
         of_instruction: dict[clingo.Symbol, set[clingo.Symbol]] = {}
-        for a in ctl.symbolic_atoms.by_signature("role", 3):
-            index, _, obj = a.symbol.arguments
-            of_instruction.setdefault(index, set()).add(obj)
+        sources: dict[clingo.Symbol, list[tuple[frozenset[clingo.Symbol], frozenset[clingo.Symbol]]]] = {}
+        for (index, role), found in candidates.items():
+            content = holds_in.get((index, role))
+            if content is not None and len(found) > 1:
+                sources.setdefault(index, []).append(
+                    (frozenset(found), frozenset(candidates.get((index, content), ()))))
+            else:
+                of_instruction.setdefault(index, set()).update(found)
         initial: dict[clingo.Symbol, set[clingo.Symbol]] = {}
-        for a in ctl.symbolic_atoms.by_signature("holds", 2):
+        for a in atoms.by_signature("holds", 2):
             fluent, t = a.symbol.arguments
             if (t.number == 0 and a.is_fact and fluent.name in _CARRIED and fluent.arguments
                     and fluent.arguments[0] in objects):
                 initial.setdefault(fluent.arguments[0], set()).add(fluent)
         return Relevance(objects, {k: frozenset(v) for k, v in of_instruction.items()},
-                         {k: frozenset(v) for k, v in initial.items()})
+                         {k: frozenset(v) for k, v in initial.items()},
+                         {k: tuple(v) for k, v in sources.items()})
+
+    def seed(self, ids: Sequence[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.Symbol]],
+             ) -> set[clingo.Symbol]:
+        """The objects the instructions ``ids`` can use, from the configuration ``fluents``: their
+        roles' candidates, and of a source only those that hold what is taken from it (filling
+        another container first never helps), or all when none does."""
+        found: set[clingo.Symbol] = set().union(*(self.of_instruction.get(i, frozenset()) for i in ids))
+        for i in ids:
+            for candidates, contents in self.sources.get(i, ()):
+                holders = {f.arguments[1] for o in contents for f in fluents.get(o, ())
+                           if f.name == "at" and f.arguments[1] in candidates}
+                found |= holders or candidates
+                found |= contents
+        return found
 
 
 _NOT_OBJECTS = {"isa": (1,), "role": (1,), "given": (1,), "mention": (1, 2), "needs": (1, 2), "object_role": (0,)}
@@ -221,8 +257,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         implied_facts = [f for ins in group for f in implied.get(clingo.Number(ins.index), [])]
         ids = [clingo.Number(ins.index) for ins in group]
         ids += [clingo.parse_term(f[:-1]).arguments[0] for f in implied_facts if f.startswith("instruction(")]
-        seed = set().union(*(relevance.of_instruction.get(i, frozenset()) for i in ids))
-        keep = _closure(seed, fluents, hands)
+        keep = _closure(relevance.seed(ids, fluents), fluents, hands)
         # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
         state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
                  if f.name in ("at", "state", "prepared")]
@@ -246,6 +281,8 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 search.time_limit += max(5.0, budget)
                 extended = True
             search.add_step()
+            if search.horizon < len(group):  # a unit for each of the text's instructions at least
+                continue
             status, atoms, core = search.solve(search.assumptions("done"))
             if status in ("sat", "optimal"):
                 break
@@ -277,9 +314,12 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                                 f"{search.time_limit:.1f} s; raise --time-limit")
         search.settle("done")
         # tighten this stage's end (bisection on the bound), then prefer fewer units and the nearer hand
+        # the first plan is often the best: one refutation just below it settles the stage
         low, span = _stage_floor(search.ctl, group, ready), _stage_end(atoms, ready)
+        probe = True
         while low < span and search.remaining() > 0:
-            middle = (low + span) // 2
+            middle = span - 1 if probe else (low + span) // 2
+            probe = False
             search.set_bound(middle)
             status, better, _ = search.solve()
             if status == "sat" and better is not None:
