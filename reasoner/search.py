@@ -251,9 +251,10 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.
             builder.add(stm)
     ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])])
-    establishes = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("establishes", 2)]
-    objects = {a.symbol.arguments[0] for a in ctl.symbolic_atoms.by_signature("object", 1)}
-    wanted = [a.symbol.arguments for a in ctl.symbolic_atoms.by_signature("wanted_by_text", 2)]
+    atoms = ctl.symbolic_atoms
+    establishes = [a.symbol.arguments for a in atoms.by_signature("establishes", 2)]
+    objects = {a.symbol.arguments[0] for a in atoms.by_signature("object", 1)}
+    wanted = [a.symbol.arguments for a in atoms.by_signature("wanted_by_text", 2)]
     implied: dict[clingo.Symbol, set[str]] = {}
     for motion, effect in establishes:
         for index, fluent in wanted:

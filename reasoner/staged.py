@@ -86,18 +86,18 @@ class Relevance:
 
     objects: every object of the scene.
     of_instruction: the objects that can fill a role of an instruction (text or implied): its
-        candidates, what the text gives it, what a pronoun refers to -- except for the sources.
-    sources: per instruction, each role the text leaves open that holds another role's object
-        before the unit (pour's source, ``pre(I,on(object,source))``): its candidates and the
-        candidates of what it must hold.  A stage knows only the candidates that hold it then.
+        candidates, what the text gives it, what a pronoun refers to -- except for containers.
+    containers: per instruction, each role with several candidates that must hold the objects
+        of other roles before the unit (pour's source, mix's bowl: ``pre(I,on(object,target))``):
+        its candidates and, per role it must hold, that role's candidates.
     initial: the fluents about each object before the first step (at, state and the derived ones).
     """
 
     objects: frozenset[clingo.Symbol]
     of_instruction: dict[clingo.Symbol, frozenset[clingo.Symbol]]
     initial: dict[clingo.Symbol, frozenset[clingo.Symbol]]
-    sources: dict[clingo.Symbol, tuple[tuple[frozenset[clingo.Symbol], frozenset[clingo.Symbol]], ...]] = (
-        field(default_factory=dict))
+    containers: dict[clingo.Symbol, tuple[tuple[frozenset[clingo.Symbol], tuple[frozenset[clingo.Symbol], ...]],
+                                          ...]] = field(default_factory=dict)
 
     @staticmethod
     def of(ctl: clingo.Control) -> Relevance:
@@ -107,19 +107,24 @@ class Relevance:
         for a in atoms.by_signature("role", 3):
             index, role, obj = a.symbol.arguments
             candidates.setdefault((index, role), set()).add(obj)
-        settled = {tuple(a.symbol.arguments) for a in atoms.by_signature("settled", 2)}
-        holds_in: dict[tuple[clingo.Symbol, clingo.Symbol], clingo.Symbol] = {}
+        held_in: dict[tuple[clingo.Symbol, clingo.Symbol], set[clingo.Symbol]] = {}
         for a in atoms.by_signature("pre", 2):
             index, fluent = a.symbol.arguments
-            if fluent.name == "on" and len(fluent.arguments) == 2 and (index, fluent.arguments[1]) not in settled:
-                holds_in[(index, fluent.arguments[1])] = fluent.arguments[0]
+            if fluent.name == "on" and len(fluent.arguments) == 2:
+                held_in.setdefault((index, fluent.arguments[1]), set()).add(fluent.arguments[0])
+        # the objects an instruction's roles are bound to whatever the plan: no container can be one
+        bound: dict[clingo.Symbol, set[clingo.Symbol]] = {}
+        for (index, _), found in candidates.items():
+            if len(found) == 1:
+                bound.setdefault(index, set()).update(found)
         of_instruction: dict[clingo.Symbol, set[clingo.Symbol]] = {}
-        sources: dict[clingo.Symbol, list[tuple[frozenset[clingo.Symbol], frozenset[clingo.Symbol]]]] = {}
+        containers: dict[clingo.Symbol, list] = {}
         for (index, role), found in candidates.items():
-            content = holds_in.get((index, role))
-            if content is not None and len(found) > 1:
-                sources.setdefault(index, []).append(
-                    (frozenset(found), frozenset(candidates.get((index, content), ()))))
+            contents = held_in.get((index, role))
+            if contents and len(found) > 1:
+                containers.setdefault(index, []).append(
+                    (frozenset(found - bound.get(index, set())),
+                     tuple(frozenset(candidates.get((index, r), ())) for r in sorted(contents, key=str))))
             else:
                 of_instruction.setdefault(index, set()).update(found)
         initial: dict[clingo.Symbol, set[clingo.Symbol]] = {}
@@ -130,21 +135,47 @@ class Relevance:
                 initial.setdefault(fluent.arguments[0], set()).add(fluent)
         return Relevance(objects, {k: frozenset(v) for k, v in of_instruction.items()},
                          {k: frozenset(v) for k, v in initial.items()},
-                         {k: tuple(v) for k, v in sources.items()})
+                         {k: tuple(v) for k, v in containers.items()})
+
+    def touches(self, i: clingo.Symbol) -> set[clingo.Symbol]:
+        """Every object instruction i can use."""
+        found = set(self.of_instruction.get(i, frozenset()))
+        for candidates, contents in self.containers.get(i, ()):
+            found |= candidates
+            found.update(*contents)
+        return found
 
     def seed(self, ids: Sequence[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.Symbol]],
              ) -> set[clingo.Symbol]:
         """The objects the instructions ``ids`` can use, from the configuration ``fluents``: their
-        roles' candidates, and of a source only those that hold what is taken from it (filling
-        another container first never helps), or all when none does."""
+        roles' candidates -- and of a container with several candidates, only those that already
+        hold what it must hold, when there are such (pouring from where the oil is, mixing in the
+        bowl that holds everything: filling another container first never helps), else all.  An
+        earlier instruction of the stage that moves what a container must hold moves it into one
+        of its own objects, which the stage knows too."""
         found: set[clingo.Symbol] = set().union(*(self.of_instruction.get(i, frozenset()) for i in ids))
+        where = {o: f.arguments[1] for o, fs in fluents.items() for f in fs if f.name == "at"}
         for i in ids:
-            for candidates, contents in self.sources.get(i, ()):
-                holders = {f.arguments[1] for o in contents for f in fluents.get(o, ())
-                           if f.name == "at" and f.arguments[1] in candidates}
-                found |= holders or candidates
-                found |= contents
+            for candidates, contents in self.containers.get(i, ()):
+                ready = {x for x in candidates if all(any(where.get(o) == x for o in role) for role in contents)}
+                found |= ready or candidates
+                found.update(*contents)
         return found
+
+
+def _implied_within(facts: Sequence[str], keep: set[clingo.Symbol], where: dict[clingo.Symbol, clingo.Symbol],
+                    ) -> tuple[list[str], list[clingo.Symbol]]:
+    """The implied units (their facts and names) that a stage can use: those whose given objects
+    it knows, except a unit that would put an object where it already is (``implied(pour,O,X)``
+    with O in X; ``where`` is empty when an earlier instruction of the stage may move O)."""
+    given: dict[clingo.Symbol, set[clingo.Symbol]] = {}
+    parsed = [(f, clingo.parse_term(f.rstrip().rstrip("."))) for f in facts]
+    for _, term in parsed:
+        if term.name == "given":
+            given.setdefault(term.arguments[0], set()).add(term.arguments[2])
+    kept = {ins for ins, objects in given.items()
+            if objects <= keep and not (len(ins.arguments) == 3 and where.get(ins.arguments[1]) == ins.arguments[2])}
+    return [f for f, term in parsed if term.arguments[0] in kept], sorted(kept, key=str)
 
 
 _NOT_OBJECTS = {"isa": (1,), "role": (1,), "given": (1,), "mention": (1, 2), "needs": (1, 2), "object_role": (0,)}
@@ -254,9 +285,24 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         last = position == len(groups) - 1
         left = time_limit - (time.monotonic() - started)
         budget = max(1.0, left / (len(groups) - position))
-        implied_facts = [f for ins in group for f in implied.get(clingo.Number(ins.index), [])]
+        # the objects of the text's instructions first; then the implied units over those objects
+        # (one that puts an object where it lies is left out, unless an earlier instruction of the
+        # stage may move that object: its instructions stay open)
         ids = [clingo.Number(ins.index) for ins in group]
-        ids += [clingo.parse_term(f[:-1]).arguments[0] for f in implied_facts if f.startswith("instruction(")]
+        touched: set[clingo.Symbol] = set()
+        open_ids: set[clingo.Symbol] = set()
+        for i in ids:
+            if relevance.touches(i) & touched:
+                open_ids.add(i)
+            touched |= relevance.touches(i)
+        keep = _closure(relevance.seed(ids, fluents), fluents, hands)
+        where = {o: f.arguments[1] for o, found in fluents.items() for f in found if f.name == "at"}
+        implied_facts, implied_ids = [], []
+        for i in ids:
+            facts_i, ids_i = _implied_within(implied.get(i, []), keep, {} if i in open_ids else where)
+            implied_facts += facts_i
+            implied_ids += ids_i
+        ids += implied_ids
         keep = _closure(relevance.seed(ids, fluents), fluents, hands)
         # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
         state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)

@@ -42,14 +42,7 @@
 % turns the stove on) come in as facts instruction(implied(...),M) and given(I,R,O): the driver
 % derives them from wanted_by_text/2 and establishes/2 in a first grounding (see solve.py),
 % so that they are facts here and the roles below ground without recursion through negation.
-% An ingredient is implied into a container only when the text settles the container: it names
-% it, refers to it, or only one object fits.  A container the planner may choose (pour's source)
-% is chosen among those that already hold the ingredient: filling another one first never helps.
-settled(I,R) :- mention(I,R,_).
-settled(I,R) :- bound_elsewhere(I,R).
-settled(I,R) :- ncand(I,R,1).
-wanted_by_text(I,at(O1,O2)) :- text(I), pre(I,on(R1,R2)), settled(I,R2), role(I,R1,O1), role(I,R2,O2).
-wanted_by_text(I,state(O,St)) :- text(I), pre(I,state(R,St)), role(I,R,O).
+wanted_by_text(I,F) :- pre(main(I,H,S),F), text(I).
 
 % --- roles: which scene object fills each role of each instruction --------------------
 needs(I,R,C) :- mention(I,R,C).
