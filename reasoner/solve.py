@@ -100,8 +100,16 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
     # what an instruction asks (its facts, its implied units' given/3) comes in with its stage
     static = [f for f in facts if not f.startswith(("init(", "text(", "instruction(", "mention(", "same_object(",
                                                       "param(", "given("))]
+    # larger stages are less greedy and cost more each: three instructions a stage when the
+    # time limit leaves enough per instruction, else two
+    window = 3 if options.time_limit >= _SECONDS_FOR_WIDER_STAGES * len(instructions) else 2
     return plan_by_stages(library, static, instructions, implied, Relevance.of(full), time_limit=budget,
-                          hands_free_at_end=options.hands_free_at_end, explain=explain)
+                          hands_free_at_end=options.hands_free_at_end, explain=explain, window=window)
+
+
+_SECONDS_FOR_WIDER_STAGES = 0.15
+"""Seconds of time limit per instruction from which stages take three instructions, not two
+(measured: 20 generated main motions at a 4 s limit, 148-155 s makespans against 155-162 s)."""
 
 
 def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[str, int], options: SolveOptions,
