@@ -37,12 +37,16 @@ class TextSource:
     span: SourceSpan | None
 
 
+_READ = {"holds": 2, "motion": 2, "acting": 2, "support": 2, "uses": 2, "pre": 2, "add": 2, "main_of": 2, "role": 3}
+"""The atoms a plan is built from, by name and arity (the names are the planning encoding's)."""
+
+
 def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list[clingo.Symbol]]:
     by: dict[tuple[str, int], list[clingo.Symbol]] = defaultdict(list)
-    function = clingo.SymbolType.Function
     for s in atoms:
-        if s.type == function:
-            by[(s.name, len(s.arguments))].append(s)
+        arity = _READ.get(s.name)
+        if arity is not None:
+            by[(s.name, arity)].append(s)
     return by
 
 
@@ -57,17 +61,23 @@ class _World:
         self.states: dict[tuple[str, int], set[str]] = defaultdict(set)
         self._held: dict[tuple[str, int], str] | None = None
         self.holds: set[tuple[clingo.Symbol, int]] = set()
+        # a fluent holds at many steps: each is read once
+        read: dict[clingo.Symbol, tuple[str, str, str] | None] = {}
         for s in by[("holds", 2)]:
             fluent, step = s.arguments
             t = step.number
             self.holds.add((fluent, t))
-            name = fluent.name
-            if name == "at":
-                obj, where = fluent.arguments
-                self.place[(name_of(obj), t)] = name_of(where)
-            elif name == "state":
-                obj, state = fluent.arguments
-                self.states[(name_of(obj), t)].add(name_of(state))
+            if fluent not in read:
+                name = fluent.name
+                read[fluent] = ((name, *(name_of(a) for a in fluent.arguments))
+                                if name in ("at", "state") else None)
+            found = read[fluent]
+            if found is None:
+                continue
+            if found[0] == "at":
+                self.place[(found[1], t)] = found[2]
+            else:
+                self.states[(found[1], t)].add(found[2])
 
     def where(self, obj: str, t: int) -> str:
         place = self.place[(obj, t)]
