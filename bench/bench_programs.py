@@ -34,7 +34,7 @@ TABLE_I = [
     ("lay table", 136, 389, 9.26), ("lay table", 139, 392, 8.95), ("lay table", 149, 402, 9.62),
     ("lay table", 228, 721, 19.52),
 ]
-REPEAT = 5
+REPEAT = 10
 PHASE_REPEAT = 20
 ROBOTS = ("albert", "dual-panda")
 # Program.stats["seconds"] keys in pipeline order (seed 002, Fig. 2: IV.A, IV.B, IV.C, IV.D)
@@ -42,11 +42,11 @@ PHASES = (
     ("structure", "IV.A structure mapping"),
     ("eo_mapping", "IV.B EO mapping"),
     ("rules_load", "IV.C clingo control + rule program (cached AST)"),
-    ("rules_facts", "IV.C preliminary program as facts (text)"),
+    ("rules_facts", "IV.C preliminary program as compact facts (text)"),
     ("rules_parse", "IV.C clingo parses the facts"),
-    ("rules_ground", "IV.C clingo grounds (the answer set)"),
-    ("rules_solve", "IV.C clingo solve, shown atoms"),
-    ("rules_read", "IV.C model read (printed, split)"),
+    ("rules_ground", "IV.C clingo grounds (the answer set; no solver)"),
+    ("rules_solve", "IV.C clingo solve (if grounding cannot decide)"),
+    ("rules_read", "IV.C shown atoms read (printed at once, split)"),
     ("rules_free", "IV.C control freed"),
     ("rules_assemble", "IV.C insertions/removals made in the tree"),
     ("rules", "IV.C in all (the rules_ rows, checks, report)"),

@@ -31,6 +31,7 @@ from collections import Counter
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from importlib import resources
+from itertools import chain
 from pathlib import Path
 from typing import Any
 
@@ -672,12 +673,14 @@ _PARAM_KEY = re.compile(r"\bt?param\(\s*[A-Z_][A-Za-z0-9_]*\s*,\s*([a-z][A-Za-z0
 def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> str:
     """The preliminary program as facts; ``param/3`` only for ``keys``.
 
-    One compact fact a node (``i/3`` for an inner node, ``l/7`` for a leaf and each component it
-    uses), from which ``reasoner/encoding/tree_rules.lp`` derives the facts it lists (node, parent, kind, leaf, ...):
-    clingo parses a third of the text (seed 002, VI.A: the mapping time).
+    One compact fact a node (``i/4`` for an inner node, ``l/4`` for a leaf, of a leaf type ``lt/6``
+    written once with each component it uses), from which ``reasoner/encoding/tree_rules.lp`` derives the
+    facts it lists (node, parent, kind, leaf, ...):
+    clingo parses a fifth of the text (seed 002, VI.A: the mapping time).
     """
     quoted: dict[str, str] = {}
     kinds: dict[str, str] = {}
+    types: dict[tuple[Any, ...], str] = {}  # leaf types (lt/6): kind, command, manipulator, length, components
     ident = _IDENT.match
 
     def q(value: str) -> str:
@@ -702,21 +705,21 @@ def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> s
                 if kind is None:
                     kind = kinds[c.kind] = c.kind if ident(c.kind) else "0"
                 command = c.command
+                mo = "0" if c.source is None else "1"
                 if command is not None:
-                    man = q(c.manipulator) if c.manipulator else "0"
                     mm = int(round(c.length * 1000)) if command == "move_arm" and c.length is not None else -1
-                    head = f"l({i},{pid},{kind},{command},{man},{mm},"
-                    if c.resources:
-                        for r in c.resources:
-                            add(f"{head}{q(r)}).")
-                    else:
-                        add(f"{head}0).")
+                    key = (kind, command, c.manipulator, mm, c.resources)
+                    t = types.get(key)
+                    if t is None:
+                        t = types[key] = str(len(types))
+                        head = f"lt({t},{kind},{command},{q(c.manipulator) if c.manipulator else '0'},{mm},"
+                        for r in c.resources or ("",):
+                            add(f"{head}{q(r) if r else '0'}).")
+                    add(f"l({i},{pid},{t},{mo}).")
                 else:
-                    add(f"i({i},{pid},{kind}).")
+                    add(f"i({i},{pid},{kind},{mo}).")
                     for r in c.resources:
-                        add(f"uses({i},{q(r)}).")
-                if c.source is None:
-                    add(f"nomo({i}).")
+                        add(f"iu({i},{q(r)}).")
                 if c.pre.conditions:
                     add(f"has_pre({i}).")
                 if c.params:
@@ -754,7 +757,7 @@ def _check_rules(rule_files: dict[str, Path]) -> frozenset[str]:
     return frozenset(keys)
 
 
-_PARSED: dict[tuple[Any, ...], tuple[list[Any], frozenset[str]]] = {}
+_PARSED: dict[tuple[Any, ...], tuple[list[Any], frozenset[str], bool]] = {}
 _ENGINE: list[Path] = []
 
 
@@ -765,9 +768,330 @@ def _engine_path() -> Path:
     return _ENGINE[0]
 
 
-def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None]) -> tuple[list[Any], frozenset[str]]:
+_CONSTANT = re.compile(r'^(?:_*[a-z][A-Za-z0-9_\']*|-?\d+|"(?:[^"\\]|\\.)*")$')  # a name, number, string
+_VARIABLE = re.compile(r"^_*[A-Z][A-Za-z0-9_']*$|^_$")
+_NAME = re.compile(r"^_*[a-z][A-Za-z0-9_']*$")
+
+
+def _pattern(term: Any) -> tuple[str, int, tuple[str | None, ...]] | None:
+    """An atom's predicate and its arguments as a pattern (the text of a constant, None for anything
+    else), else None (a pool, an interval, classical negation, an external function); read from the
+    atom's printed form (one call into clingo instead of one per part)."""
+    text = str(term)
+    if ";" in text or ".." in text or "@" in text:
+        return None
+    name, args = _term_args(text)
+    if not _NAME.match(name):
+        return None
+    out: list[str | None] = []
+    for a in args:
+        if _CONSTANT.match(a):
+            out.append(a)
+        elif _VARIABLE.match(a) or "(" in a:
+            out.append(None)
+        else:  # arithmetic, ...: anything
+            out.append(None)
+    return name, len(out), tuple(out)
+
+
+def _literal_atoms(lit: Any) -> tuple[list[tuple[str, int, tuple[str | None, ...]] | None], bool]:
+    """The atoms a body literal reads (their patterns, None for one that cannot be told) and whether
+    it reads them negatively (negation; aggregates and conditional literals count as negation)."""
+    key = str(lit)  # the printed literal tells its atoms: read once
+    got = _LITERAL_ATOMS.get(key)
+    if got is None:
+        got = _LITERAL_ATOMS[key] = _read_literal_atoms(lit)
+    return got
+
+
+_LITERAL_ATOMS: dict[str, tuple[list[tuple[str, int, tuple[str | None, ...]] | None], bool]] = {}
+
+
+def _read_literal_atoms(lit: Any) -> tuple[list[tuple[str, int, tuple[str | None, ...]] | None], bool]:
+    from clingo import ast
+    from clingo.ast import ASTType, Sign
+
+    if lit.ast_type == ASTType.Literal:
+        atom = lit.atom
+        kind = atom.ast_type
+        if kind == ASTType.SymbolicAtom:
+            return [_pattern(atom.symbol)], lit.sign != Sign.NoSign
+        if kind in (ASTType.Comparison, ASTType.BooleanConstant):
+            return [], False
+        if kind == ASTType.TheoryAtom:
+            return [None], True
+    found: list[tuple[str, int, tuple[str | None, ...]] | None] = []
+
+    class _Atoms(ast.Transformer):
+        def visit_SymbolicAtom(self, node: Any) -> Any:  # noqa: N802 (clingo's visitor names)
+            found.append(_pattern(node.symbol))
+            return node
+
+    _Atoms()(lit)
+    return found, True
+
+
+def _unify(a: tuple[str, int, tuple[str | None, ...]], b: tuple[str, int, tuple[str | None, ...]]) -> bool:
+    return a[:2] == b[:2] and all(x is None or y is None or x == y for x, y in zip(a[2], b[2], strict=True))
+
+
+def _decided_by_grounding(statements: Sequence[Any]) -> bool:
+    """Whether grounding alone decides the program's answer set (seed 002, IV.C: "the stratified answer set").
+
+    True for a normal program without constraints, choices, disjunctions, classical negation and
+    directives other than ``#show p/n`` and ``#const``, whose negation (aggregates and conditional
+    literals taken as negation) is stratified, rule by rule (a body literal depends on the rules
+    whose head it unifies with, constants compared): its unique answer set is then the set of facts
+    the grounder derives, and the shown atoms are read from the ground program without solving.
+    Any other program is solved.
+    """
+    from clingo.ast import ASTType, Sign
+
+    heads: list[tuple[str, int, tuple[str | None, ...]]] = []
+    bodies: list[list[tuple[tuple[str, int, tuple[str | None, ...]], bool]]] = []  # (pattern, negative)
+    skip = (ASTType.Program, ASTType.ShowSignature, ASTType.Definition, ASTType.Defined, ASTType.Comment)
+    for stmt in statements:
+        if stmt.ast_type in skip:
+            continue
+        if stmt.ast_type != ASTType.Rule:
+            return False
+        head = stmt.head
+        if head.ast_type != ASTType.Literal or head.sign != Sign.NoSign or head.atom.ast_type != ASTType.SymbolicAtom:
+            return False
+        pattern = _pattern(head.atom.symbol)
+        if pattern is None:
+            return False
+        body: list[tuple[tuple[str, int, tuple[str | None, ...]], bool]] = []
+        for lit in stmt.body:
+            found, negative = _literal_atoms(lit)
+            for p in found:
+                if p is None:
+                    return False
+                body.append((p, negative))
+        heads.append(pattern)
+        bodies.append(body)
+    by_name: dict[tuple[str, int], list[int]] = {}
+    for r, h in enumerate(heads):
+        by_name.setdefault(h[:2], []).append(r)
+    uses: list[set[int]] = [set() for _ in heads]  # rule -> the rules its body depends on
+    negative_uses: list[tuple[int, int]] = []
+    for r, body in enumerate(bodies):
+        for p, negative in body:
+            for r2 in by_name.get(p[:2], ()):
+                if _unify(p, heads[r2]):
+                    uses[r].add(r2)
+                    if negative:
+                        negative_uses.append((r, r2))
+    for r, r2 in negative_uses:  # stratified: r2 must not depend on r
+        seen, stack = {r2}, [r2]
+        while stack:
+            for nxt in uses[stack.pop()]:
+                if nxt == r:
+                    return False
+                if nxt not in seen:
+                    seen.add(nxt)
+                    stack.append(nxt)
+    return True
+
+
+def _without_projection(stmt: Any) -> Any:
+    """A rule with the anonymous variables of its positive body literals named (fresh names).
+
+    The same rule (an anonymous variable of a positive literal is a variable of its own), but the
+    grounder does not project the literal onto an auxiliary predicate: for a program of facts the
+    projections are atoms and rules more to ground (seed 002, VI.A: the mapping time).
+    """
+    from clingo import ast
+    from clingo.ast import ASTType, Sign
+
+    if stmt.ast_type != ASTType.Rule:
+        return stmt
+    text = str(stmt)
+    if not _ANONYMOUS.search(text):
+        return stmt
+    count = [0]
+
+    class _Fresh(ast.Transformer):
+        def visit_Variable(self, node: Any) -> Any:  # noqa: N802 (clingo's visitor names)
+            if node.name != "_":
+                return node
+            while True:
+                count[0] += 1
+                name = f"_A{count[0]}"
+                if name not in text:
+                    return node.update(name=name)
+
+    fresh = _Fresh()
+    body = []
+    for lit in stmt.body:
+        if lit.ast_type == ASTType.Literal and lit.sign == Sign.NoSign and lit.atom.ast_type == ASTType.SymbolicAtom \
+                and _ANONYMOUS.search(str(lit)):
+            lit = fresh(lit)
+        body.append(lit)
+    return stmt.update(body=body)
+
+
+_ANONYMOUS = re.compile(r"(?<![A-Za-z0-9_'])_(?![A-Za-z0-9_'])")
+
+
+def _engine_slice(statements: Sequence[Any], engine: set[int]) -> list[Any]:
+    """The statements without the engine's rules whose predicate nothing reads.
+
+    A predicate is read when a rule file mentions it, a kept engine rule's body reads it, or it is
+    shown; the engine's other rules define predicates no rule and no reader sees (the answer set
+    restricted to the rest is the same, seed 002, IV.C), so they are not grounded.  Rule files are
+    kept whole.  Nothing is left out when an atom's predicate cannot be told (a pool, ...).
+    """
+    from clingo import ast
+    from clingo.ast import ASTType
+
+    def atoms_of(node: Any) -> list[tuple[str, int] | None]:
+        if node.ast_type in (ASTType.Literal, ASTType.ConditionalLiteral, ASTType.BodyAggregate):
+            found = _literal_atoms(node)[0]
+        else:
+            found = []
+
+            class _Atoms(ast.Transformer):
+                def visit_SymbolicAtom(self, atom: Any) -> Any:  # noqa: N802 (clingo's visitor names)
+                    found.append(_pattern(atom.symbol))
+                    return atom
+
+            _Atoms()(node)
+        return [None if p is None else p[:2] for p in found]
+
+    needed: set[tuple[str, int]] = set()
+    rules: list[tuple[tuple[str, int], list[tuple[str, int] | None]]] = []
+    engine_rule: dict[int, tuple[str, int]] = {}
+    for k, stmt in enumerate(statements):
+        mine = id(stmt) in engine
+        if stmt.ast_type == ASTType.ShowSignature:
+            needed.add((stmt.name, stmt.arity))
+        elif mine and stmt.ast_type == ASTType.Rule and stmt.head.ast_type == ASTType.Literal \
+                and stmt.head.atom.ast_type == ASTType.SymbolicAtom:
+            head = atoms_of(stmt.head)
+            if len(head) != 1 or head[0] is None:
+                return list(statements)
+            engine_rule[k] = head[0]
+            rules.append((head[0], [a for lit in stmt.body for a in atoms_of(lit)]))
+        elif stmt.ast_type == ASTType.Rule and stmt.head.ast_type == ASTType.Literal:
+            found = atoms_of(stmt.head) + [a for lit in stmt.body for a in atoms_of(lit)]
+            if None in found:
+                return list(statements)
+            needed.update(a for a in found if a is not None)
+        elif stmt.ast_type not in (ASTType.Program, ASTType.Comment):
+            found = atoms_of(stmt)
+            if None in found:
+                return list(statements)
+            needed.update(a for a in found if a is not None)
+    grown = True
+    while grown:
+        grown = False
+        for head, body in rules:
+            if head in needed:
+                for a in body:
+                    if a is None:
+                        return list(statements)
+                    if a not in needed:
+                        needed.add(a)
+                        grown = True
+    return [stmt for k, stmt in enumerate(statements) if k not in engine_rule or engine_rule[k] in needed]
+
+
+def _statement_reads(stmt: Any, simple_head: Callable[[Any], bool]) -> tuple[str, Any, list[Any]]:
+    """(``show``, the signature as a pattern, []) for ``#show p/n``; (``rule``, the head's pattern or None
+    when it is not a plain atom, the patterns its body and head conditions read); (``other``, None, [])."""
+    from clingo.ast import ASTType
+
+    if stmt.ast_type == ASTType.ShowSignature:
+        return "show", (stmt.name, stmt.arity, (None,) * stmt.arity), []
+    if stmt.ast_type != ASTType.Rule:
+        return "other", None, []
+    simple = simple_head(stmt)
+    head = _pattern(stmt.head.atom.symbol) if simple else None
+    found = [p for lit in stmt.body for p in _literal_atoms(lit)[0]]
+    if not simple:
+        found += _literal_atoms(stmt.head)[0]  # conditions of a choice or disjunction read
+    return "rule", head, found
+
+
+def _engine_specialise(statements: Sequence[Any], engine: set[int],
+                       memo: dict[int, Any] | None = None) -> list[Any]:
+    """The engine's rules restricted to the constants their predicates are read with.
+
+    When every literal that reads a predicate the engine defines has a constant at some argument
+    (``tcommand(D, drive)``, ``tparam(G, object, O)``), the engine's rules for it only derive the
+    atoms with those constants there (the variable replaced by each constant): the others no rule
+    can match (seed 002, IV.C; the answer set restricted to what is read is the same).  Shown
+    predicates are read whole; a predicate a rule file defines too is left as it is.
+    """
+    import clingo
+    from clingo import ast
+    from clingo.ast import ASTType
+
+    def simple_head(stmt: Any) -> bool:
+        return (stmt.ast_type == ASTType.Rule and stmt.head.ast_type == ASTType.Literal
+                and stmt.head.atom.ast_type == ASTType.SymbolicAtom)
+
+    class _Bind(ast.Transformer):
+        def __init__(self, name: str, value: str) -> None:
+            self.name, self.value = name, clingo.parse_term(value)
+
+        def visit_Variable(self, node: Any) -> Any:  # noqa: N802
+            return ast.SymbolicTerm(node.location, self.value) if node.name == self.name else node
+
+    defined: dict[tuple[str, int], list[int]] = {}  # engine predicate -> its rules
+    foreign: set[tuple[str, int]] = set()  # predicates rule files define
+    reads: dict[tuple[str, int], list[tuple[str | None, ...]]] = {}
+    memo = {} if memo is None else memo  # id of a statement (kept alive by the caller) -> what it reads
+    for k, stmt in enumerate(statements):
+        got = memo.get(id(stmt))
+        if got is None:
+            got = memo[id(stmt)] = _statement_reads(stmt, simple_head)
+        kind, head, found = got
+        if kind == "show":
+            reads.setdefault(head[:2], []).append((None,) * head[1])
+            continue
+        if kind != "rule":
+            continue
+        mine = id(stmt) in engine
+        if head is None and mine:
+            return list(statements)
+        if head is not None and mine:
+            defined.setdefault(head[:2], []).append(k)
+        elif head is not None:
+            foreign.add(head[:2])
+        for p in found:
+            if p is None:
+                return list(statements)
+            reads.setdefault(p[:2], []).append(p[2])
+    out = list(statements)
+    for sig, rules in defined.items():
+        if sig in foreign or sig not in reads:
+            continue
+        patterns = reads[sig]
+        constants = {i: {p[i] for p in patterns} for i in range(sig[1]) if all(p[i] is not None for p in patterns)}
+        if not constants:
+            continue
+        for k in rules:
+            copies = [statements[k]]
+            for i, values in constants.items():
+                arg = statements[k].head.atom.symbol.arguments[i]
+                if arg.ast_type == ASTType.Variable:
+                    copies = [_Bind(arg.name, v)(c) for c in copies for v in sorted(values)]
+                    engine.update(id(c) for c in copies)  # (kept alive in out)
+                else:
+                    p = _pattern(statements[k].head.atom.symbol)
+                    if p is not None and p[2][i] is not None and p[2][i] not in values:
+                        copies = []
+            out[k] = copies
+    return [s for item in out for s in (item if isinstance(item, list) else [item])]
+
+
+def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None]
+                  ) -> tuple[list[Any], frozenset[str], bool]:
     """The engine and the rule files parsed once (clingo ASTs, locations kept for error messages),
-    and the parameter keys the rules read; parsed again when a file changes."""
+    the parameter keys the rules read, and whether grounding alone decides the answer set
+    (:func:`_decided_by_grounding`); parsed again when a file changes."""
     from clingo import ast
 
     paths = [_engine_path(), *rule_files.values()]
@@ -780,19 +1104,50 @@ def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None
     ast.parse_files([str(p) for p in paths], statements.append, logger=logger, message_limit=20)
     if len(_PARSED) > 32:
         _PARSED.clear()
-    _PARSED[key] = (statements, keys)
-    return statements, keys
+        _LITERAL_ATOMS.clear()
+    decided = _decided_by_grounding(statements)
+    # comments carry no rules; anonymous variables of positive literals named (no projections)
+    engine_file = str(paths[0])
+    engine = {id(s) for s in statements if s.location.begin.filename == engine_file}  # the engine's statements
+    program = _engine_slice(statements, engine)
+    memo: dict[int, Any] = {}
+    keep = [program]  # the statements memo's ids name stay alive
+    for _ in range(4):  # a specialised rule reads with constants in turn (tcommand(N, drive): command(N, drive))
+        again = _engine_specialise(program, engine, memo)
+        keep.append(again)
+        if len(again) == len(program) and all(a is b for a, b in zip(again, program, strict=True)):
+            break
+        program = again
+    program = [_without_projection(s) for s in program if s.ast_type != ast.ASTType.Comment]
+    _PARSED[key] = (program, keys, decided)
+    return _PARSED[key]
 
 
-def _load_rules(ctl: Any, rule_files: dict[str, Path], logger: Callable[[Any, str], None]) -> frozenset[str]:
-    """Add the engine and the rule files to a control; returns the parameter keys the rules read."""
+def _load_rules(ctl: Any, statements: Sequence[Any]) -> None:
+    """Add the parsed engine and rule files to a control."""
     from clingo import ast
 
-    statements, keys = _parsed_rules(rule_files, logger)
     with ast.ProgramBuilder(ctl) as builder:
         for stmt in statements:
             builder.add(stmt)
-    return keys
+
+
+class _Facts:
+    """Ground-program observer (clingo's ``Observer`` protocol) that keeps the shown atoms and
+    replaces the solver: it is registered only for programs grounding decides, and marks the
+    step undecided when a shown atom is not a fact (then the program is solved)."""
+
+    def __init__(self) -> None:
+        self.shown: list[Any] = []
+        self.undecided = False
+
+    def output_atom(self, symbol: Any, atom: int) -> None:
+        if atom:
+            self.undecided = True
+        self.shown.append(symbol)
+
+    def output_term(self, symbol: Any, condition: Sequence[int]) -> None:
+        self.undecided = True
 
 
 _QUOTED = re.compile(r'("(?:[^"\\]|\\.)*")')
@@ -851,6 +1206,117 @@ def _text(term: str) -> str:
     return term
 
 
+def _split_masked(body: str) -> list[str]:
+    """The top-level comma-separated pieces of ``body``, a term's arguments without quoted strings."""
+    if "(" not in body:
+        return body.split(",")
+    args: list[str] = []
+    cur = ""
+    depth = 0
+    for j, piece in enumerate(body.split(",")):
+        if j:
+            if depth == 0:
+                args.append(cur)
+                cur = ""
+            else:
+                cur += ","
+        cur += piece
+        if "(" in piece or ")" in piece:
+            depth += piece.count("(") - piece.count(")")
+    args.append(cur)
+    return args
+
+
+_NEST3 = r"\([^()\n]*\)"
+_NEST2 = rf"\([^()\n]*(?:{_NEST3}[^()\n]*)*\)"
+_NEST1 = rf"\([^()\n]*(?:{_NEST2}[^()\n]*)*\)"
+_MASKED_ARG = rf"([^(),\n]*(?:{_NEST1}[^(),\n]*)*)"  # an argument without quotes, nested up to 3 deep
+_ROWS: dict[int, re.Pattern[str]] = {}
+# a shown atom of the printed tuple (quoted strings masked): its name and arguments, and the comma after it
+_ATOM = re.compile(rf"([A-Za-z_]\w*)\(([^()\n]*(?:{_NEST1}[^()\n]*)*)\)(?:,|$)")
+
+
+def _split_bodies(bodies: list[str]) -> list[list[str]]:
+    """:func:`_split_masked` of each body: of all at once (one regular expression over the lines)
+    when they have the same number of arguments, nested at most 3 deep."""
+    n = len(_split_masked(bodies[0]))
+    if n > 1 and any("(" in b for b in bodies):
+        pattern = _ROWS.get(n)
+        if pattern is None:
+            pattern = _ROWS[n] = re.compile("^" + ",".join([_MASKED_ARG] * n) + "$", re.M)
+        rows = pattern.findall("\n".join(bodies))
+        if len(rows) == len(bodies):
+            return [list(r) for r in rows]
+    elif n == 1 and all("," not in b for b in bodies):
+        return [[b] for b in bodies]
+    elif n > 1:
+        rows = [b.split(",") for b in bodies]
+        if all(len(r) == n for r in rows):
+            return rows
+    return [_split_masked(b) for b in bodies]
+
+
+def _shown_rows(symbols: Sequence[Any]) -> dict[str, list[list[str]]]:
+    """The shown atoms' printed arguments by predicate name, each predicate's rows sorted.
+
+    The atoms are printed at once, as one tuple (one call into clingo instead of one per atom), and
+    cut into atoms by a regular expression (the quoted strings masked first); the cut is checked
+    (the atoms found cover the text, as many as there are symbols), else each atom is printed on
+    its own.  The arguments are those :func:`_term_args` gives.
+    """
+    import clingo
+
+    by: dict[str, list[list[str]]] = {}
+    if not symbols:
+        return by
+    text = str(clingo.Function("", symbols if isinstance(symbols, list) else list(symbols)))[1:-1]
+    if len(symbols) == 1:
+        text = text.removesuffix(",")
+    strings: list[str] = []
+    if '"' in text:
+        strings = _QUOTED.findall(text)
+        text = _QUOTED.sub('"', text)
+    found = _ATOM.findall(text)
+    # the atoms cover the text (no character skipped): as many as there are symbols, each whole
+    if len(found) != len(symbols) or sum(map(len, chain.from_iterable(found))) + 3 * len(found) - 1 != len(text):
+        for sym in symbols:  # not cut cleanly (an atom without arguments, deep nesting): one at a time
+            name, args = _term_args(str(sym))
+            by.setdefault(name, []).append(args)
+    else:
+        bodies: dict[str, list[str]] = {}
+        firsts: dict[str, list[int]] = {}
+        k = 0
+        for name, body in found:
+            if strings and '"' in body:
+                first = k
+                k += body.count('"')
+            else:
+                first = -1
+            got = bodies.get(name)
+            if got is None:
+                bodies[name] = [body]
+                firsts[name] = [first]
+            else:
+                got.append(body)
+                firsts[name].append(first)
+        for name, items in bodies.items():
+            rows = _split_bodies(items)
+            for args, k in zip(rows, firsts[name], strict=True):
+                if k >= 0:  # put the quoted strings back
+                    for j, a in enumerate(args):
+                        if '"' in a:
+                            parts = a.split('"')
+                            a = parts[0]
+                            for rest in parts[1:]:
+                                a += strings[k] + rest
+                                k += 1
+                            args[j] = a
+            by[name] = rows
+    for rows in by.values():
+        rows.sort()
+    return by
+
+
 def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None = None) -> RuleReport:
     """Rule-based tree manipulation (seed 002, IV.C), in place, with clingo.
 
@@ -862,6 +1328,12 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     dependencies must be declared (``depends_on``) and acyclic; the application order reported is a
     topological order of them.  Raises RuleError with the file and line of a rule file that clingo
     rejects, and for an undeclared or cyclic dependency.
+
+    Seed 002, VI.A (the mapping time): the engine's rules nobody reads are not grounded
+    (:func:`_engine_slice`, :func:`_engine_specialise`), anonymous variables are not projected
+    (:func:`_without_projection`), and when grounding alone decides the answer set
+    (:func:`_decided_by_grounding`) the shown atoms are taken from the ground program by an observer
+    that replaces the solver; they are read all at once (:func:`_shown_rows`).
     """
     import clingo
 
@@ -873,9 +1345,13 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
         messages.append(message)
 
     phases: dict[str, float] = {}
-    ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
     try:
-        keys = _load_rules(ctl, files, logger)
+        statements, keys, decided = _parsed_rules(files, logger)
+        ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
+        observer = _Facts() if decided else None
+        if observer is not None:  # grounding decides the answer set: no solver needed
+            ctl.register_observer(observer, True)
+        _load_rules(ctl, statements)
         t1 = time.perf_counter()
         phases["rules_load"] = t1 - t0
         facts = _facts(root, target, keys)
@@ -885,22 +1361,25 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
         t3 = time.perf_counter()
         phases["rules_parse"] = t3 - t2
         ctl.ground([("base", [])])
+        if observer is not None and observer.undecided:  # a shown atom is not a fact: solve after all
+            observer = None
+            ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
+            _load_rules(ctl, statements)
+            ctl.add("base", [], facts)
+            ctl.ground([("base", [])])
     except RuntimeError as exc:
         raise RuleError(_clingo_message(messages, exc)) from None
     t4 = time.perf_counter()
     phases["rules_ground"] = t4 - t3
-    models: list[Any] = []  # the stratified program has one model
-    ctl.solve(on_model=lambda m: models.append(m.symbols(shown=True)))
+    if observer is not None:
+        shown = observer.shown
+    else:
+        models: list[Any] = []  # the stratified program has one model
+        ctl.solve(on_model=lambda m: models.append(m.symbols(shown=True)))
+        shown = models[0] if models else []
     t5 = time.perf_counter()
     phases["rules_solve"] = t5 - t4
-    by: dict[str, list[Any]] = {}
-    for text in (str(symbol) for symbols in models for symbol in symbols):  # each shown atom, split here
-        name, args = _term_args(text)
-        got = by.get(name)
-        if got is None:
-            by[name] = [args]
-        else:
-            got.append(args)
+    by = _shown_rows(shown)
     t6 = time.perf_counter()
     phases["rules_read"] = t6 - t5
     del ctl  # the ground program is not needed any more: free it here, timed

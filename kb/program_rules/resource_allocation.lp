@@ -5,10 +5,11 @@
 %                  or a leaf using one outside every scope; and the program's root
 %   I (ingress):   S (or that leaf; or the root)
 %   C (condition): some exclusive component is used below S, also by leaves other rules added
+%                  (uses_output/2 names those leaves: only a node another rule added is its output)
 %   A (action):    allocate(components) before S and release(components) after it; as the first
 %                  leaf of every compiled program, the global switch that turns automatic resource
 %                  locking off
-% Reads: tparent/2, tuses/2, tleaf/1, exclusive/1, kind/2, node/1, root/1, mo_root/1.
+% Reads: tparent/2, tuses/2, tleaf/1, exclusive/1, kind/2, node/1, root/1, mo_root/1, origin/2.
 % Defines: rule/2, depends_on/2, activated/2, uses_output/2, insert/5, new_command/2, new_kind/2,
 %   new_param/3.
 rule(resource_allocation, mandatory).
@@ -33,7 +34,7 @@ scope(S) :- mo_root(S), not composite(S).
 scope_of(N, S) :- tparent(N, S), scope(S).
 scope_of(N, S) :- tparent(N, P), scope_of(P, S), not scope(P).
 needs(S, R) :- scope_of(N, S), tuses(N, R), exclusive(R).
-uses_output(resource_allocation, N) :- scope_of(N, _), tuses(N, R), exclusive(R).
+uses_output(resource_allocation, N) :- origin(N, _), scope_of(N, _), tuses(N, R), exclusive(R).
 
 activated(resource_allocation, S) :- needs(S, _).
 insert(resource_allocation, allocate(S), before, S, 10) :- needs(S, _).

@@ -39,31 +39,37 @@
 %   inverse of N's), new_text(New, Prefix, N) (text: Prefix and N's name), new_topic(New, N)
 %   (the node New comments), new_reads(New, Slot, Var), new_writes(New, Slot, Var)
 %   remove(R, N)                   R removes node N (removal rules read the preliminary program only)
-% Defines (shown): the actions above, undeclared(R, R2), cyclic(R); origin(New, R) (not shown: insert/5 holds it).
+% Defines (shown): the actions above (new_inner/1 not shown: an added node without a command is
+% inner), undeclared(R, R2), cyclic(R); origin(New, R) (not shown: insert/5 holds it).
 
 % --- the preliminary program from its compact facts ---------------------------------------------
-% reasoner/program_compile.py writes one fact a node (clingo parses a third of the text):
-%   i(N, P, K)               inner node N, a candidate of a seat of P, of kind K (0: none)
-%   l(N, P, K, C, M, L, R)   leaf N under P, kind K, command C, manipulator M (0: none), path length
-%                            L in mm of an arm move (-1: none), using component R (0: none; a leaf
-%                            using several components has one fact for each)
-%   nomo(N)                  N was not mapped from the macro operator
-% besides root/1, node/1, inner/1 (the root), mo_root/1, has_pre/1, param/3, uses/2 (of inner
-% nodes) and the target.
-node(N) :- i(N, _, _).
-node(N) :- l(N, _, _, _, _, _, _).
-parent(N, P) :- i(N, P, _).
-parent(N, P) :- l(N, P, _, _, _, _, _).
-inner(N) :- i(N, _, _).
-leaf(N) :- l(N, _, _, _, _, _, _).
-kind(N, K) :- i(N, _, K), K != 0.
-kind(N, K) :- l(N, _, K, _, _, _, _), K != 0.
-command(N, C) :- l(N, _, _, C, _, _, _).
-manipulator_of(N, M) :- l(N, _, _, _, M, _, _), M != 0.
-length_mm(N, L) :- l(N, _, _, move_arm, _, L, _), L >= 0.
-uses(N, R) :- l(N, _, _, _, _, _, R), R != 0.
-mo(N) :- i(N, _, _), not nomo(N).
-mo(N) :- l(N, _, _, _, _, _, _), not nomo(N).
+% reasoner/program_compile.py writes one fact a node (clingo parses a fifth of the text):
+%   i(N, P, K, O)               inner node N, a candidate of a seat of P, of kind K (0: none); O is 1
+%                               when N was mapped from the macro operator, else 0
+%   l(N, P, T, O)               leaf N under P, of leaf type T, O as for i/4
+%   lt(T, K, C, M, L, R)        leaves of type T have kind K, command C, manipulator M (0: none), path
+%                               length L in mm of an arm move (-1: none) and use component R (0: none;
+%                               a type using several components has one fact for each)
+%   iu(N, R)                    inner node N uses component R
+% besides root/1, node/1, inner/1 (the root), mo_root/1, has_pre/1, param/3 and the target.
+% Where a predicate above only feeds a t-predicate below, the t-predicate reads the compact facts
+% itself, and reasoner/program_compile.py grounds only the rules of this file whose predicates are
+% read (by the rule files, by the rules kept, or shown): an unread predicate costs no atoms.
+node(N) :- i(N, _, _, _).
+node(N) :- l(N, _, _, _).
+parent(N, P) :- i(N, P, _, _).
+parent(N, P) :- l(N, P, _, _).
+inner(N) :- i(N, _, _, _).
+leaf(N) :- l(N, _, _, _).
+kind(N, K) :- i(N, _, K, _), K != 0.
+kind(N, K) :- l(N, _, T, _), lt(T, K, _, _, _, _), K != 0.
+command(N, C) :- l(N, _, T, _), lt(T, _, C, _, _, _).
+manipulator_of(N, M) :- l(N, _, T, _), lt(T, _, _, M, _, _), M != 0.
+length_mm(N, L) :- l(N, _, T, _), lt(T, _, move_arm, _, L, _), L >= 0.
+uses(N, R) :- l(N, _, T, _), lt(T, _, _, _, _, R), R != 0.
+uses(N, R) :- iu(N, R).
+mo(N) :- i(N, _, _, 1).
+mo(N) :- l(N, _, _, 1).
 
 % --- the tree after every rule ------------------------------------------------------------------
 removed(N) :- remove(_, N).
@@ -71,7 +77,7 @@ tnode(N) :- node(N), not removed(N).
 tnode(N) :- insert(_, N, _, _, _).
 origin(N, R) :- insert(R, N, _, _, _).
 
-tleaf(N) :- leaf(N), tnode(N).
+tleaf(N) :- l(N, _, _, _), tnode(N).
 tleaf(N) :- new_command(N, _).
 tinner(N) :- inner(N), tnode(N).
 tinner(N) :- new_inner(N).
@@ -81,14 +87,16 @@ tcommand(N, C) :- command(N, C), tnode(N).
 tcommand(N, C) :- new_command(N, C).
 tparam(N, K, V) :- param(N, K, V), tnode(N).
 tparam(N, K, V) :- new_param(N, K, V).
-tmanipulator(N, M) :- manipulator_of(N, M), tnode(N).
+tmanipulator(N, M) :- l(N, _, T, _), lt(T, _, _, M, _, _), M != 0, tnode(N).
 tmanipulator(N, M) :- new_manipulator(N, M).
-tmo(N) :- mo(N), tnode(N).
+tmo(N) :- i(N, _, _, 1), tnode(N).
+tmo(N) :- l(N, _, _, 1), tnode(N).
 tpre(N) :- has_pre(N), tnode(N).
 tpre(N) :- new_pre(N, _, _).
 
 % resources of added leaves come from the target's command table
-tuses(N, R) :- uses(N, R), tnode(N).
+tuses(N, R) :- l(N, _, T, _), lt(T, _, _, _, _, R), R != 0, tnode(N).
+tuses(N, R) :- iu(N, R), tnode(N).
 tuses(N, R) :- new_command(N, C), command_uses(C, R), R != "$arm", R != "$hand".
 tuses(N, A) :- new_command(N, C), command_uses(C, "$arm"), tmanipulator(N, M), manipulator(M, A, _).
 tuses(N, H) :- new_command(N, C), command_uses(C, "$hand"), tmanipulator(N, M), manipulator(M, _, H).
@@ -121,7 +129,6 @@ applied(R) :- activated(R, _).
 #show insert/5.
 #show remove/2.
 #show new_command/2.
-#show new_inner/1.
 #show new_kind/2.
 #show new_param/3.
 #show new_manipulator/2.

@@ -214,3 +214,125 @@ def test_term_splitting_matches_a_character_by_character_reading():
     for _ in range(3000):
         text = f"{rng.choice(['insert', 'new_kind'])}({','.join(term(0) for _ in range(rng.randint(1, 5)))})"
         assert _term_args(text) == reference(text), text
+
+
+def test_shown_atoms_read_at_once_match_the_atom_by_atom_reading():
+    # the shown atoms are printed as one tuple and cut into atoms; the rows are those the atom-by-atom
+    # reading gives (strings with commas, quotes and parentheses, nesting, tuples), each predicate's sorted;
+    # atoms it cannot cut cleanly (no arguments, deep nesting) are read one at a time
+    import clingo
+
+    from reasoner.program_compile import _shown_rows, _term_args
+
+    programs = [
+        'a(p1, f(g(h, "q,\\"(")), -3, "line\\nbreak", ("cup",)). a(p2, x, 1, "),b(", (1,2)). '
+        'b(say(p3), "now"). b(open_hand(p4), "x\\\\"). c("ü"). c(f(g(h(i(j))))).',
+        "insert(r, open_hand(p12), before, p10, 20). insert(r, safe_arm(p3, \"franka\"), before, p3, 30). "
+        "mobile. new_kind(handler(p1), handler).",
+        'insert(r, handler(p1), under, p1, 1).',
+    ]
+    for text in programs:
+        ctl = clingo.Control(["--warn=none"])
+        ctl.add("base", [], text)
+        ctl.ground([("base", [])])
+        with ctl.solve(yield_=True) as handle:
+            symbols = next(iter(handle)).symbols(shown=True)
+        expected: dict[str, list[list[str]]] = {}
+        for sym in symbols:
+            name, args = _term_args(str(sym))
+            expected.setdefault(name, []).append(args)
+        assert _shown_rows(symbols) == {k: sorted(v) for k, v in expected.items()}, text
+    assert _shown_rows([]) == {}
+
+
+def test_grounding_decides_only_stratified_programs_without_constraints():
+    from clingo import ast
+
+    from reasoner.program_compile import _decided_by_grounding
+
+    def decided(text: str) -> bool:
+        statements: list = []
+        ast.parse_string(text, statements.append)
+        return _decided_by_grounding(statements)
+
+    assert decided("a :- b. b :- c, not d. d :- e. #show a/0.")
+    # a variable written with a leading underscore is a variable, not a constant
+    assert not decided("act(r1, N) :- n(N), not t(_X, N). t(r1, N) :- act(r1, N).")
+    # negation over a rule another rule's pattern keeps apart (constants compared), as in the rule files
+    assert decided("act(r1, N) :- n(N). act(r2, N) :- t(N). t(N) :- n(N), not rm(N). rm(N) :- act(r1, N).")
+    assert not decided("act(r1, N) :- n(N), not t(N). t(N) :- act(r1, N).")
+    for text in ("a :- not b. b :- not a.", "a. :- a.", "p :- not p.", "{a}.", "a ; b.", "-a.",
+                 "x :- #count{Y: y(Y)} > 1. y(1) :- x.", "#show f : a.", "#minimize{1: a}."):
+        assert not decided(text), text
+
+
+def test_a_rule_set_grounding_cannot_decide_is_solved():
+    # a rule file with a (never violated) constraint: the answer set is solved for, with the same program
+    from kb.targets import load_target, rule_file
+
+    target = load_target("dual-panda")
+    mo = generated_macro("pick and place", 38)
+    plain = compile_program(mo, target)
+    files = {r: rule_file(r) for r in target.rules}
+    files["speech_comments"] = rule_file("speech_comments")
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as tmp:
+        constrained = Path(tmp) / "speech_comments.lp"
+        constrained.write_text(rule_file("speech_comments").read_text() + ":- say(N), not tnode(N).\n")
+        files["speech_comments"] = constrained
+        solved = compile_program(mo, target, rule_files=files)
+    assert solved.to_json()["root"] == plain.to_json()["root"]
+    assert solved.stats["rules"] == plain.stats["rules"]
+
+
+def test_engine_rules_nothing_reads_are_left_out_and_the_shown_atoms_stay():
+    # the engine's rules for unread predicates are not grounded (tinner/1; tcommand/2 without a drive
+    # rule), rules read with constants are specialised (tparam(N, object, V)), anonymous variables of
+    # positive literals are named: the shown atoms are those of the whole engine
+    import clingo
+    from clingo import ast
+
+    from kb.targets import load_target
+    from reasoner.program_compile import (
+        _engine_path,
+        _facts,
+        _load_rules,
+        _map_structure,
+        _parsed_rules,
+        _shown_rows,
+        map_elementary,
+    )
+
+    for robot in ("dual-panda", "albert"):
+        target = load_target(robot)
+        files = dict(target.rule_paths)
+        statements, keys, decided = _parsed_rules(files, lambda code, message: None)
+        assert decided
+        text = [str(s) for s in statements]
+        assert not any(t.startswith("tinner(") for t in text)
+        assert any(t.startswith("tcommand(N,drive)") for t in text) == (robot == "albert")
+        assert "tparam(N,object,V) :- new_param(N,object,V)." in text
+        assert not any("_," in t or "_)" in t for t in text if " not " not in t)
+        mo = generated_macro("lay table", 60, objects=3)
+        from kb.program import operator_tree
+
+        tree = operator_tree(mo)
+        root, first = _map_structure(tree, None, 256, tree.label)
+        map_elementary(root, target, first_id=first)
+        facts = _facts(root, target, keys)
+        shown = []
+        for program in ("sliced", "whole"):
+            ctl = clingo.Control(["--warn=none"])
+            if program == "sliced":
+                _load_rules(ctl, statements)
+            else:
+                whole: list = []
+                ast.parse_files([str(_engine_path()), *map(str, files.values())], whole.append)
+                _load_rules(ctl, whole)
+            ctl.add("base", [], facts)
+            ctl.ground([("base", [])])
+            with ctl.solve(yield_=True) as handle:
+                shown.append(_shown_rows(next(iter(handle)).symbols(shown=True)))
+        assert shown[0] == shown[1] and len(shown[0]["insert"]) > 20
