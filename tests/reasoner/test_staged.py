@@ -35,3 +35,71 @@ def test_a_stage_knows_what_lies_on_or_in_its_objects_what_they_lie_on_and_what_
     }
     kept = _closure(set(_symbols("bowl")), fluents, set(_symbols("left", "right")))
     assert kept == set(_symbols("rice", "bowl", "tray", "knife"))
+
+
+def _at(obj: str, where: str) -> clingo.Symbol:
+    return clingo.Function("at", [clingo.Function(obj), clingo.Function(where)])
+
+
+def test_a_container_role_knows_only_the_candidates_that_already_hold_what_it_must_hold() -> None:
+    """Pour's source, mix's bowl: of the containers that could serve, a stage knows those that hold
+    the unit's ingredients already -- all of them when none holds them all (filling one first)."""
+    from reasoner.staged import Relevance
+
+    mix = clingo.Number(4)
+    bowls = _symbols("bowl", "pot", "cup")
+    relevance = Relevance(
+        objects=bowls | _symbols("egg", "flour", "whisk"),
+        of_instruction={mix: _symbols("whisk")},
+        initial={},
+        containers={mix: ((bowls, (_symbols("egg"), _symbols("flour"))),)},
+    )
+    together = {clingo.Function("egg"): {_at("egg", "pot")}, clingo.Function("flour"): {_at("flour", "pot")}}
+    assert relevance.seed([mix], together) == set(_symbols("pot", "egg", "flour", "whisk"))
+    apart = {clingo.Function("egg"): {_at("egg", "pot")}, clingo.Function("flour"): {_at("flour", "cup")}}
+    assert relevance.seed([mix], apart) == set(bowls | _symbols("egg", "flour", "whisk"))
+
+
+def test_a_stage_takes_the_implied_units_over_its_objects_but_none_that_puts_an_object_where_it_lies() -> None:
+    from reasoner.staged import _implied_within
+
+    facts = ["instruction(implied(pour,oil,pan),pour).", "given(implied(pour,oil,pan),object,oil).",
+             "given(implied(pour,oil,pan),target,pan).",
+             "instruction(implied(pour,oil,bowl),pour).", "given(implied(pour,oil,bowl),object,oil).",
+             "given(implied(pour,oil,bowl),target,bowl).",
+             "instruction(implied(pour,oil,pot),pour).", "given(implied(pour,oil,pot),object,oil).",
+             "given(implied(pour,oil,pot),target,pot).",
+             "instruction(implied(turn_on,stove),turn_on).", "given(implied(turn_on,stove),object,stove)."]
+    keep = set(_symbols("oil", "pan", "bowl", "stove"))  # the stage does not know the pot
+    where = {clingo.Function("oil"): clingo.Function("bowl")}
+    kept, names = _implied_within(facts, keep, where)
+    assert [str(n) for n in names] == ["implied(pour,oil,pan)", "implied(turn_on,stove)"]
+    assert kept == [f for f in facts if "(pour,oil,pan)" in f or "turn_on" in f]
+    # when an earlier instruction of the stage may move the oil, the pour into the bowl stays
+    _, names = _implied_within(facts, keep, {})
+    assert [str(n) for n in names] == ["implied(pour,oil,bowl)", "implied(pour,oil,pan)", "implied(turn_on,stove)"]
+
+
+def test_the_plan_read_back_works_on_the_objects_the_solver_chose(monkeypatch) -> None:
+    """A role with several candidates is part of every model, and the plan's atoms read back for
+    the best model keep its choice (the steps alone do not fix it: the same steps with another
+    bowl are another plan)."""
+    from reasoner import plan_recipe
+    from reasoner.search import Search
+
+    reads: list[tuple[set[str], set[str]]] = []
+    full_atoms = Search.full_atoms
+
+    def recording(self, shown):
+        full = full_atoms(self, shown)
+        reads.append(({str(s) for s in shown if s.name == "role"}, {str(s) for s in full if s.name == "role"}))
+        return full
+
+    monkeypatch.setattr(Search, "full_atoms", recording)
+    plan = plan_recipe("Pour the oil into a bowl.", "kitchen")
+    (chosen, read_back), = reads
+    assert any(",target," in r for r in chosen)  # the kitchen has several bowls: the model says which
+    assert chosen <= read_back
+    bowl = next(r for r in chosen if ",target," in r).split(",")[-1].rstrip(")")
+    pour = next(u for u in plan.main_units if u.motion.motion == "Pour")
+    assert bowl in [n.name for n in pour.inputs if hasattr(n, "name")]
