@@ -72,6 +72,9 @@ def main(argv: list[str] | None = None) -> int:
     if not files:
         print(f"no FOON data under {DATA}")
         return 1
+    from machine import describe
+
+    print(describe())
     rows = []
     print(f"{'file':<44}{'ins':>4}{'drop':>5}{'ins+':>5}{'2h s':>7}{'1h s':>7}{'opt':>5}{'time':>7}")
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:

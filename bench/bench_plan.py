@@ -18,6 +18,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import machine  # noqa: E402  (bench/machine.py)
+
 from kb.recipe import read_recipe  # noqa: E402
 from ontology.vocabulary import Vocabulary  # noqa: E402
 from reasoner import SolveOptions, plan_recipe  # noqa: E402
@@ -92,6 +94,7 @@ def main() -> int:
 
     header = (f"{'recipe':<14} {'main':>4} {'units':>5} {'time s':>7} {'limit':>6} {'makespan':>8} "
               f"{'optimal':>7} {'bound':>6} {'gap':>6} {'1-hand':>7} {'speed-up':>8}")
+    print(machine.describe())
     print(header)
     print("-" * len(header))
     for name, mains, r, limit in rows:

@@ -14,13 +14,14 @@ Run: ``python bench/bench_programs.py``.
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+
+import machine  # noqa: E402  (bench/machine.py)
 
 from reasoner.program_compile import compile_program, generated_macro  # noqa: E402
 
@@ -87,8 +88,7 @@ def phase_table(mo) -> None:
 
 def main() -> None:
     compile_program(generated_macro("approach", 5), "albert")  # warm up imports and caches
-    load = ", ".join(f"{v:.2f}" for v in os.getloadavg())
-    print(f"load average (1, 5, 15 min): {load} on {os.cpu_count()} cpus")
+    print(machine.describe())
     print(f"Table I (seed 002) in kind: paper's columns | ours per robot (nodes, best-of-{REPEAT} ms: wall, cpu)")
     head = f"{'MO name':<16}{'MO':>5}{'FP':>6}{'t/s':>7} |{'MO':>5}"
     for r in ROBOTS:
