@@ -1488,14 +1488,15 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
             if (item not in firsts and item != obj.label and item not in made_here
                     and not named_by(item, obj.label)):
                 firsts[item] = FoonObject(item, (FoonState("in", related=obj.label),))
-    for obj in translate(graph, mapping).needed:
+    translation = translate(graph, mapping)
+    for obj in translation.needed:
         firsts.setdefault(obj.label, obj)
     vocabulary = _terms().vocabulary
     if not any(vocabulary.is_a(_class_of(mapping, label), "Stove") for label in firsts):
         firsts["stove"] = FoonObject("stove", (FoonState("off"),))
     classes = {label: _class_of(mapping, label) for label in firsts}
     extra: dict[str, str] = {}  # label -> class: utensils the units use by default
-    for ins in translate(graph, mapping).instructions:
+    for ins in translation.instructions:
         unit = _unit_of(ins.motion)
         named = {"tool": ins.tool, "target": ins.target, "object": ins.objects[0] if ins.objects else None}
         for role, snake_cls in _default_needs().get(unit or "", ()):

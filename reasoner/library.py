@@ -9,6 +9,7 @@ shipped file of the same name.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 from importlib import resources
@@ -91,7 +92,9 @@ def _check_syntax(path: str, text: str) -> None:
             "write pre/2, effect/2, add/2 and del/2 instead")
 
 
+@functools.lru_cache(maxsize=512)
 def _read_unit(path: str, kind: str, text: str) -> UnitFile:
+    """One unit file checked and read (once per path and text: a library is loaded for every plan)."""
     if not text.lstrip().startswith("%"):
         raise UnitLibraryError(
             f"{path}:1: a unit file starts with a comment block saying what motion it defines "
