@@ -1156,45 +1156,26 @@ _QUOTED = re.compile(r'("(?:[^"\\]|\\.)*")')
 def _term_args(text: str) -> tuple[str, list[str]]:
     """``name(a,f(b,c),"x,y")`` -> ``("name", ["a", "f(b,c)", '"x,y"'])`` (a printed clingo term).
 
-    Splits at the top-level commas with string operations (no loop over characters): quoted strings
-    are cut out first, nesting is counted per comma-separated piece.
+    Quoted strings are masked, the body split at its top-level commas (:func:`_split_masked`), and
+    the strings put back; a one-tuple's trailing comma ends no argument.
     """
     open_at = text.find("(")
     if open_at < 0:
         return text, []
     name, body = text[:open_at], text[open_at + 1 : -1]
-    if '"' not in body:
-        if "(" not in body:  # a one-tuple's trailing comma ends no argument
-            return name, body.removesuffix(",").split(",") if body else []
-        commas = body.count(",")
-        if commas == 0:  # one argument
-            return name, [body]
-        if commas == 1:  # two arguments when the comma is outside the parentheses
-            at = body.find(",")
-            first = body[:at]
-            if first.count("(") == first.count(")"):
-                return name, [first, body[at + 1 :]]
-    args: list[str] = []
-    cur = ""
-    depth = 0
-    segments = _QUOTED.split(body) if '"' in body else [body]
-    for k, seg in enumerate(segments):
-        if k % 2:  # a quoted string: part of the current argument
-            cur += seg
-            continue
-        for j, piece in enumerate(seg.split(",")):
-            if j:
-                if depth == 0:
-                    args.append(cur)
-                    cur = ""
-                else:
-                    cur += ","
-            cur += piece
-            if "(" in piece or ")" in piece:
-                depth += piece.count("(") - piece.count(")")
-    if cur:
-        args.append(cur)
+    if not body:
+        return name, []
+    strings = _QUOTED.findall(body) if '"' in body else []
+    args = _split_masked(_QUOTED.sub('"', body) if strings else body)
+    if len(args) > 1 and not args[-1]:
+        args.pop()
+    if strings:
+        found = iter(strings)
+        args = [_PLACEHOLDER.sub(lambda _: next(found), a) for a in args]
     return name, args
+
+
+_PLACEHOLDER = re.compile('"')
 
 
 def _text(term: str) -> str:
