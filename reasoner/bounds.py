@@ -203,6 +203,7 @@ class Landmarks:
                     obj, where = fluent.arguments
                     if str(where) in hands:
                         self.held[action].add(str(obj))
+        self.text_units = {v for found in self.variants.values() for v in found}
         self.release = min((d for a, d in self.duration.items() if a.name == "release"), default=0)
         self.text_duration = {i: min(self.duration.get(v, 0) for v in self.variants[i])
                               for i in self.texts if self.variants[i]}
@@ -223,11 +224,14 @@ class Landmarks:
 
     def needed(self, i: clingo.Symbol) -> dict[str, set[clingo.Symbol]]:
         """Input nodes of text unit i (whichever hand does it) that do not hold at first, with the
-        units that can make each true."""
+        units that can make each true -- unless a text unit can: that one runs anyway, and its
+        time is counted as the text's ("stir the butter in the skillet" after "pour the butter into
+        the skillet" needs no unit more)."""
         if not self.variants[i]:
             return {}
         common = set.intersection(*(self.pre_facts[v] for v in self.variants[i]))
-        return {f: self.adders_of(f) for f in common if f not in self.initial}
+        found = {f: self.adders_of(f) for f in common if f not in self.initial}
+        return {f: acts for f, acts in found.items() if not acts & self.text_units}
 
     @staticmethod
     def distinct(needs: dict[str, set[clingo.Symbol]], duration) -> list[tuple[set[clingo.Symbol], int]]:

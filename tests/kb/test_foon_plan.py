@@ -414,3 +414,14 @@ def test_seasoning_sprinkled_into_a_dish_lands_in_it() -> None:
     final = _final(plan)
     assert final["tomato"].place == "bowl" and final["salt"].place == "bowl"
     assert "seasoned" in final["bowl"].state and "mixed" in final["salt"].state
+
+
+def test_a_unit_the_text_asks_for_is_not_counted_again_as_a_landmark() -> None:
+    """The roux (FOON-111 0081): stirring the butter in the skillet needs the butter poured in --
+    by the text's own pour, whose time the bound already counts.  Counted twice, the bound rose
+    above plans that exist and the search stopped at a longer plan it called optimal."""
+    from reasoner.foon_plan import plan_foon
+
+    plan = plan_foon(_graph("0081-roux_recipe.txt"), hands=2, options=SolveOptions(time_limit=10))
+    assert plan.lower_bound <= plan.makespan
+    assert plan.optimal and plan.makespan == plan.lower_bound == 36
