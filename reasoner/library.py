@@ -18,7 +18,7 @@ from pathlib import Path
 import clingo
 import clingo.ast
 
-__all__ = ["UnitFile", "UnitLibrary", "UnitLibraryError", "load_library"]
+__all__ = ["UnitFile", "UnitLibrary", "UnitLibraryError", "head_name", "load_library"]
 
 # Predicates the planning encoding owns; a unit file that defines them would change how planning
 # works rather than what a motion is, so it is refused.
@@ -59,6 +59,13 @@ class UnitLibrary:
         return [(f.path, f.text) for f in self.files]
 
 
+def head_name(rule: clingo.ast.AST) -> str | None:
+    """The predicate a rule's head defines when the head is a plain atom (else None)."""
+    atom = getattr(rule.head, "atom", None)
+    symbol = getattr(atom, "symbol", None)
+    return getattr(symbol, "name", None)
+
+
 def _check_syntax(path: str, text: str) -> None:
     messages: list[str] = []
 
@@ -69,10 +76,7 @@ def _check_syntax(path: str, text: str) -> None:
 
     def visit(stm: clingo.ast.AST) -> None:
         if stm.ast_type == clingo.ast.ASTType.Rule:
-            head = stm.head
-            atom = getattr(head, "atom", None)
-            symbol = getattr(atom, "symbol", None) if atom is not None else None
-            name = getattr(symbol, "name", None)
+            name = head_name(stm)
             if name in _RESERVED:
                 heads.append((name, stm.location.begin.line))
 

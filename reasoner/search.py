@@ -19,7 +19,7 @@ import clingo
 import clingo.ast
 from clingodl import ClingoDLTheory
 
-from reasoner.library import UnitLibrary
+from reasoner.library import UnitLibrary, head_name
 
 __all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
@@ -46,15 +46,9 @@ def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, str | None], ..
     for _, text in library.program():
         clingo.ast.parse_string(text, statements.append)
     # a guard is only sound while no rule derives instructions: then the facts name them all
-    derives_instructions = any(_head_name(stm) == "instruction" for stm in statements
+    derives_instructions = any(head_name(stm) == "instruction" for stm in statements
                                if stm.ast_type == clingo.ast.ASTType.Rule)
     return tuple((stm, None if derives_instructions else _guard(stm)) for stm in statements)
-
-
-def _head_name(rule: clingo.ast.AST) -> str | None:
-    atom = getattr(rule.head, "atom", None)
-    symbol = getattr(atom, "symbol", None)
-    return getattr(symbol, "name", None)
 
 
 def _guard(stm: clingo.ast.AST) -> str | None:

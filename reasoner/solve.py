@@ -91,6 +91,11 @@ def _first_plan(search: Search, max_steps: int, budget: float, fewest_possible: 
     return status, best, core, units_proven
 
 
+_SECONDS_FOR_WIDER_STAGES = 0.15
+"""Seconds of time limit per instruction from which stages take three instructions, not two
+(measured: 20 generated main motions at a 4 s limit, 148-155 s makespans against 155-162 s)."""
+
+
 def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Symbol, list[str]], instructions,
                  options: SolveOptions, explain, budget: float, full: clingo.Control):
     """A plan built stage by stage (reasoner.staged), each stage over the objects the full
@@ -106,10 +111,6 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
     return plan_by_stages(library, static, instructions, implied, Relevance.of(full), time_limit=budget,
                           hands_free_at_end=options.hands_free_at_end, explain=explain, window=window)
 
-
-_SECONDS_FOR_WIDER_STAGES = 0.15
-"""Seconds of time limit per instruction from which stages take three instructions, not two
-(measured: 20 generated main motions at a 4 s limit, 148-155 s makespans against 155-162 s)."""
 
 
 def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[str, int], options: SolveOptions,

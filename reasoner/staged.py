@@ -145,16 +145,14 @@ class Relevance:
             found.update(*contents)
         return found
 
-    def seed(self, ids: Sequence[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.Symbol]],
-             ) -> set[clingo.Symbol]:
-        """The objects the instructions ``ids`` can use, from the configuration ``fluents``: their
+    def seed(self, ids: Sequence[clingo.Symbol], where: dict[clingo.Symbol, clingo.Symbol]) -> set[clingo.Symbol]:
+        """The objects the instructions ``ids`` can use, given where each object is (``where``): their
         roles' candidates -- and of a container with several candidates, only those that already
         hold what it must hold, when there are such (pouring from where the oil is, mixing in the
         bowl that holds everything: filling another container first never helps), else all.  An
         earlier instruction of the stage that moves what a container must hold moves it into one
         of its own objects, which the stage knows too."""
         found: set[clingo.Symbol] = set().union(*(self.of_instruction.get(i, frozenset()) for i in ids))
-        where = {o: f.arguments[1] for o, fs in fluents.items() for f in fs if f.name == "at"}
         for i in ids:
             for candidates, contents in self.containers.get(i, ()):
                 ready = {x for x in candidates if all(any(where.get(o) == x for o in role) for role in contents)}
@@ -292,18 +290,19 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         touched: set[clingo.Symbol] = set()
         open_ids: set[clingo.Symbol] = set()
         for i in ids:
-            if relevance.touches(i) & touched:
+            objects = relevance.touches(i)
+            if objects & touched:
                 open_ids.add(i)
-            touched |= relevance.touches(i)
-        keep = _closure(relevance.seed(ids, fluents), fluents, hands)
+            touched |= objects
         where = {o: f.arguments[1] for o, found in fluents.items() for f in found if f.name == "at"}
+        keep = _closure(relevance.seed(ids, where), fluents, hands)
         implied_facts, implied_ids = [], []
         for i in ids:
             facts_i, ids_i = _implied_within(implied.get(i, []), keep, {} if i in open_ids else where)
             implied_facts += facts_i
             implied_ids += ids_i
         ids += implied_ids
-        keep = _closure(relevance.seed(ids, fluents), fluents, hands)
+        keep = _closure(relevance.seed(ids, where), fluents, hands)
         # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
         state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
                  if f.name in ("at", "state", "prepared")]

@@ -41,6 +41,10 @@ def _at(obj: str, where: str) -> clingo.Symbol:
     return clingo.Function("at", [clingo.Function(obj), clingo.Function(where)])
 
 
+def _where(fluents: dict[clingo.Symbol, set[clingo.Symbol]]) -> dict[clingo.Symbol, clingo.Symbol]:
+    return {o: f.arguments[1] for o, found in fluents.items() for f in found if f.name == "at"}
+
+
 def test_a_container_role_knows_only_the_candidates_that_already_hold_what_it_must_hold() -> None:
     """Pour's source, mix's bowl: of the containers that could serve, a stage knows those that hold
     the unit's ingredients already -- all of them when none holds them all (filling one first)."""
@@ -55,9 +59,9 @@ def test_a_container_role_knows_only_the_candidates_that_already_hold_what_it_mu
         containers={mix: ((bowls, (_symbols("egg"), _symbols("flour"))),)},
     )
     together = {clingo.Function("egg"): {_at("egg", "pot")}, clingo.Function("flour"): {_at("flour", "pot")}}
-    assert relevance.seed([mix], together) == set(_symbols("pot", "egg", "flour", "whisk"))
+    assert relevance.seed([mix], _where(together)) == set(_symbols("pot", "egg", "flour", "whisk"))
     apart = {clingo.Function("egg"): {_at("egg", "pot")}, clingo.Function("flour"): {_at("flour", "cup")}}
-    assert relevance.seed([mix], apart) == set(bowls | _symbols("egg", "flour", "whisk"))
+    assert relevance.seed([mix], _where(apart)) == set(bowls | _symbols("egg", "flour", "whisk"))
 
 
 def test_a_stage_takes_the_implied_units_over_its_objects_but_none_that_puts_an_object_where_it_lies() -> None:
