@@ -20,6 +20,7 @@ import clingo.ast
 from clingodl import ClingoDLTheory
 
 from reasoner.library import UnitLibrary, head_name
+from reasoner.liveness import Reach, fact_names
 
 __all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
@@ -48,7 +49,8 @@ def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, str | None], ..
     # a guard is only sound while no rule derives instructions: then the facts name them all
     derives_instructions = any(head_name(stm) == "instruction" for stm in statements
                                if stm.ast_type == clingo.ast.ASTType.Rule)
-    return tuple((stm, None if derives_instructions else _guard(stm)) for stm in statements)
+    return tuple((stm, None if derives_instructions else _guard(stm)) for stm in statements
+                 if stm.ast_type != clingo.ast.ASTType.Comment)
 
 
 def _guard(stm: clingo.ast.AST) -> str | None:
@@ -73,11 +75,31 @@ def _guard(stm: clingo.ast.AST) -> str | None:
 
 
 @functools.lru_cache(maxsize=64)
-def _program_ast(library: UnitLibrary, motions: frozenset[str] | None = None) -> tuple[clingo.ast.AST, ...]:
-    """The statements a problem needs: every rule guarded by a main motion that none of its
-    instructions asks for can never apply and is left out (a stage of a long recipe grounds a
-    few of the library's units, not all of them)."""
-    return tuple(stm for stm, guard in _parsed(library) if motions is None or guard is None or guard in motions)
+def _guarded(library: UnitLibrary, motions: frozenset[str]) -> Reach:
+    """The timing encoding, the planning encoding and the unit library without every rule guarded
+    by a main motion that none of the problem's instructions asks for (a stage of a long recipe
+    grounds a few of the library's units, not all of them)."""
+    return Reach(_timing_ast() + tuple(stm for stm, guard in _parsed(library) if guard is None or guard in motions))
+
+
+_DRIVER_FACTS = frozenset({"key"})
+"""Predicates whose facts the driver adds after the first grounding (:meth:`Search.ground_base`)."""
+
+
+@functools.lru_cache(maxsize=256)
+def _live(library: UnitLibrary, motions: frozenset[str], names: frozenset[str]) -> frozenset[int]:
+    """The statements (by id) that can apply to a problem whose facts define ``names``."""
+    return frozenset(id(stm) for stm in _guarded(library, motions).live(names | _DRIVER_FACTS))
+
+
+def _program_ast(library: UnitLibrary, facts: Sequence[str]) -> tuple[tuple[clingo.ast.AST, ...],
+                                                                     tuple[clingo.ast.AST, ...]]:
+    """The statements of the timing encoding and of the planning program (encoding and units)
+    that a problem with these facts needs: the rules of motions it does not ask for, and every
+    statement whose body needs a predicate nothing defines, are left out (:mod:`reasoner.liveness`)."""
+    live = _live(library, motions_in(facts), fact_names(facts))
+    timing = tuple(stm for stm in _timing_ast() if id(stm) in live)
+    return timing, tuple(stm for stm, _ in _parsed(library) if id(stm) in live)
 
 
 _MOTION = re.compile(r"^instruction\((?:.*),\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.\s*$")
@@ -99,10 +121,11 @@ class Search:
         self.theory = ClingoDLTheory()
         self.theory.register(self.ctl)
         # only timing.lp has theory atoms that clingo-dl rewrites; the rest is added as text
+        timing, program = _program_ast(library, facts)
         with clingo.ast.ProgramBuilder(self.ctl) as builder:
-            for stm in _timing_ast():
+            for stm in timing:
                 self.theory.rewrite_ast(stm, builder.add)
-            for stm in _program_ast(library, motions_in(facts)):
+            for stm in program:
                 builder.add(stm)
         self.ctl.add("base", [], "\n".join(facts))
         self.horizon = 0
@@ -126,13 +149,20 @@ class Search:
         self.ctl.ground([("keys", [])])
         self.theory.prepare(self.ctl)
 
-    def add_step(self) -> None:
+    def add_step(self, count: int = 1) -> None:
+        """Ground ``count`` more steps, in one call (each ground call costs a few milliseconds of its
+        own), and query the plan at the new horizon."""
+        if count < 1:
+            return
         if self.horizon > 0:
             self.ctl.assign_external(clingo.Function("query", [clingo.Number(self.horizon)]), False)
-        self.horizon += 1
-        t = clingo.Number(self.horizon)
-        self.ctl.ground([("step", [t]), ("derive", [t]), ("check", [t])])
-        self.ctl.assign_external(clingo.Function("query", [t]), True)
+        parts = []
+        for _ in range(count):
+            self.horizon += 1
+            t = clingo.Number(self.horizon)
+            parts += [("step", [t]), ("derive", [t]), ("check", [t])]
+        self.ctl.ground(parts)
+        self.ctl.assign_external(clingo.Function("query", [clingo.Number(self.horizon)]), True)
         self.theory.prepare(self.ctl)
 
     def set_bound(self, bound: int | None) -> None:
@@ -164,12 +194,14 @@ class Search:
         self.ctl.configuration.solve.opt_mode = "ignore"
         self.set_bound(None)
         found: list[list[clingo.Symbol]] = []
-        show = clingo.Function("show_plan")
-        self.ctl.assign_external(show, True)
+        shown_now = [clingo.Function("show_plan")] + [clingo.Function("picked", [a]) for a in set(occ.values())]
+        for symbol in shown_now:
+            self.ctl.assign_external(symbol, True)
         try:
             result = self.ctl.solve(assumptions=fixed, on_model=lambda model: found.append(model.symbols(shown=True)))
         finally:
-            self.ctl.assign_external(show, False)
+            for symbol in shown_now:
+                self.ctl.assign_external(symbol, False)
         if not found:
             raise RuntimeError(f"the plan found before does not hold again ({result}); this is a bug")
         return found[0]
@@ -241,7 +273,7 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.
     """
     ctl = clingo.Control(["--warn=none"])
     with clingo.ast.ProgramBuilder(ctl) as builder:
-        for stm in _program_ast(library, motions_in(facts)):
+        for stm in _program_ast(library, facts)[1]:
             builder.add(stm)
     ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])])

@@ -32,7 +32,8 @@
 %   occ(A,T)                       unit A is the unit of step T
 %   holds(F,T)                     fluent F holds after step T (T=0: initially)
 % Fluents: at(O,X) (X a place, an object it lies on/in, or a hand), state(O,S), done(I),
-%   and derived ones: free(H), at_type(O,PT), accessible(O).
+%   and derived ones: free(H), and at_type(O,PT), accessible(O), loose(O) where a unit needs them
+%   (wanted/1: deriving them for every object at every step costs grounding and tells nothing).
 
 #const hands_free_at_end = 1.   % the robot ends with empty hands
 
@@ -120,29 +121,31 @@ mover(O) :- add(_, at(O,_)).
 % --- the plan's atoms, shown only when the driver reads the whole plan (show_plan true) -----
 #external show_plan.
 #show role(I,R,O) : role(I,R,O), show_plan.
-#show action(A) : action(A), show_plan.
-#show motion(A,M) : motion(A,M), show_plan.
-#show acting(A,H) : acting(A,H), show_plan.
-#show support(A,H) : support(A,H), show_plan.
-#show uses(A,O) : uses(A,O), show_plan.
-#show main_of(A,I) : main_of(A,I), show_plan.
-#show duration(A,D) : duration(A,D), show_plan.
-#show pre(A,F) : pre(A,F), show_plan.
-#show add(A,F) : add(A,F), show_plan.
-#show del(A,F) : del(A,F), show_plan.
+% what a unit is made of, for the units of the plan (the driver picks them; the others are not read)
+#external picked(A) : action(A).
+#show action(A) : picked(A).
+#show motion(A,M) : motion(A,M), picked(A).
+#show acting(A,H) : acting(A,H), picked(A).
+#show support(A,H) : support(A,H), picked(A).
+#show uses(A,O) : uses(A,O), picked(A).
+#show main_of(A,I) : main_of(A,I), picked(A).
+#show duration(A,D) : duration(A,D), picked(A).
+#show pre(A,F) : pre(A,F), picked(A).
+#show add(A,F) : add(A,F), picked(A).
+#show del(A,F) : del(A,F), picked(A).
 
 #program derive(t).
 #show holds(F,t) : holds(F,t), show_plan.
-% derived fluents after step t
+% derived fluents after step t (at_type, accessible and loose only where some unit needs them)
 loc(O,X,t) :- holds(at(O,X),t).
 loc(O,P,t) :- holds(at(O,C),t), loc(C,P,t), object(C).
 holding(H,t) :- holds(at(_,H),t), hand(H).
 holds(free(H),t) :- hand(H), not holding(H,t).
-holds(at_type(O,PT),t) :- loc(O,P,t), place_type(P,PT).
+holds(at_type(O,PT),t) :- wanted(at_type(O,PT)), loc(O,P,t), place_type(P,PT).
 in_storage(O,t) :- loc(O,P,t), place_type(P,storage).
-holds(accessible(O),t) :- object(O), not in_storage(O,t).
+holds(accessible(O),t) :- wanted(accessible(O)), not in_storage(O,t).
 held_obj(O,t) :- holds(at(O,H),t), hand(H).
-holds(loose(O),t) :- object(O), not held_obj(O,t).
+holds(loose(O),t) :- wanted(loose(O)), not held_obj(O,t).
 at_home(O,t) :- origin(O,X), holds(at(O,X),t).
 inside(O2,O,t) :- holds(at(O2,O),t), object(O).
 inside(O3,O,t) :- holds(at(O3,O2),t), inside(O2,O,t), object(O2).
