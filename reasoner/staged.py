@@ -312,9 +312,8 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         search = Search(library, list(dict.fromkeys(facts)), time_limit=budget,
                         hands_free_at_end=last and hands_free_at_end)
         search.ground_base()
-        status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
-        if status == "unsat":
-            raise PlanningError(explain(core, "filled", search.ctl))
+        # the full problem's roles could all be filled (solve.py checked), and a stage keeps every
+        # object its roles can take: the check is made again only when the stage has no plan
         search.settle("filled")
         atoms = None
         extended = False
@@ -325,15 +324,18 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 # a stage must not fail for want of a second: give it once more time than planned
                 search.time_limit += max(5.0, budget)
                 extended = True
-            search.add_step()
-            if search.horizon < len(group):  # a unit for each of the text's instructions at least
-                continue
+            # a unit for each of the text's instructions at least: the shorter horizons are not tried
+            search.add_step(max(1, len(group) - search.horizon))
             status, atoms, core = search.solve(search.assumptions("done"))
             if status in ("sat", "optimal"):
                 break
             atoms = None
         if atoms is None:
             if status == "unsat" and search.horizon >= _STAGE_STEPS * len(group):
+                unfilled, _, core_filled = search.solve(search.assumptions("filled"), minimise_core=True)
+                if unfilled == "unsat":
+                    raise PlanningError(explain(core_filled, "filled", search.ctl))
+                search.settle("filled")
                 core = search.minimal_core(core)
                 if not any(c.name == "check" for c in core):  # no instruction to blame: the stage's own
                     core = [clingo.Function("check", [clingo.Function("done", [i])]) for i in ids[:len(group)]]
