@@ -17,7 +17,7 @@ for any program: a dead statement has a body no answer set satisfies.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import clingo
 import clingo.ast
@@ -90,13 +90,15 @@ class Reach:
         self.needed = tuple(_needed(s) for s in self.statements)
         self.defined = tuple(_defined(s) for s in self.statements)
 
-    def live(self, given: Iterable[str]) -> tuple[clingo.ast.AST, ...]:
-        """The statements that can apply when the facts define the predicate names ``given``
-        (statements without a body, ``#program`` and ``#const`` ones included, are kept)."""
+    def live(self, given: Iterable[str], excluded: Callable[[int], bool] = lambda k: False) -> frozenset[int]:
+        """The positions of the statements that can apply when the facts define the predicate
+        names ``given`` (statements without a body, ``#program`` and ``#const`` ones included, are
+        kept), less those that ``excluded`` (by position) leaves out whatever the facts."""
+        dropped = [excluded(k) for k in range(len(self.statements))]
         if any(d is None for d in self.defined):
-            return self.statements
+            return frozenset(k for k, out in enumerate(dropped) if not out)
         known = set(given)
-        alive = [not n for n in self.needed]
+        alive = [not n and not out for n, out in zip(self.needed, dropped, strict=True)]
         for k, is_alive in enumerate(alive):
             if is_alive:
                 known |= self.defined[k]
@@ -104,11 +106,11 @@ class Reach:
         while changed:
             changed = False
             for k, needed in enumerate(self.needed):
-                if not alive[k] and needed <= known:
+                if not alive[k] and not dropped[k] and needed <= known:
                     alive[k] = True
                     known |= self.defined[k]
                     changed = True
-        return tuple(s for s, is_alive in zip(self.statements, alive, strict=True) if is_alive)
+        return frozenset(k for k, is_alive in enumerate(alive) if is_alive)
 
 
 _FACT_NAME = re.compile(r"(?:^|(?<=\.))\s*(_*[a-z][A-Za-z0-9_']*)")

@@ -74,12 +74,11 @@ def _guard(stm: clingo.ast.AST) -> str | None:
     return None
 
 
-@functools.lru_cache(maxsize=64)
-def _guarded(library: UnitLibrary, motions: frozenset[str]) -> Reach:
-    """The timing encoding, the planning encoding and the unit library without every rule guarded
-    by a main motion that none of the problem's instructions asks for (a stage of a long recipe
-    grounds a few of the library's units, not all of them)."""
-    return Reach(_timing_ast() + tuple(stm for stm, guard in _parsed(library) if guard is None or guard in motions))
+@functools.lru_cache(maxsize=8)
+def _reach(library: UnitLibrary) -> Reach:
+    """What every statement of the timing encoding, the planning encoding and the unit library
+    needs and defines (:mod:`reasoner.liveness`), read once per library."""
+    return Reach(_timing_ast() + tuple(stm for stm, _ in _parsed(library)))
 
 
 _DRIVER_FACTS = frozenset({"key"})
@@ -88,8 +87,13 @@ _DRIVER_FACTS = frozenset({"key"})
 
 @functools.lru_cache(maxsize=256)
 def _live(library: UnitLibrary, motions: frozenset[str], names: frozenset[str]) -> frozenset[int]:
-    """The statements (by id) that can apply to a problem whose facts define ``names``."""
-    return frozenset(id(stm) for stm in _guarded(library, motions).live(names | _DRIVER_FACTS))
+    """The statements (by position in :func:`_reach`) that can apply to a problem whose instructions ask for ``motions``
+    and whose facts define ``names``: a rule guarded by a main motion that none of them asks for
+    is left out (a stage of a long recipe grounds a few of the library's units, not all of them),
+    and so is every statement whose body needs a predicate that nothing defines."""
+    guards = (None,) * len(_timing_ast()) + tuple(guard for _, guard in _parsed(library))
+    return _reach(library).live(names | _DRIVER_FACTS,
+                                excluded=lambda k: guards[k] is not None and guards[k] not in motions)
 
 
 def _program_ast(library: UnitLibrary, facts: Sequence[str]) -> tuple[tuple[clingo.ast.AST, ...],
@@ -98,8 +102,10 @@ def _program_ast(library: UnitLibrary, facts: Sequence[str]) -> tuple[tuple[clin
     that a problem with these facts needs: the rules of motions it does not ask for, and every
     statement whose body needs a predicate nothing defines, are left out (:mod:`reasoner.liveness`)."""
     live = _live(library, motions_in(facts), fact_names(facts))
-    timing = tuple(stm for stm in _timing_ast() if id(stm) in live)
-    return timing, tuple(stm for stm, _ in _parsed(library) if id(stm) in live)
+    statements = _reach(library).statements
+    first = len(_timing_ast())
+    return (tuple(statements[k] for k in range(first) if k in live),
+            tuple(statements[k] for k in range(first, len(statements)) if k in live))
 
 
 _MOTION = re.compile(r"^instruction\((?:.*),\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.\s*$")
@@ -132,6 +138,9 @@ class Search:
         self.started = time.monotonic()
         self.solves = 0
         self.bounds: set[int] = set()
+        self._check_symbols: dict[str, list[clingo.Symbol]] = {}
+        self._free: set[str] = set()  # the kinds of check/1 externals left free (assumed, not required)
+        self._pending: list[tuple[str, list[clingo.Symbol]]] = []  # parts to ground with the next steps
         self.trace = bool(os.environ.get("SOUS_TRACE_SOLVER"))
 
     # -- time ---------------------------------------------------------------------------
@@ -146,7 +155,8 @@ class Search:
         self.actions = actions
         keys = "".join(f"key({a},{k})." for k, a in enumerate(actions))
         self.ctl.add("keys", [], keys)
-        self.ctl.ground([("keys", [])])
+        # only steps read the keys: they are grounded with the first steps (a ground call less)
+        self._pending = [("keys", [])]
         self.theory.prepare(self.ctl)
 
     def add_step(self, count: int = 1) -> None:
@@ -156,7 +166,7 @@ class Search:
             return
         if self.horizon > 0:
             self.ctl.assign_external(clingo.Function("query", [clingo.Number(self.horizon)]), False)
-        parts = []
+        parts, self._pending = self._pending, []
         for _ in range(count):
             self.horizon += 1
             t = clingo.Number(self.horizon)
@@ -175,13 +185,21 @@ class Search:
             self.ctl.assign_external(clingo.Function("bounded", [clingo.Number(bound)]), True)
 
     # -- solving ------------------------------------------------------------------------
+    def _checks(self, kind: str) -> list[clingo.Symbol]:
+        """The check/1 externals of one kind (all of them are declared in ``base``)."""
+        if kind not in self._check_symbols:
+            kinds = {"filled": ("filled", "distinct")}.get(kind, (kind,))
+            self._check_symbols[kind] = [a.symbol for a in self.ctl.symbolic_atoms.by_signature("check", 1)
+                                         if a.symbol.arguments[0].name in kinds]
+        return self._check_symbols[kind]
+
     def assumptions(self, kind: str) -> list[tuple[clingo.Symbol, bool]]:
         """The check/1 externals of one kind, left free so that assuming them can yield a core."""
-        kinds = {"filled": ("filled", "distinct")}.get(kind, (kind,))
-        found = [a.symbol for a in self.ctl.symbolic_atoms.by_signature("check", 1)
-                 if a.symbol.arguments[0].name in kinds]
-        for symbol in found:
-            self.ctl.assign_external(symbol, None)
+        found = self._checks(kind)
+        if kind not in self._free:
+            for symbol in found:
+                self.ctl.assign_external(symbol, None)
+            self._free.add(kind)
         return [(symbol, True) for symbol in found]
 
     def full_atoms(self, shown: list[clingo.Symbol]) -> list[clingo.Symbol]:
@@ -208,8 +226,9 @@ class Search:
 
     def settle(self, kind: str) -> None:
         """From now on require the check/1 externals of one kind (they were assumptions so far)."""
-        for symbol, _ in self.assumptions(kind):
+        for symbol in self._checks(kind):
             self.ctl.assign_external(symbol, True)
+        self._free.discard(kind)
 
     def minimal_core(self, core: list[clingo.Symbol]) -> list[clingo.Symbol]:
         """Drop assumptions from an unsatisfiable core while it stays unsatisfiable (a minimal core:

@@ -15,7 +15,8 @@ def _statements(text: str) -> list[clingo.ast.AST]:
 
 
 def _live(text: str, given: set[str]) -> list[str]:
-    return [str(s) for s in Reach(_statements(text)).live(given)]
+    reach = Reach(_statements(text))
+    return [str(reach.statements[k]) for k in sorted(reach.live(given))]
 
 
 def test_a_rule_whose_body_needs_an_undefined_predicate_is_dead_and_so_is_what_only_it_defines():
