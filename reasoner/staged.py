@@ -91,6 +91,7 @@ class Relevance:
         of other roles before the unit (pour's source, mix's bowl: ``pre(I,on(object,target))``):
         its candidates and, per role it must hold, that role's candidates.
     initial: the fluents about each object before the first step (at, state and the derived ones).
+    homes: where the scene put each object (``origin/2``), where a release puts it back.
     """
 
     objects: frozenset[clingo.Symbol]
@@ -98,6 +99,7 @@ class Relevance:
     initial: dict[clingo.Symbol, frozenset[clingo.Symbol]]
     containers: dict[clingo.Symbol, tuple[tuple[frozenset[clingo.Symbol], tuple[frozenset[clingo.Symbol], ...]],
                                           ...]] = field(default_factory=dict)
+    homes: dict[clingo.Symbol, clingo.Symbol] = field(default_factory=dict)
 
     @staticmethod
     def of(ctl: clingo.Control) -> Relevance:
@@ -133,9 +135,10 @@ class Relevance:
             if (t.number == 0 and a.is_fact and fluent.name in _CARRIED and fluent.arguments
                     and fluent.arguments[0] in objects):
                 initial.setdefault(fluent.arguments[0], set()).add(fluent)
+        homes = {a.symbol.arguments[0]: a.symbol.arguments[1] for a in atoms.by_signature("origin", 2)}
         return Relevance(objects, {k: frozenset(v) for k, v in of_instruction.items()},
                          {k: frozenset(v) for k, v in initial.items()},
-                         {k: tuple(v) for k, v in containers.items()})
+                         {k: tuple(v) for k, v in containers.items()}, homes)
 
     def touches(self, i: clingo.Symbol) -> set[clingo.Symbol]:
         """Every object instruction i can use."""
@@ -205,9 +208,11 @@ class _Facts:
 
 
 def _closure(seed: set[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.Symbol]],
-             hands: set[clingo.Symbol]) -> set[clingo.Symbol]:
+             hands: set[clingo.Symbol], homes: dict[clingo.Symbol, clingo.Symbol]) -> set[clingo.Symbol]:
     """The stage's objects: those its instructions can use, what lies on or in them and what they
-    lie on or in (moving one moves or frees the other), and whatever a hand holds."""
+    lie on or in (moving one moves or frees the other), whatever a hand holds, and the object each
+    of them came from (``homes``: a released tool goes back where the scene had it, the box
+    the foil came out of)."""
     on: dict[clingo.Symbol, clingo.Symbol] = {}
     for obj, found in fluents.items():
         for f in found:
@@ -217,6 +222,11 @@ def _closure(seed: set[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.S
     changed = True
     while changed:
         changed = False
+        for obj in list(keep):
+            home = homes.get(obj)
+            if home is not None and home in fluents and home not in keep:
+                keep.add(home)
+                changed = True
         for obj, x in on.items():
             if obj in keep and x in fluents and x not in keep:
                 keep.add(x)
@@ -295,14 +305,14 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 open_ids.add(i)
             touched |= objects
         where = {o: f.arguments[1] for o, found in fluents.items() for f in found if f.name == "at"}
-        keep = _closure(relevance.seed(ids, where), fluents, hands)
+        keep = _closure(relevance.seed(ids, where), fluents, hands, relevance.homes)
         implied_facts, implied_ids = [], []
         for i in ids:
             facts_i, ids_i = _implied_within(implied.get(i, []), keep, {} if i in open_ids else where)
             implied_facts += facts_i
             implied_ids += ids_i
         ids += implied_ids
-        keep = _closure(relevance.seed(ids, where), fluents, hands)
+        keep = _closure(relevance.seed(ids, where), fluents, hands, relevance.homes)
         # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
         state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
                  if f.name in ("at", "state", "prepared")]

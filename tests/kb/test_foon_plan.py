@@ -425,3 +425,17 @@ def test_a_unit_the_text_asks_for_is_not_counted_again_as_a_landmark() -> None:
     plan = plan_foon(_graph("0081-roux_recipe.txt"), hands=2, options=SolveOptions(time_limit=10))
     assert plan.lower_bound <= plan.makespan
     assert plan.optimal and plan.makespan == plan.lower_bound == 36
+
+
+def test_stages_of_three_instructions_release_a_tool_into_the_box_it_came_from() -> None:
+    """FOON-111 0047 with time for stages of three instructions: the stage that wraps, cooks and
+    unwraps the beans starts with the foil in a hand; releasing it puts it back into its box,
+    which the stage must know although no instruction of it names the box."""
+    from reasoner.foon_plan import plan_foon
+
+    graph = _graph("0047-seasoned_green_beans.txt")
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=2.5))
+    assert len(plan.main_units) >= len(translate(graph).instructions)
+    assert not [node.name for node in plan.final if node.place.endswith("_hand")]
+    released = [u for u in plan.units if u.motion.motion == "Release" and u.inputs[0].name == "aluminium_foil"]
+    assert released and released[0].outputs[0].place == "box"

@@ -33,8 +33,28 @@ def test_a_stage_knows_what_lies_on_or_in_its_objects_what_they_lie_on_and_what_
         clingo.Function("knife"): {at("at", [clingo.Function("knife"), clingo.Function("left")])},
         clingo.Function("pot"): {at("at", [clingo.Function("pot"), clingo.Function("stove")])},
     }
-    kept = _closure(set(_symbols("bowl")), fluents, set(_symbols("left", "right")))
+    kept = _closure(set(_symbols("bowl")), fluents, set(_symbols("left", "right")), {})
     assert kept == set(_symbols("rice", "bowl", "tray", "knife"))
+
+
+def test_a_stage_knows_where_a_held_tool_goes_back_to() -> None:
+    """FOON-111 0047: the foil a hand still holds from the stage before goes back into its box
+    when released; a stage that did not know the box could never free that hand."""
+    at = clingo.Function
+    fluents = {
+        clingo.Function("foil"): {at("at", [clingo.Function("foil"), clingo.Function("left")])},
+        clingo.Function("box"): {at("at", [clingo.Function("box"), clingo.Function("shelf")])},
+        clingo.Function("shelf"): {at("at", [clingo.Function("shelf"), clingo.Function("left_storage")])},
+        clingo.Function("bean"): {at("at", [clingo.Function("bean"), clingo.Function("plate")])},
+        clingo.Function("plate"): {at("at", [clingo.Function("plate"), clingo.Function("work_space")])},
+    }
+    homes = {clingo.Function("foil"): clingo.Function("box"), clingo.Function("bean"): clingo.Function("plate")}
+    kept = _closure(set(_symbols("bean")), fluents, set(_symbols("left", "right")), homes)
+    assert kept == set(_symbols("foil", "box", "shelf", "bean", "plate"))
+    # no object in the hand: the box is nobody's home in the stage
+    fluents[clingo.Function("foil")] = {at("at", [clingo.Function("foil"), clingo.Function("box")])}
+    kept = _closure(set(_symbols("bean")), fluents, set(_symbols("left", "right")), homes)
+    assert kept == set(_symbols("bean", "plate"))
 
 
 def _at(obj: str, where: str) -> clingo.Symbol:
