@@ -62,6 +62,8 @@ class Solution:
 
 _IMPROVE_UP_TO = 40
 """The longest stage-by-stage plan (in units) that the full search is asked to improve."""
+_IMPROVE_AFTER = 2.0
+"""The least time (s) left after the stages for the full search to be asked to improve on them."""
 
 
 def _first_plan(search: Search, max_steps: int, budget: float, fewest_possible: int,
@@ -215,17 +217,22 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         core = search.minimal_core(core)
         raise PlanningError(explain(core, "done", search.ctl) + f" (searched plans of up to {max_steps} units)")
     if best is None:
-        # the stages run whatever is left: each stage takes at least a second rather than fail
+        # the stages run in half the time left when the full search can use the other half to
+        # improve on them (see below), else in all of it but what reading the plan back takes;
+        # a stage takes the time its first plan needs even past the limit, rather than fail
         left = options.time_limit - (time.monotonic() - started)
-        stages = _from_stages(library, facts, implied, instructions, options, explain, budget=max(left * 0.5, 0.0),
+        reserve = min(1.0, options.time_limit / 10)
+        budget = left * 0.5 if left * 0.5 - reserve > _IMPROVE_AFTER else left - reserve
+        stages = _from_stages(library, facts, implied, instructions, options, explain, budget=max(budget, 0.0),
                               full=search.ctl)
         units_proven, strategy = False, "stages"
         key = {str(a): k for k, a in enumerate(search.actions)}
         # reading the plan back out of the full program takes time too: keep some for it
-        left = options.time_limit - (time.monotonic() - started) - min(1.0, options.time_limit / 10)
+        left = options.time_limit - (time.monotonic() - started) - reserve
         improved = None
         # grounding the full program for a long plan costs more than the search can win back
-        if left > 2.0 and len(stages.sequence) <= _IMPROVE_UP_TO and all(str(a) in key for a in stages.sequence):
+        if (left > _IMPROVE_AFTER and len(stages.sequence) <= _IMPROVE_UP_TO
+                and all(str(a) in key for a in stages.sequence)):
             improved = _improve_stages(library, facts, stages, key, options, left)
         def staged_solution() -> Solution:
             span = stages.makespan

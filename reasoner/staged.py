@@ -265,6 +265,11 @@ def _changes(relevance: Relevance, fluents: dict[clingo.Symbol, set[clingo.Symbo
     return "; ".join(now) or "nothing about its objects"
 
 
+def _time_to_improve(until: float, search: Search) -> float:
+    """Seconds a stage has left to improve its plan: until its share of the time limit ends."""
+    return min(until - time.monotonic(), search.remaining())
+
+
 def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequence[InstructionFacts],
                    implied: dict[clingo.Symbol, list[str]], relevance: Relevance, *,
                    time_limit: float, hands_free_at_end: bool,
@@ -291,8 +296,13 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         position += 1
         group = groups[position]
         last = position == len(groups) - 1
-        left = time_limit - (time.monotonic() - started)
-        budget = max(1.0, left / (len(groups) - position))
+        stage_started = time.monotonic()
+        left = time_limit - (stage_started - started)
+        # a stage improves its first plan within its share of the time left; its first plan it
+        # finds whatever the time (it must not fail for want of a second)
+        share = left / (len(groups) - position)
+        improve_until = stage_started + share
+        budget = max(1.0, share)
         # the objects of the text's instructions first; then the implied units over those objects
         # (one that puts an object where it lies is left out, unless an earlier instruction of the
         # stage may move that object: its instructions stay open)
@@ -374,20 +384,20 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         # the first plan is often the best: one refutation just below it settles the stage
         low, span = _stage_floor(search.ctl, group, ready), _stage_end(atoms, ready)
         probe = True
-        while low < span and search.remaining() > 0:
+        while low < span and _time_to_improve(improve_until, search) > 0:
             middle = span - 1 if probe else (low + span) // 2
             probe = False
             search.set_bound(middle)
-            status, better, _ = search.solve()
+            status, better, _ = search.solve(budget=_time_to_improve(improve_until, search))
             if status == "sat" and better is not None:
                 atoms, span = better, _stage_end(better, ready)
             elif status == "unsat":
                 low = middle + 1
             else:
                 break
-        if search.remaining() > 0:
+        if _time_to_improve(improve_until, search) > 0:
             search.set_bound(span)
-            _, better, _ = search.solve(optimise=True)
+            _, better, _ = search.solve(optimise=True, budget=_time_to_improve(improve_until, search))
             if better is not None and _stage_end(better, ready) <= span:
                 atoms = better
         steps, times = schedule(atoms, ready)
