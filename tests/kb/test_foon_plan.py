@@ -439,3 +439,21 @@ def test_stages_of_three_instructions_release_a_tool_into_the_box_it_came_from()
     assert not [node.name for node in plan.final if node.place.endswith("_hand")]
     released = [u for u in plan.units if u.motion.motion == "Release" and u.inputs[0].name == "aluminium_foil"]
     assert released and released[0].outputs[0].place == "box"
+
+
+def test_a_long_recipe_past_its_time_limit_still_gets_a_whole_plan_built_stage_by_stage() -> None:
+    """Far too little time for 21 instructions: every stage still finds its first plan (it only
+    skips improving it), so the plan is whole, valid and said not to be optimal."""
+    from reasoner.foon_plan import plan_foon
+
+    graph = _graph("0031-easy_pancakes.txt")
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=0.05))
+    texts = {u.source for u in plan.main_units if u.source is not None}
+    assert len(texts) == len(translate(graph).instructions)
+    assert not plan.optimal and plan.stats["strategy"] == "stages"
+    assert plan.lower_bound <= plan.makespan
+    assert not [node.name for node in plan.final if node.place.endswith("_hand")]
+    for unit in plan.units:  # one hand never does two things at once
+        overlapping = [v for v in plan.units if v is not unit and v.hand == unit.hand
+                       and v.start < unit.end and unit.start < v.end]
+        assert not overlapping, (unit.id, [v.id for v in overlapping])
