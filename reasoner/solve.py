@@ -283,14 +283,16 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
 
     # 3. fewest units and least hand cost at that makespan.  When the least number of units was
     #    proven in step 2 and the best plan has it, the plan is optimal whatever the hand costs;
-    #    the costs are then only improved for as long as a quarter of the time limit allows.
+    #    the costs are then only improved for as long as a quarter of the time limit allows;
+    #    otherwise the optimisation is what can still prove the plan optimal, and it has all the time left.
     def units(atoms: list[clingo.Symbol]) -> int:
         return sum(1 for s in atoms if s.name == "occ")
 
     fewest = min_units is not None and units(best) == min_units
     if search.remaining() > 0:
         search.set_bound(best_span)
-        status, atoms, _ = search.solve(optimise=True, budget=min(search.remaining(), options.time_limit / 4))
+        budget = min(search.remaining(), options.time_limit / 4) if fewest or not proven else search.remaining()
+        status, atoms, _ = search.solve(optimise=True, budget=budget)
         if atoms is not None and makespan_of(atoms) <= best_span and units(atoms) <= units(best):
             best = atoms
             best_horizon = search.horizon
