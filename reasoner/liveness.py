@@ -1,12 +1,13 @@
 """Which statements of a program can ever apply, given the predicates its facts define.
 
 Clingo spends some 20 microseconds on every non-ground statement of a ground call, whether or
-not the statement can fire: a stage of a long recipe (seed 000, Fig. 9: one main motion at a
-time) grounds the whole planning encoding and unit library for a handful of facts, and most of
-its grounding time goes to statements whose bodies need a predicate that nothing defines there
-(the rules of a motion the stage does not ask for, pronouns when the text has none, hints when
-there is no earlier plan).  This module finds those statements from the parsed program, so that
-the driver does not add them.
+not the statement can fire (measured: 600 rules over predicates without facts, 12 ms).  A stage
+of a long recipe (seed 000, Fig. 9: one main motion at a time) grounds the whole planning
+encoding and unit library for a handful of facts, and some of its statements have bodies that
+need a predicate nothing defines there (the rules of a motion the stage does not ask for,
+pronouns when the text has none, hints when there is no earlier plan: about one statement in
+ten).  This module finds those statements from the parsed program, so that the driver does not
+add them.
 
 The analysis is a forward closure over predicate names: a statement is live when every atom of
 its positive body (plain literals, not conditions, aggregates or negated literals, which can hold

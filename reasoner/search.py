@@ -160,8 +160,8 @@ class Search:
         self.theory.prepare(self.ctl)
 
     def add_step(self, count: int = 1) -> None:
-        """Ground ``count`` more steps, in one call (each ground call costs a few milliseconds of its
-        own), and query the plan at the new horizon."""
+        """Ground ``count`` more steps in one call (two steps of a stage ground in about half the
+        time together as one after the other), and query the plan at the new horizon."""
         if count < 1:
             return
         if self.horizon > 0:

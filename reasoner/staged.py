@@ -332,8 +332,8 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         search = Search(library, list(dict.fromkeys(facts)), time_limit=budget,
                         hands_free_at_end=last and hands_free_at_end)
         search.ground_base()
-        # the full problem's roles could all be filled (solve.py checked), and a stage keeps every
-        # object its roles can take: the check is made again only when the stage has no plan
+        # the full problem's roles could all be filled (solve.py checked), and a stage keeps a
+        # candidate of every role (Relevance.seed): the check is made again only when it has no plan
         search.settle("filled")
         atoms = None
         extended = False
