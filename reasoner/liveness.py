@@ -24,7 +24,7 @@ import clingo
 import clingo.ast
 from clingo.ast import ASTType, Sign
 
-__all__ = ["Reach", "fact_names"]
+__all__ = ["Reach", "defined_names", "fact_names"]
 
 _WITH_BODY = (ASTType.Rule, ASTType.External, ASTType.ShowTerm, ASTType.Minimize, ASTType.Heuristic)
 
@@ -39,7 +39,7 @@ def _name(atom: clingo.ast.AST) -> str | None:
     return None
 
 
-def _defined(stm: clingo.ast.AST) -> frozenset[str] | None:
+def defined_names(stm: clingo.ast.AST) -> frozenset[str] | None:
     """The names a statement's head can make true; None when they cannot be told (then every
     name counts as defined)."""
     if stm.ast_type == ASTType.External:
@@ -89,7 +89,7 @@ class Reach:
     def __init__(self, statements: Sequence[clingo.ast.AST]) -> None:
         self.statements = tuple(statements)
         self.needed = tuple(_needed(s) for s in self.statements)
-        self.defined = tuple(_defined(s) for s in self.statements)
+        self.defined = tuple(defined_names(s) for s in self.statements)
 
     def live(self, given: Iterable[str], excluded: Callable[[int], bool] = lambda k: False) -> frozenset[int]:
         """The positions of the statements that can apply when the facts define the predicate

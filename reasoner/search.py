@@ -8,6 +8,7 @@ checks are added as program parts.  Clingo symbols stay inside the reasoner.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import os
 import re
@@ -20,7 +21,7 @@ import clingo.ast
 from clingodl import ClingoDLTheory
 
 from reasoner.library import UnitLibrary, head_name
-from reasoner.liveness import Reach, fact_names
+from reasoner.liveness import Reach, defined_names, fact_names
 
 __all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
@@ -37,40 +38,84 @@ def _timing_ast() -> tuple[clingo.ast.AST, ...]:
     return tuple(statements)
 
 
+@dataclasses.dataclass(frozen=True)
+class _Guard:
+    """The main motions a rule of a unit file can only apply to: its body holds ``instruction(I,m)``
+    for a constant m, or ``instruction(I,M), table(M)`` for a table of motions given as facts in
+    the program (``foon_process_motion(open).``); ``table`` names that predicate."""
+
+    motions: frozenset[str]
+    table: str | None = None
+
+
 @functools.lru_cache(maxsize=8)
-def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, str | None], ...]:
+def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, _Guard | None], ...]:
     """The planning encoding and the unit library, parsed once per library (a stage-by-stage plan
     builds a Control per stage; adding parsed statements is three times faster than parsing),
-    each statement with the main motion that guards it (see :func:`_guard`)."""
+    each statement with the main motions that guard it (see :func:`_guard`)."""
     statements: list[clingo.ast.AST] = []
     clingo.ast.parse_string(_encoding("planning.lp"), statements.append)
     for _, text in library.program():
         clingo.ast.parse_string(text, statements.append)
+    statements = [stm for stm in statements if stm.ast_type != clingo.ast.ASTType.Comment]
     # a guard is only sound while no rule derives instructions: then the facts name them all
-    derives_instructions = any(head_name(stm) == "instruction" for stm in statements
-                               if stm.ast_type == clingo.ast.ASTType.Rule)
-    return tuple((stm, None if derives_instructions else _guard(stm)) for stm in statements
-                 if stm.ast_type != clingo.ast.ASTType.Comment)
+    if any(head_name(stm) == "instruction" for stm in statements if stm.ast_type == clingo.ast.ASTType.Rule):
+        return tuple((stm, None) for stm in statements)
+    tables = _motion_tables(statements)
+    return tuple((stm, _guard(stm, tables)) for stm in statements)
 
 
-def _guard(stm: clingo.ast.AST) -> str | None:
-    """The main motion M of a rule whose body holds ``instruction(I,M)`` for a constant M: the rule
-    of a unit file that only applies to instructions of that motion (``pre(I,held(tool)) :-
-    instruction(I,cut).``)."""
+def _constant(term: clingo.ast.AST) -> str | None:
+    if term.ast_type == clingo.ast.ASTType.SymbolicTerm:
+        value = term.symbol
+        if value.type == clingo.SymbolType.Function and not value.arguments:
+            return value.name
+    return None
+
+
+def _motion_tables(statements: Sequence[clingo.ast.AST]) -> dict[str, frozenset[str]]:
+    """Unary predicates that only facts of the program define, with their constants."""
+    tables: dict[str, set[str]] = {}
+    other: set[str] = set()
+    for stm in statements:
+        defined = defined_names(stm)
+        if defined is None:  # a head that cannot be told could define any table
+            return {}
+        name = head_name(stm) if stm.ast_type == clingo.ast.ASTType.Rule else None
+        if name is None:
+            other |= defined
+            continue
+        term = stm.head.atom.symbol
+        arguments = getattr(term, "arguments", [])
+        value = _constant(arguments[0]) if len(arguments) == 1 else None
+        if stm.body or value is None:
+            other.add(name)
+        else:
+            tables.setdefault(name, set()).add(value)
+    return {name: frozenset(found) for name, found in tables.items() if name not in other}
+
+
+def _guard(stm: clingo.ast.AST, tables: dict[str, frozenset[str]]) -> _Guard | None:
+    """The main motions a rule only applies to, when its body says so (``pre(I,held(tool)) :-
+    instruction(I,cut).``, ``foon_process(I) :- instruction(I,M), foon_process_motion(M).``)."""
     if stm.ast_type != clingo.ast.ASTType.Rule:
         return None
-    for literal in stm.body:
-        if literal.ast_type != clingo.ast.ASTType.Literal or literal.sign != clingo.ast.Sign.NoSign:
+    positive = [literal.atom.symbol for literal in stm.body
+                if literal.ast_type == clingo.ast.ASTType.Literal and literal.sign == clingo.ast.Sign.NoSign
+                and literal.atom.ast_type == clingo.ast.ASTType.SymbolicAtom
+                and literal.atom.symbol.ast_type == clingo.ast.ASTType.Function]
+    for term in positive:
+        if term.name != "instruction" or len(term.arguments) != 2:
             continue
-        atom = literal.atom
-        if atom.ast_type != clingo.ast.ASTType.SymbolicAtom:
-            continue
-        term = atom.symbol
-        if (term.ast_type == clingo.ast.ASTType.Function and term.name == "instruction"
-                and len(term.arguments) == 2 and term.arguments[1].ast_type == clingo.ast.ASTType.SymbolicTerm):
-            motion = term.arguments[1].symbol
-            if motion.type == clingo.SymbolType.Function and not motion.arguments:
-                return motion.name
+        motion = term.arguments[1]
+        if (name := _constant(motion)) is not None:
+            return _Guard(frozenset((name,)))
+        if motion.ast_type == clingo.ast.ASTType.Variable:
+            for other in positive:
+                if (other.name in tables and len(other.arguments) == 1
+                        and other.arguments[0].ast_type == clingo.ast.ASTType.Variable
+                        and other.arguments[0].name == motion.name):
+                    return _Guard(tables[other.name], other.name)
     return None
 
 
@@ -92,8 +137,13 @@ def _live(library: UnitLibrary, motions: frozenset[str], names: frozenset[str]) 
     is left out (a stage of a long recipe grounds a few of the library's units, not all of them),
     and so is every statement whose body needs a predicate that nothing defines."""
     guards = (None,) * len(_timing_ast()) + tuple(guard for _, guard in _parsed(library))
-    return _reach(library).live(names | _DRIVER_FACTS,
-                                excluded=lambda k: guards[k] is not None and guards[k] not in motions)
+
+    def excluded(k: int) -> bool:
+        # a table the problem's facts add to is not the program's alone: no guard then
+        guard = guards[k]
+        return guard is not None and not guard.motions & motions and guard.table not in names
+
+    return _reach(library).live(names | _DRIVER_FACTS, excluded=excluded)
 
 
 def _program_ast(library: UnitLibrary, facts: Sequence[str]) -> tuple[tuple[clingo.ast.AST, ...],

@@ -66,3 +66,24 @@ def test_planning_keeps_the_rules_of_pronouns_only_when_the_text_has_one():
     with_pronoun = {str(s) for s in _program_ast(library, base + ["same_object(1,object,0,object)."])[1]}
     pronoun_rule = "role(I,R,O) :- same_object(I,R,J,R2); role(J,R2,O)."
     assert pronoun_rule in with_pronoun and pronoun_rule not in without
+
+
+def test_a_unit_that_names_its_motions_in_a_table_is_left_out_for_other_motions():
+    """FOON's process units apply to the motions of a fact table (foon_process_motion/1): a
+    problem that asks for none of them grounds none of their rules."""
+    from kb.foon import foon_unit_dir
+    from reasoner.library import load_library
+    from reasoner.search import _program_ast
+
+    library = load_library([foon_unit_dir()])
+    base = ["text(0).", "object(jar).", "hand(left).", "hands(1).", "mention(0,tool,knife)."]
+    rule = "foon_process(I) :- instruction(I,M); foon_process_motion(M)."
+    users = "pre(I,held(tool)) :- foon_process(I); mention(I,tool,_)."
+    pouring = {str(s) for s in _program_ast(library, base + ["instruction(0,pour)."])[1]}
+    opening = {str(s) for s in _program_ast(library, base + ["instruction(0,open)."])[1]}
+    assert rule in opening and users in opening
+    assert rule not in pouring and users not in pouring
+    # a problem whose facts add to the table may ask for any motion through it
+    extended = {str(s) for s in _program_ast(library, base + ["instruction(0,pour).",
+                                                              "foon_process_motion(pour)."])[1]}
+    assert rule in extended
