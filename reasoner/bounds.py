@@ -14,26 +14,28 @@ from collections import defaultdict
 
 import clingo
 
+from reasoner.search import GroundAtoms
+
 __all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
 
 _INF = float("inf")
 
 
-def temporal_lower_bound(ctl: clingo.Control) -> int:
+def temporal_lower_bound(ground: GroundAtoms) -> int:
     """The earliest time every text instruction can be done in the relaxed problem (seconds).
 
     Preconditions of a main unit that depend on a role the solver still has to choose are
     dropped (their atoms are not facts), which keeps the bound admissible.
     """
-    earliest, _, texts = relaxed_times(ctl)
+    earliest, _, texts = relaxed_times(ground)
     bound = max((earliest(clingo.Function("done", [i])) for i in texts), default=0)
     return 0 if bound == _INF else int(bound)
 
 
-def unreachable_inputs(ctl: clingo.Control, index: clingo.Symbol) -> list[clingo.Symbol]:
+def unreachable_inputs(ground: GroundAtoms, index: clingo.Symbol) -> list[clingo.Symbol]:
     """Input nodes of a text instruction's unit that no sequence of units can ever make true
     (even ignoring hands and time): why the instruction cannot be carried out."""
-    earliest, pre, _ = relaxed_times(ctl)
+    earliest, pre, _ = relaxed_times(ground)
     missing = []
     for action, fluents in pre.items():
         if action.type == clingo.SymbolType.Function and action.name == "main" and action.arguments[0] == index:
@@ -46,42 +48,36 @@ def _key(fluent: clingo.Symbol) -> tuple[str, ...]:
     return (fluent.name, *(str(x) for x in fluent.arguments))
 
 
-def relaxed_times(ctl: clingo.Control):
+def relaxed_times(ground: GroundAtoms):
     """Earliest time of every fluent in the relaxed problem: (earliest(fluent), pre, text ids)."""
-    atoms = ctl.symbolic_atoms
     pre: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
     add: dict[clingo.Symbol, list[tuple[str, ...]]] = defaultdict(list)
     duration: dict[clingo.Symbol, int] = {}
-    for a in atoms.by_signature("action", 1):
-        pre.setdefault(a.symbol.arguments[0], [])
+    for action in ground.first("action", 1):
+        pre.setdefault(action, [])
     actions = set(pre)
-    for a in atoms.by_signature("pre", 2):
-        action, fluent = a.symbol.arguments
-        if action not in actions or (action.name == "main" and not a.is_fact):
+    for (action, fluent), fact in ground("pre", 2):
+        if action not in actions or (action.name == "main" and not fact):
             continue
         pre[action].append(fluent)
-    for a in atoms.by_signature("add", 2):
-        add[a.symbol.arguments[0]].append(_key(a.symbol.arguments[1]))
-    for a in atoms.by_signature("duration", 2):
-        action, d = a.symbol.arguments
+    for (action, fluent), _ in ground("add", 2):
+        add[action].append(_key(fluent))
+    for (action, d), _ in ground("duration", 2):
         if action.type == clingo.SymbolType.Function and d.type == clingo.SymbolType.Number:
             duration[action] = d.number
     main_of = {}
     units_of: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-    for a in atoms.by_signature("main_of", 2):
-        action, index = a.symbol.arguments
+    for (action, index), _ in ground("main_of", 2):
         main_of[action] = index
         units_of[index].append(action)
-    for a in atoms.by_signature("after", 2):
-        if a.is_fact:
-            before, later = a.symbol.arguments
-            for action in units_of.get(later, ()):
-                pre[action].append(clingo.Function("done", [before]))
+    for before, later in ground.facts("after", 2):
+        for action in units_of.get(later, ()):
+            pre[action].append(clingo.Function("done", [before]))
     place_type: dict[str, set[str]] = defaultdict(set)
-    for a in atoms.by_signature("place_type", 2):
-        place_type[str(a.symbol.arguments[0])].add(str(a.symbol.arguments[1]))
-    objects = {str(a.symbol.arguments[0]) for a in atoms.by_signature("object", 1)}
-    texts = [a.symbol.arguments[0] for a in atoms.by_signature("text", 1)]
+    for (place, kind), _ in ground("place_type", 2):
+        place_type[str(place)].add(str(kind))
+    objects = {str(o) for o in ground.first("object", 1)}
+    texts = ground.first("text", 1)
     needs = {action: [_key(f) for f in fluents] for action, fluents in pre.items()}
     effects = {action: add.get(action, []) + ([("done", str(main_of[action]))] if action in main_of else [])
                for action in actions}
@@ -97,8 +93,8 @@ def relaxed_times(ctl: clingo.Control):
             at[key[1]][key[2]] = t
         return True
 
-    for a in atoms.by_signature("init", 1):
-        reach(_key(a.symbol.arguments[0]), 0)
+    for fluent in ground.first("init", 1):
+        reach(_key(fluent), 0)
 
     memo: dict[tuple[str, ...], float] = {}  # derived fluents of this pass of the fixpoint
 
@@ -155,48 +151,37 @@ class Landmarks:
     """What every plan must contain, read off the grounded program: the text's units, and for
     each input node of theirs that does not hold at first, the units that can make it true."""
 
-    def __init__(self, ctl: clingo.Control) -> None:
-        atoms = ctl.symbolic_atoms
-        actions = {a.symbol.arguments[0] for a in atoms.by_signature("action", 1)}
+    def __init__(self, ground: GroundAtoms) -> None:
+        actions = set(ground.first("action", 1))
         self.duration: dict[clingo.Symbol, int] = {}
-        for a in atoms.by_signature("duration", 2):
-            action, seconds = a.symbol.arguments
+        for (action, seconds), _ in ground("duration", 2):
             if action in actions:
                 self.duration[action] = seconds.number
         self.uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for a in atoms.by_signature("uses", 2):
-            action, obj = a.symbol.arguments
+        for (action, obj), _ in ground("uses", 2):
             if action in actions:
                 self.uses[action].add(str(obj))
         self.adders: dict[str, set[clingo.Symbol]] = defaultdict(set)
-        for a in atoms.by_signature("add", 2):
-            action, fluent = a.symbol.arguments
+        for (action, fluent), _ in ground("add", 2):
             if action in actions:
                 self.adders[str(fluent)].add(action)
-        self.initial = {str(a.symbol.arguments[0]) for a in atoms.by_signature("init", 1)}
+        self.initial = {str(f) for f in ground.first("init", 1)}
         self.place_type: dict[str, set[str]] = defaultdict(set)
-        for a in atoms.by_signature("place_type", 2):
-            place, kind = a.symbol.arguments
+        for (place, kind), _ in ground("place_type", 2):
             self.place_type[str(place)].add(str(kind))
-        hands = {str(a.symbol.arguments[0]) for a in atoms.by_signature("hand", 1)}
-        self.texts = {a.symbol.arguments[0] for a in atoms.by_signature("text", 1)}
+        hands = {str(h) for h in ground.first("hand", 1)}
+        self.texts = set(ground.first("text", 1))
         self.roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for a in atoms.by_signature("role", 3):
-            if a.is_fact:
-                index, _, obj = a.symbol.arguments
-                self.roles[index].add(str(obj))
-        self.after = {tuple(a.symbol.arguments) for a in atoms.by_signature("after", 2) if a.is_fact}
+        for index, _, obj in ground.facts("role", 3):
+            self.roles[index].add(str(obj))
+        self.after = set(ground.facts("after", 2))
         self.variants: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-        for a in atoms.by_signature("main_of", 2):
-            action, index = a.symbol.arguments
+        for (action, index), _ in ground("main_of", 2):
             if index in self.texts:
                 self.variants[index].append(action)
         self.pre_facts: dict[clingo.Symbol, set[str]] = defaultdict(set)
         self.held: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for a in atoms.by_signature("pre", 2):
-            if not a.is_fact:
-                continue
-            action, fluent = a.symbol.arguments
+        for action, fluent in ground.facts("pre", 2):
             if action in actions:
                 self.pre_facts[action].add(str(fluent))
                 if fluent.name == "at":
@@ -245,16 +230,15 @@ class Landmarks:
         return chosen
 
 
-def unit_lower_bound(ctl: clingo.Control, marks: Landmarks | None = None) -> int:
+def unit_lower_bound(marks: Landmarks) -> int:
     """Fewer units than this cannot make a plan: one per text instruction, one per landmark."""
-    marks = marks or Landmarks(ctl)
     needs: dict[str, set[clingo.Symbol]] = {}
     for i in marks.texts:
         needs.update(marks.needed(i))
     return len(marks.texts) + len(marks.distinct(needs, marks.duration))
 
 
-def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool, marks: Landmarks | None = None) -> int:
+def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:
     """One-object bound: the units every plan must run on one object are done one after another.
 
     For each object, the text's units that use it and, for each input node of those units that
@@ -262,7 +246,6 @@ def resource_lower_bound(ctl: clingo.Control, hands_free_at_end: bool, marks: La
     unit (a landmark, seed 000's inserted sub-unit in every plan), add up; the last of them is
     followed by what must come after it (later text units, the release of its tool).
     """
-    marks = marks or Landmarks(ctl)
     successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
     for before, later in marks.after:
         successors[before].add(later)

@@ -195,8 +195,9 @@ def _unreachable(ctl: clingo.Control, index: int) -> str:
     """Input nodes of an instruction's unit that no sequence of units can make true, in words."""
     from reasoner.bounds import unreachable_inputs
     from reasoner.extract import describe_fluent
+    from reasoner.search import GroundAtoms
 
-    return ", ".join(describe_fluent(f) for f in unreachable_inputs(ctl, clingo.Number(index)))
+    return ", ".join(describe_fluent(f) for f in unreachable_inputs(GroundAtoms(ctl), clingo.Number(index)))
 
 
 def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, robot: Robot, *,

@@ -934,103 +934,49 @@ def _without_projection(stmt: Any) -> Any:
 _ANONYMOUS = re.compile(r"(?<![A-Za-z0-9_'])_(?![A-Za-z0-9_'])")
 
 
-def _engine_slice(statements: Sequence[Any], engine: set[int]) -> list[Any]:
-    """The statements without the engine's rules whose predicate nothing reads.
+_CONSTRAINT = ("", -1, ())
 
-    A predicate is read when a rule file mentions it, a kept engine rule's body reads it, or it is
-    shown; the engine's other rules define predicates no rule and no reader sees (the answer set
-    restricted to the rest is the same, seed 002, IV.C), so they are not grounded.  Rule files are
-    kept whole.  Nothing is left out when an atom's predicate cannot be told (a pool, ...).
-    """
-    from clingo import ast
+
+def _statement_reads(stmt: Any) -> tuple[str, Any, list[Any], list[Any]]:
+    """What a statement defines and reads, as atom patterns (:func:`_pattern`; None: cannot be told):
+    (``show``, the signature, [], []) for ``#show p/n``; (``rule``, the head's pattern or None when it
+    is not a plain atom, the atoms a head that is not one holds, the atoms its body and head
+    conditions read); (``none``, ...) for a statement without atoms; else (``other``, ...)."""
     from clingo.ast import ASTType
 
-    def atoms_of(node: Any) -> list[tuple[str, int] | None]:
-        if node.ast_type in (ASTType.Literal, ASTType.ConditionalLiteral, ASTType.BodyAggregate):
-            found = _literal_atoms(node)[0]
-        else:
-            found = []
-
-            class _Atoms(ast.Transformer):
-                def visit_SymbolicAtom(self, atom: Any) -> Any:  # noqa: N802 (clingo's visitor names)
-                    found.append(_pattern(atom.symbol))
-                    return atom
-
-            _Atoms()(node)
-        return [None if p is None else p[:2] for p in found]
-
-    needed: set[tuple[str, int]] = set()
-    rules: list[tuple[tuple[str, int], list[tuple[str, int] | None]]] = []
-    engine_rule: dict[int, tuple[str, int]] = {}
-    for k, stmt in enumerate(statements):
-        mine = id(stmt) in engine
-        if stmt.ast_type == ASTType.ShowSignature:
-            needed.add((stmt.name, stmt.arity))
-        elif mine and stmt.ast_type == ASTType.Rule and stmt.head.ast_type == ASTType.Literal \
-                and stmt.head.atom.ast_type == ASTType.SymbolicAtom:
-            head = atoms_of(stmt.head)
-            if len(head) != 1 or head[0] is None:
-                return list(statements)
-            engine_rule[k] = head[0]
-            rules.append((head[0], [a for lit in stmt.body for a in atoms_of(lit)]))
-        elif stmt.ast_type == ASTType.Rule and stmt.head.ast_type == ASTType.Literal:
-            found = atoms_of(stmt.head) + [a for lit in stmt.body for a in atoms_of(lit)]
-            if None in found:
-                return list(statements)
-            needed.update(a for a in found if a is not None)
-        elif stmt.ast_type not in (ASTType.Program, ASTType.Comment):
-            found = atoms_of(stmt)
-            if None in found:
-                return list(statements)
-            needed.update(a for a in found if a is not None)
-    grown = True
-    while grown:
-        grown = False
-        for head, body in rules:
-            if head in needed:
-                for a in body:
-                    if a is None:
-                        return list(statements)
-                    if a not in needed:
-                        needed.add(a)
-                        grown = True
-    return [stmt for k, stmt in enumerate(statements) if k not in engine_rule or engine_rule[k] in needed]
-
-
-def _statement_reads(stmt: Any, simple_head: Callable[[Any], bool]) -> tuple[str, Any, list[Any]]:
-    """(``show``, the signature as a pattern, []) for ``#show p/n``; (``rule``, the head's pattern or None
-    when it is not a plain atom, the patterns its body and head conditions read); (``other``, None, [])."""
-    from clingo.ast import ASTType
-
-    if stmt.ast_type == ASTType.ShowSignature:
-        return "show", (stmt.name, stmt.arity, (None,) * stmt.arity), []
-    if stmt.ast_type != ASTType.Rule:
-        return "other", None, []
-    simple = simple_head(stmt)
-    head = _pattern(stmt.head.atom.symbol) if simple else None
+    kind = stmt.ast_type
+    if kind == ASTType.ShowSignature:
+        return "show", (stmt.name, stmt.arity, (None,) * stmt.arity), [], []
+    if kind in (ASTType.Program, ASTType.Comment, ASTType.Definition):
+        return "none", None, [], []
+    if kind != ASTType.Rule:
+        return "other", None, [], []
     found = [p for lit in stmt.body for p in _literal_atoms(lit)[0]]
-    if not simple:
-        found += _literal_atoms(stmt.head)[0]  # conditions of a choice or disjunction read
-    return "rule", head, found
+    head = stmt.head
+    if head.ast_type == ASTType.Literal and head.atom.ast_type == ASTType.SymbolicAtom:
+        return "rule", _pattern(head.atom.symbol), [], found
+    if head.ast_type == ASTType.Literal and head.atom.ast_type == ASTType.BooleanConstant:
+        return "rule", _CONSTRAINT, [], found  # an integrity constraint: defines nothing
+    held = _literal_atoms(head)[0]  # a choice, disjunction, ...: defines and reads (conditions) its atoms
+    return "rule", None, held, found + held
 
 
-def _engine_specialise(statements: Sequence[Any], engine: set[int],
-                       memo: dict[int, Any] | None = None) -> list[Any]:
-    """The engine's rules restricted to the constants their predicates are read with.
+def _engine_prune(statements: Sequence[Any], engine: set[int], memo: dict[int, Any]) -> list[Any]:
+    """The statements without the engine's rules nobody reads, and the engine's other rules
+    restricted to the constants their predicates are read with.
 
-    When every literal that reads a predicate the engine defines has a constant at some argument
-    (``tcommand(D, drive)``, ``tparam(G, object, O)``), the engine's rules for it only derive the
-    atoms with those constants there (the variable replaced by each constant): the others no rule
-    can match (seed 002, IV.C; the answer set restricted to what is read is the same).  Shown
-    predicates are read whole; a predicate a rule file defines too is left as it is.
+    An atom is read when a rule file's rule mentions it, a kept engine rule's body reads it, or its
+    predicate is shown; an engine rule for a predicate nothing reads is left out (the answer set
+    restricted to the rest is the same, seed 002, IV.C).  When every literal that reads a predicate
+    the engine defines has a constant at some argument (``tcommand(D, drive)``, ``tparam(G, object,
+    O)``), the engine's rules for it only derive the atoms with those constants there (the variable
+    replaced by each constant).  A predicate a rule file defines too is left as it is; nothing is
+    changed when an atom cannot be told (a pool, ...) or a statement is other than a rule, ``#show
+    p/n``, ``#program`` or ``#const``.  One step; :func:`_parsed_rules` repeats it to a fixpoint.
     """
     import clingo
     from clingo import ast
     from clingo.ast import ASTType
-
-    def simple_head(stmt: Any) -> bool:
-        return (stmt.ast_type == ASTType.Rule and stmt.head.ast_type == ASTType.Literal
-                and stmt.head.atom.ast_type == ASTType.SymbolicAtom)
 
     class _Bind(ast.Transformer):
         def __init__(self, name: str, value: str) -> None:
@@ -1041,48 +987,53 @@ def _engine_specialise(statements: Sequence[Any], engine: set[int],
 
     defined: dict[tuple[str, int], list[int]] = {}  # engine predicate -> its rules
     foreign: set[tuple[str, int]] = set()  # predicates rule files define
-    reads: dict[tuple[str, int], list[tuple[str | None, ...]]] = {}
-    memo = {} if memo is None else memo  # id of a statement (kept alive by the caller) -> what it reads
+    reads: dict[tuple[str, int], list[tuple[str | None, ...]]] = {}  # by rule files, #show, kept engine rules
+    engine_reads: dict[tuple[str, int], list[Any]] = {}  # engine predicate -> what its rules read
     for k, stmt in enumerate(statements):
-        got = memo.get(id(stmt))
+        got = memo.get(id(stmt))  # (the caller keeps the statements alive)
         if got is None:
-            got = memo[id(stmt)] = _statement_reads(stmt, simple_head)
-        kind, head, found = got
-        if kind == "show":
-            reads.setdefault(head[:2], []).append((None,) * head[1])
-            continue
-        if kind != "rule":
-            continue
-        mine = id(stmt) in engine
-        if head is None and mine:
+            got = memo[id(stmt)] = _statement_reads(stmt)
+        kind, head, held, found = got
+        if kind == "other" or any(p is None for p in (*held, *found)):
             return list(statements)
-        if head is not None and mine:
-            defined.setdefault(head[:2], []).append(k)
-        elif head is not None:
-            foreign.add(head[:2])
-        for p in found:
-            if p is None:
+        if kind == "show":
+            reads.setdefault(head[:2], []).append(head[2])
+        elif kind == "rule" and id(stmt) in engine and head is not _CONSTRAINT:
+            if head is None:
                 return list(statements)
+            defined.setdefault(head[:2], []).append(k)
+            engine_reads.setdefault(head[:2], []).extend(found)
+        elif kind == "rule":
+            if head is not None:
+                foreign.add(head[:2])
+            foreign.update(p[:2] for p in held)
+            for p in found:
+                reads.setdefault(p[:2], []).append(p[2])
+    todo = [sig for sig in engine_reads if sig in reads or sig in foreign]
+    done = set(todo)
+    while todo:  # the engine's predicates read, through the engine's rules
+        for p in engine_reads[todo.pop()]:
             reads.setdefault(p[:2], []).append(p[2])
-    out = list(statements)
+            if p[:2] in engine_reads and p[:2] not in done:
+                done.add(p[:2])
+                todo.append(p[:2])
+    out: list[Any] = list(statements)
     for sig, rules in defined.items():
-        if sig in foreign or sig not in reads:
+        if sig in foreign:
             continue
-        patterns = reads[sig]
+        patterns = reads.get(sig, [])
         constants = {i: {p[i] for p in patterns} for i in range(sig[1]) if all(p[i] is not None for p in patterns)}
-        if not constants:
+        if patterns and not constants:
             continue
         for k in rules:
-            copies = [statements[k]]
+            copies = [statements[k]] if patterns else []
             for i, values in constants.items():
                 arg = statements[k].head.atom.symbol.arguments[i]
                 if arg.ast_type == ASTType.Variable:
                     copies = [_Bind(arg.name, v)(c) for c in copies for v in sorted(values)]
                     engine.update(id(c) for c in copies)  # (kept alive in out)
-                else:
-                    p = _pattern(statements[k].head.atom.symbol)
-                    if p is not None and p[2][i] is not None and p[2][i] not in values:
-                        copies = []
+                elif memo[id(statements[k])][1][2][i] not in values:
+                    copies = []  # a constant head argument nothing reads
             out[k] = copies
     return [s for item in out for s in (item if isinstance(item, list) else [item])]
 
@@ -1109,16 +1060,24 @@ def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None
     # comments carry no rules; anonymous variables of positive literals named (no projections)
     engine_file = str(paths[0])
     engine = {id(s) for s in statements if s.location.begin.filename == engine_file}  # the engine's statements
-    program = _engine_slice(statements, engine)
+    program: list[Any] = list(statements)
     memo: dict[int, Any] = {}
     keep = [program]  # the statements memo's ids name stay alive
-    for _ in range(4):  # a specialised rule reads with constants in turn (tcommand(N, drive): command(N, drive))
-        again = _engine_specialise(program, engine, memo)
+    for _ in range(8):  # a pruned rule reads with constants in turn (tcommand(N, drive): command(N, drive))
+        again = _engine_prune(program, engine, memo)
         keep.append(again)
         if len(again) == len(program) and all(a is b for a, b in zip(again, program, strict=True)):
             break
         program = again
-    program = [_without_projection(s) for s in program if s.ast_type != ast.ASTType.Comment]
+    out, part = [], ("base", 0)
+    for stmt in program:  # comments carry no rules, a #program of the part already open no statements
+        if stmt.ast_type == ast.ASTType.Program:
+            if (stmt.name, len(stmt.parameters)) == part:
+                continue
+            part = (stmt.name, len(stmt.parameters))
+        if stmt.ast_type != ast.ASTType.Comment:
+            out.append(_without_projection(stmt))
+    program = out
     _PARSED[key] = (program, keys, decided)
     return _PARSED[key]
 
@@ -1311,7 +1270,7 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     rejects, and for an undeclared or cyclic dependency.
 
     Seed 002, VI.A (the mapping time): the engine's rules nobody reads are not grounded
-    (:func:`_engine_slice`, :func:`_engine_specialise`), anonymous variables are not projected
+    (:func:`_engine_prune`), anonymous variables are not projected
     (:func:`_without_projection`), and when grounding alone decides the answer set
     (:func:`_decided_by_grounding`) the shown atoms are taken from the ground program by an observer
     that replaces the solver; they are read all at once (:func:`_shown_rows`).

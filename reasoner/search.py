@@ -23,7 +23,7 @@ from clingodl import ClingoDLTheory
 from reasoner.library import UnitLibrary, head_name
 from reasoner.liveness import Reach, defined_names, fact_names
 
-__all__ = ["Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
+__all__ = ["GroundAtoms", "Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
 
 
 @functools.cache
@@ -164,6 +164,32 @@ _MOTION = re.compile(r"^instruction\((?:.*),\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.\s*
 def motions_in(facts: Sequence[str]) -> frozenset[str]:
     """The main motions that the instruction/2 facts among ``facts`` ask for."""
     return frozenset(m.group(1) for f in facts if f.startswith("instruction(") and (m := _MOTION.match(f)))
+
+
+class GroundAtoms:
+    """The atoms of a grounded ``Control``, each signature read once: every atom read crosses into
+    clingo several times (its symbol, its arguments, whether it is a fact), and the bounds, the
+    landmarks and the stages' relevance all read the same full problem."""
+
+    def __init__(self, ctl: clingo.Control) -> None:
+        self._ctl = ctl
+        self._read: dict[tuple[str, int], list[tuple[tuple[clingo.Symbol, ...], bool]]] = {}
+
+    def __call__(self, name: str, arity: int) -> list[tuple[tuple[clingo.Symbol, ...], bool]]:
+        """(arguments, is_fact) of every atom of ``name/arity``."""
+        key = (name, arity)
+        if key not in self._read:
+            self._read[key] = [(tuple(a.symbol.arguments), a.is_fact)
+                               for a in self._ctl.symbolic_atoms.by_signature(name, arity)]
+        return self._read[key]
+
+    def facts(self, name: str, arity: int) -> list[tuple[clingo.Symbol, ...]]:
+        """The arguments of the atoms of ``name/arity`` that are facts."""
+        return [args for args, fact in self(name, arity) if fact]
+
+    def first(self, name: str, arity: int) -> list[clingo.Symbol]:
+        """The first argument of every atom of ``name/arity``."""
+        return [args[0] for args, _ in self(name, arity)]
 
 
 class Search:

@@ -27,7 +27,7 @@ import clingo
 from kb.model import PlanningError
 from reasoner.bounds import Landmarks, resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
-from reasoner.search import Search, all_implied, implied_instructions, makespan_of, schedule
+from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
 
@@ -99,7 +99,7 @@ _SECONDS_FOR_WIDER_STAGES = 0.15
 
 
 def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Symbol, list[str]], instructions,
-                 options: SolveOptions, explain, budget: float, full: clingo.Control):
+                 options: SolveOptions, explain, budget: float, full: GroundAtoms):
     """A plan built stage by stage (reasoner.staged), each stage over the objects the full
     problem's grounding (``full``) says it can use."""
     from reasoner.staged import Relevance, plan_by_stages
@@ -192,17 +192,16 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         raise PlanningError(explain(core, "filled", search.ctl))
     search.settle("filled")
     # the text's units run in every plan: their work is the least any plan shares between the hands
+    ground = GroundAtoms(search.ctl)  # the bounds, the landmarks and the stages read the same atoms
     seconds: dict[clingo.Symbol, int] = {}
-    for a in search.ctl.symbolic_atoms.by_signature("duration", 2):
-        index, duration = a.symbol.arguments
+    for (index, duration), _ in ground("duration", 2):
         if duration.type == clingo.SymbolType.Number:
             seconds[index] = min(seconds.get(index, duration.number), duration.number)
     main_work = sum(seconds.get(clingo.Number(i.index), 0) for i in instructions)
-    marks = Landmarks(search.ctl)
-    relaxed_bound = max(temporal_lower_bound(search.ctl),
-                        resource_lower_bound(search.ctl, options.hands_free_at_end, marks))
+    marks = Landmarks(ground)
+    relaxed_bound = max(temporal_lower_bound(ground), resource_lower_bound(marks, options.hands_free_at_end))
     min_duration = min(seconds.values(), default=1)
-    n_objects = sum(1 for _ in search.ctl.symbolic_atoms.by_signature("object", 1))
+    n_objects = len(ground("object", 1))
     max_steps = options.max_steps or (4 * text_instructions + n_objects + 4)
 
     # 1. a first plan: directly, or stage by stage
@@ -211,7 +210,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
     if text_instructions > 8:
         status, best, core, units_proven = "timeout", None, [], False
     else:
-        status, best, core, units_proven = _first_plan(search, max_steps, direct, unit_lower_bound(search.ctl, marks))
+        status, best, core, units_proven = _first_plan(search, max_steps, direct, unit_lower_bound(marks))
     strategy = "direct"
     if best is None and status == "unsat":
         core = search.minimal_core(core)
@@ -224,7 +223,7 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         reserve = min(1.0, options.time_limit / 10)
         budget = left * 0.5 if left * 0.5 - reserve > _IMPROVE_AFTER else left - reserve
         stages = _from_stages(library, facts, implied, instructions, options, explain, budget=max(budget, 0.0),
-                              full=search.ctl)
+                              full=ground)
         units_proven, strategy = False, "stages"
         key = {str(a): k for k, a in enumerate(search.actions)}
         # reading the plan back out of the full program takes time too: keep some for it

@@ -18,7 +18,7 @@ import clingo
 from kb.model import PlanningError
 from reasoner.facts import InstructionFacts, instruction_facts
 from reasoner.library import UnitLibrary
-from reasoner.search import Search, schedule, used_by_step
+from reasoner.search import GroundAtoms, Search, schedule, used_by_step
 
 __all__ = ["Relevance", "Stages", "plan_by_stages", "canonical_order"]
 
@@ -102,16 +102,13 @@ class Relevance:
     homes: dict[clingo.Symbol, clingo.Symbol] = field(default_factory=dict)
 
     @staticmethod
-    def of(ctl: clingo.Control) -> Relevance:
-        atoms = ctl.symbolic_atoms
-        objects = frozenset(a.symbol.arguments[0] for a in atoms.by_signature("object", 1))
+    def of(ground: GroundAtoms) -> Relevance:
+        objects = frozenset(ground.first("object", 1))
         candidates: dict[tuple[clingo.Symbol, clingo.Symbol], set[clingo.Symbol]] = {}
-        for a in atoms.by_signature("role", 3):
-            index, role, obj = a.symbol.arguments
+        for (index, role, obj), _ in ground("role", 3):
             candidates.setdefault((index, role), set()).add(obj)
         held_in: dict[tuple[clingo.Symbol, clingo.Symbol], set[clingo.Symbol]] = {}
-        for a in atoms.by_signature("pre", 2):
-            index, fluent = a.symbol.arguments
+        for (index, fluent), _ in ground("pre", 2):
             if fluent.name == "on" and len(fluent.arguments) == 2:
                 held_in.setdefault((index, fluent.arguments[1]), set()).add(fluent.arguments[0])
         # the objects an instruction's roles are bound to whatever the plan: no container can be one
@@ -130,12 +127,10 @@ class Relevance:
             else:
                 of_instruction.setdefault(index, set()).update(found)
         initial: dict[clingo.Symbol, set[clingo.Symbol]] = {}
-        for a in atoms.by_signature("holds", 2):
-            fluent, t = a.symbol.arguments
-            if (t.number == 0 and a.is_fact and fluent.name in _CARRIED and fluent.arguments
-                    and fluent.arguments[0] in objects):
+        for fluent, t in ground.facts("holds", 2):
+            if t.number == 0 and fluent.name in _CARRIED and fluent.arguments and fluent.arguments[0] in objects:
                 initial.setdefault(fluent.arguments[0], set()).add(fluent)
-        homes = {a.symbol.arguments[0]: a.symbol.arguments[1] for a in atoms.by_signature("origin", 2)}
+        homes = {obj: home for (obj, home), _ in ground("origin", 2)}
         return Relevance(objects, {k: frozenset(v) for k, v in of_instruction.items()},
                          {k: frozenset(v) for k, v in initial.items()},
                          {k: tuple(v) for k, v in containers.items()}, homes)
