@@ -1110,6 +1110,7 @@ class _Facts:
 
 
 _QUOTED = re.compile(r'("(?:[^"\\]|\\.)*")')
+_PLAIN = re.compile(r'"[^"\\(),\n]*"')  # a string without what masks: text between strings has a comma
 
 
 def _term_args(text: str) -> tuple[str, list[str]]:
@@ -1213,7 +1214,7 @@ def _shown_rows(symbols: Sequence[Any]) -> dict[str, list[list[str]]]:
     if len(symbols) == 1:
         text = text.removesuffix(",")
     strings: list[str] = []
-    if '"' in text:
+    if '"' in text and 2 * len(_PLAIN.findall(text)) != text.count('"'):  # a string with , ( ) or \\"
         strings = _QUOTED.findall(text)
         text = _QUOTED.sub('"', text)
     found = _ATOM.findall(text)
