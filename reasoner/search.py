@@ -217,6 +217,7 @@ class Search:
         self._check_symbols: dict[str, list[clingo.Symbol]] = {}
         self._free: set[str] = set()  # the kinds of check/1 externals left free (assumed, not required)
         self._pending: list[tuple[str, list[clingo.Symbol]]] = []  # parts to ground with the next steps
+        self.costed = 0  # the steps whose costs (weak constraints, planning.lp's cost(t)) are grounded
         self.trace = bool(os.environ.get("SOUS_TRACE_SOLVER"))
 
     # -- time ---------------------------------------------------------------------------
@@ -321,6 +322,10 @@ class Search:
               minimise_core: bool = False, budget: float | None = None,
               ) -> tuple[str, list[clingo.Symbol] | None, list[clingo.Symbol]]:
         """Return (status, atoms of the last model, core); status is sat, unsat, optimal or timeout."""
+        if optimise and self.costed < self.horizon:
+            self.ctl.ground([("cost", [clingo.Number(t)]) for t in range(self.costed + 1, self.horizon + 1)])
+            self.theory.prepare(self.ctl)
+            self.costed = self.horizon
         self.ctl.configuration.solve.opt_mode = "opt" if optimise else "ignore"
         last: list[list[clingo.Symbol]] = []
         core: list[int] = []

@@ -191,8 +191,10 @@ touched(O,t) :- occ(A,t), prepares(A,O).
 used(R,t) :- occ(A,t), uses(A,R).
 used(O2,t) :- occ(A,t), add(A,at(O,_)), inside(O2,O,t-1).
 
+#program cost(t).
 % optimise (below the makespan, which the driver bounds): fewest units, then the hand nearer
-% to what it works on (seed 000, 3.3, Fig. 13)
+% to what it works on (seed 000, 3.3, Fig. 13).  Only an optimising solve reads these; the driver
+% grounds them for every step just before one (a third of a step's grounding, often never needed)
 :~ occ(A,t). [1@2,t]
 :~ occ(A,t), acting(A,H), uses(A,O), at_home(O,t-1), object_cost(H,O,C). [C@1,t,O]
 :~ occ(A,t), acting(A,H), uses(A,O), object(O), not at_home(O,t-1), loc(O,P,t-1), place_cost(H,P,C). [C@1,t,O]
