@@ -21,6 +21,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 DATA = ROOT / "../shared/data/foon"
+TIME_LIMIT = 0.8
+"""The search's limit by default: the target is each recipe under 1 s in all (median), and reading
+the FOON file, building the facts and reading the plan back take 0.1-0.2 s beyond the search."""
 
 
 def plan_file(path: str, time_limit: float, hand_counts: tuple[int, ...] = (2, 1)) -> dict:
@@ -62,7 +65,8 @@ def _pct(values: list[float], q: float) -> float:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("files", nargs="*")
-    parser.add_argument("--time-limit", type=float, default=10.0)
+    parser.add_argument("--time-limit", type=float, default=TIME_LIMIT,
+                        help=f"the search's limit per recipe and hand count (default {TIME_LIMIT:g} s)")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--two-hands-only", action="store_true",
                         help="plan for two hands only (no one-hand makespan to compare; half the time)")
