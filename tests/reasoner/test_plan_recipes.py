@@ -137,3 +137,27 @@ def test_steps_that_share_no_object_may_be_reordered() -> None:
     turn_on = next(u for u in plan.units if u.motion.motion == "TurnOn")
     assert turn_on.start < peel.end  # the second step does not wait for the first
     assert plan.optimal
+
+
+def test_the_costs_are_grounded_for_every_step_just_before_an_optimising_solve(monkeypatch) -> None:
+    """The weak constraints (fewest units, the nearer hand) are planning.lp's cost(t) part: no
+    solve that ignores them grounds them, every optimising solve has them for all its steps, and
+    the plan is the optimum with them (the hand nearer to each object, Fig. 13)."""
+    from reasoner.search import Search
+
+    seen: list[tuple[bool, int, int]] = []
+    solve = Search.solve
+
+    def recording(self, assumptions=(), optimise=False, **kwargs):
+        result = solve(self, assumptions, optimise, **kwargs)
+        seen.append((optimise, self.costed, self.horizon))
+        return result
+
+    monkeypatch.setattr(Search, "solve", recording)
+    plan = plan_recipe(POTATO, "paper-potato")
+    assert plan.optimal and plan.makespan == 19
+    assert any(optimise for optimise, _, _ in seen)
+    assert all(costed == horizon for optimise, costed, horizon in seen if optimise)
+    assert any(costed < horizon for optimise, costed, horizon in seen if not optimise)
+    by_object = {u.objects[0]: u.hand for u in plan.sub_units if u.motion.motion == "PickAndPlace"}
+    assert by_object == {"potato": "left", "cutting_board": "left", "bowl": "right"}
