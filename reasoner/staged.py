@@ -271,7 +271,9 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                    explain: Callable[[list[clingo.Symbol], str, clingo.Control], str], window: int = 2) -> Stages:
     """Plan the instructions in text order, ``window`` at a time, each stage completed and scheduled
     given the earlier ones.  A stage is grounded over its own objects only (:func:`_closure`); the
-    others keep their place and state, and are written into the plan's atoms as such.
+    others keep their place and state, and are written into the plan's atoms as such.  Each stage
+    tightens and optimises its first plan within its share of ``time_limit``, so that a long recipe
+    past its limit still ends soon after it, with every stage's first plan.
 
     Raises PlanningError (with the program's explanation) when a stage has no plan.
     """
@@ -293,8 +295,8 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         last = position == len(groups) - 1
         stage_started = time.monotonic()
         left = time_limit - (stage_started - started)
-        # a stage improves its first plan within its share of the time left; its first plan it
-        # finds whatever the time (it must not fail for want of a second)
+        # a stage finds its first plan whatever the time (it must not fail for want of a second),
+        # and improves on it only within its share of the time left
         share = left / (len(groups) - position)
         improve_until = stage_started + share
         budget = max(1.0, share)
