@@ -7,6 +7,7 @@ satisfies (the first later unit whose input node it made true).
 
 from __future__ import annotations
 
+import bisect
 from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -79,12 +80,46 @@ class _World:
             else:
                 self.states[(found[1], t)].add(found[2])
 
+        # the steps at which each object's fluents are recorded (a plan built stage by stage records
+        # an object only at the steps of the stages that know it; in between it is as it was)
+        self._recorded: dict[str, list[int]] = {}
+        self._about: dict[clingo.Symbol, str | None] = {}  # the object a fluent is about (its first argument)
+        for obj, t in sorted(self.place):
+            self._recorded.setdefault(obj, []).append(t)
+
+    def _recorded_at(self, obj: str, t: int) -> int | None:
+        """The last step at or before t at which obj's fluents are recorded (None: there is none)."""
+        if (obj, t) in self.place:
+            return t
+        steps = self._recorded.get(obj, [])
+        k = bisect.bisect_right(steps, t)
+        return steps[k - 1] if k else None
+
+    def _step(self, obj: str, t: int) -> int:
+        step = self._recorded_at(obj, t)
+        if step is None:
+            raise RuntimeError(f"no configuration of {obj} at or before step {t}; this is a bug")
+        return step
+
+    def holds_at(self, fluent: clingo.Symbol, t: int) -> bool:
+        """Whether a fluent holds after step t (about an object: as recorded last at or before t)."""
+        obj = self._about.get(fluent, False)
+        if obj is False:
+            obj = self._about[fluent] = name_of(fluent.arguments[0]) if fluent.arguments else None
+        if obj in self._recorded:
+            step = self._recorded_at(obj, t)
+            if step is None:
+                return False
+            t = step
+        return (fluent, t) in self.holds
+
     def where(self, obj: str, t: int) -> str:
-        place = self.place[(obj, t)]
+        place = self.place[(obj, self._step(obj, t))]
         return f"{place}_hand" if place in self.hands else place
 
     def object_node(self, obj: str, t: int) -> ObjectNode:
-        return ObjectNode(obj, self.types[obj], self.where(obj, t), tuple(sorted(self.states[(obj, t)])))
+        step = self._step(obj, t)
+        return ObjectNode(obj, self.types[obj], self.where(obj, step), tuple(sorted(self.states[(obj, step)])))
 
     def hand_node(self, hand: str, t: int) -> HandNode:
         if self._held is None:
@@ -165,11 +200,10 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
 
     # which step first made each fluent true before a later step needed it (Fig. 11 provenance)
     def established_by(fluent: clingo.Symbol, before: int) -> int | None:
-        key = fluent
         t = before - 1
-        if (key, t) not in world.holds:
+        if not world.holds_at(fluent, t):
             return None
-        while t > 0 and (key, t - 1) in world.holds:
+        while t > 0 and world.holds_at(fluent, t - 1):
             t -= 1
         return t if t > 0 else None
 

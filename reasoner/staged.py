@@ -408,12 +408,12 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         horizon = max(times, default=0)
         full = search.full_atoms(atoms)
         whole.update(_shifted(full, offset, horizon, position == 0))
-        # the objects the stage did not know about stay where and as they were
-        first = 0 if position == 0 else 1
-        for obj, found in fluents.items():
-            if obj not in keep:
-                whole.update(clingo.Function("holds", [f, clingo.Number(offset + t)])
-                             for f in found for t in range(first, horizon + 1))
+        # the objects the stage did not know about stay where and as they were: the plan records
+        # an object's fluents at the steps of the stages that know it (and every object's at the
+        # start), and between them it is as it was (extract._World)
+        if position == 0:
+            whole.update(clingo.Function("holds", [f, clingo.Number(0)])
+                         for obj, found in fluents.items() if obj not in keep for f in found)
         indices = {clingo.Number(ins.index) for ins in group}
         final: list[clingo.Symbol] = []
         for s in full:

@@ -127,3 +127,24 @@ def test_the_plan_read_back_works_on_the_objects_the_solver_chose(monkeypatch) -
     bowl = next(r for r in chosen if ",target," in r).split(",")[-1].rstrip(")")
     pour = next(u for u in plan.main_units if u.motion.motion == "Pour")
     assert bowl in [n.name for n in pour.inputs if hasattr(n, "name")]
+
+
+def test_an_object_a_stage_did_not_know_is_where_it_was_last_recorded() -> None:
+    """A plan built stage by stage records an object only at the steps of the stages that know
+    it (and at the start); in between it is as it was (extract._World)."""
+    from reasoner.extract import _index, _World
+
+    def holds(fluent: clingo.Symbol, t: int) -> clingo.Symbol:
+        return clingo.Function("holds", [fluent, clingo.Number(t)])
+
+    potato_on_board = _at("potato", "board")
+    atoms = [holds(potato_on_board, 0), holds(clingo.Function("state", [clingo.Function("potato"),
+                                                                         clingo.Function("whole")]), 0),
+             holds(_at("potato", "left"), 3)]
+    atoms += [holds(_at("knife", "right"), t) for t in range(4)]
+    world = _World(_index(atoms), ("left", "right"), {"potato": "Potato", "knife": "Knife"})
+    assert world.object_node("potato", 2).place == "board"
+    assert world.object_node("potato", 2).state == ("whole",)
+    assert world.object_node("potato", 3).place == "left_hand" and world.object_node("potato", 3).state == ()
+    assert world.holds_at(potato_on_board, 2) and not world.holds_at(potato_on_board, 3)
+    assert world.hand_node("right", 1).holding == "knife"
