@@ -29,7 +29,8 @@ _STAGE_STEPS = 12
 @dataclass
 class Stages:
     """The units found stage by stage, in order, with what each step touches, the makespan, and
-    the atoms of the whole plan (each stage's steps shifted after the earlier stages')."""
+    the atoms of the whole plan (each stage's steps shifted after the earlier stages'; an object's
+    fluents are there at the start and at the steps of the stages that know it)."""
 
     sequence: list[clingo.Symbol]
     used: list[frozenset[str]]

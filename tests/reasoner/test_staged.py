@@ -24,15 +24,17 @@ def test_a_stage_keeps_the_facts_of_its_objects_even_when_a_class_is_named_like_
     assert "origin(rice,container)." in facts.about(set(_symbols("rice", "container")))
 
 
+def _at(obj: str, where: str) -> clingo.Symbol:
+    return clingo.Function("at", [clingo.Function(obj), clingo.Function(where)])
+
+
+def _lying(**where: str) -> dict[clingo.Symbol, set[clingo.Symbol]]:
+    """The fluents of objects that each lie on or in one place, object or hand."""
+    return {clingo.Function(obj): {_at(obj, x)} for obj, x in where.items()}
+
+
 def test_a_stage_knows_what_lies_on_or_in_its_objects_what_they_lie_on_and_what_a_hand_holds() -> None:
-    at = clingo.Function
-    fluents = {
-        clingo.Function("rice"): {at("at", [clingo.Function("rice"), clingo.Function("bowl")])},
-        clingo.Function("bowl"): {at("at", [clingo.Function("bowl"), clingo.Function("tray")])},
-        clingo.Function("tray"): {at("at", [clingo.Function("tray"), clingo.Function("work_space")])},
-        clingo.Function("knife"): {at("at", [clingo.Function("knife"), clingo.Function("left")])},
-        clingo.Function("pot"): {at("at", [clingo.Function("pot"), clingo.Function("stove")])},
-    }
+    fluents = _lying(rice="bowl", bowl="tray", tray="work_space", knife="left", pot="stove")
     kept = _closure(set(_symbols("bowl")), fluents, set(_symbols("left", "right")), {})
     assert kept == set(_symbols("rice", "bowl", "tray", "knife"))
 
@@ -40,25 +42,15 @@ def test_a_stage_knows_what_lies_on_or_in_its_objects_what_they_lie_on_and_what_
 def test_a_stage_knows_where_a_held_tool_goes_back_to() -> None:
     """FOON-111 0047: the foil a hand still holds from the stage before goes back into its box
     when released; a stage that did not know the box could never free that hand."""
-    at = clingo.Function
-    fluents = {
-        clingo.Function("foil"): {at("at", [clingo.Function("foil"), clingo.Function("left")])},
-        clingo.Function("box"): {at("at", [clingo.Function("box"), clingo.Function("shelf")])},
-        clingo.Function("shelf"): {at("at", [clingo.Function("shelf"), clingo.Function("left_storage")])},
-        clingo.Function("bean"): {at("at", [clingo.Function("bean"), clingo.Function("plate")])},
-        clingo.Function("plate"): {at("at", [clingo.Function("plate"), clingo.Function("work_space")])},
-    }
+    fluents = _lying(foil="left", box="shelf", shelf="left_storage", bean="plate", plate="work_space")
     homes = {clingo.Function("foil"): clingo.Function("box"), clingo.Function("bean"): clingo.Function("plate")}
     kept = _closure(set(_symbols("bean")), fluents, set(_symbols("left", "right")), homes)
     assert kept == set(_symbols("foil", "box", "shelf", "bean", "plate"))
     # no object in the hand: the box is nobody's home in the stage
-    fluents[clingo.Function("foil")] = {at("at", [clingo.Function("foil"), clingo.Function("box")])}
+    fluents[clingo.Function("foil")] = {_at("foil", "box")}
     kept = _closure(set(_symbols("bean")), fluents, set(_symbols("left", "right")), homes)
     assert kept == set(_symbols("bean", "plate"))
 
-
-def _at(obj: str, where: str) -> clingo.Symbol:
-    return clingo.Function("at", [clingo.Function(obj), clingo.Function(where)])
 
 
 def _where(fluents: dict[clingo.Symbol, set[clingo.Symbol]]) -> dict[clingo.Symbol, clingo.Symbol]:
