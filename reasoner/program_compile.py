@@ -1340,9 +1340,9 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     t7 = time.perf_counter()
     _assemble(root, target, by)
     phases["rules_assemble"] = time.perf_counter() - t7
-    added: dict[str, int] = {}
-    for rule, _node in {(a[0], a[1]) for a in by.get("insert", [])}:  # origin/2, not shown: from insert/5
-        added[rule] = added.get(rule, 0) + 1
+    counts = Counter(rule for rule, _node in {(a[0], a[1]) for a in by.get("insert", [])})  # origin/2 from insert/5
+    # in application order (then any other name, sorted): the same dict whatever the string hashing
+    added = {r: counts[r] for r in (*order, *sorted(set(counts) - set(order))) if r in counts}
     removed: dict[str, int] = {}
     for a in by.get("remove", []):
         removed[a[0]] = removed.get(a[0], 0) + 1

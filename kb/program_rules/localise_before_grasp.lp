@@ -14,7 +14,7 @@ rule(localise_before_grasp, mandatory).
 activated(localise_before_grasp, G) :- tkind(G, grasp), tleaf(G), tparam(G, object, _).
 
 % where: before the pick's approach, so the approach can use the pose
-approach_of(G, A) :- parent(G, P), parent(A, P), kind(A, approach), inner(A).
+approach_of(G, A) :- kind(G, grasp), parent(G, P), parent(A, P), kind(A, approach), inner(A).
 has_approach(G) :- approach_of(G, _).
 insert(localise_before_grasp, localise(G), before, A, 15) :-
     activated(localise_before_grasp, G), approach_of(G, A).

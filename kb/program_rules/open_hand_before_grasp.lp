@@ -10,7 +10,7 @@ rule(open_hand_before_grasp, mandatory).
 
 activated(open_hand_before_grasp, G) :- tkind(G, grasp), tleaf(G).
 
-approach_of(G, A) :- parent(G, P), parent(A, P), kind(A, approach), inner(A).
+approach_of(G, A) :- kind(G, grasp), parent(G, P), parent(A, P), kind(A, approach), inner(A).
 has_approach(G) :- approach_of(G, _).
 insert(open_hand_before_grasp, open_hand(G), before, A, 20) :-
     activated(open_hand_before_grasp, G), approach_of(G, A).

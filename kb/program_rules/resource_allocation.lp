@@ -9,7 +9,7 @@
 %   A (action):    allocate(components) before S and release(components) after it; as the first
 %                  leaf of every compiled program, the global switch that turns automatic resource
 %                  locking off
-% Reads: tparent/2, tuses/2, tleaf/1, exclusive/1, kind/2, node/1, root/1, mo_root/1, origin/2.
+% Reads: tparent/2, tuses/2, tleaf/1, exclusive/1, kind/2, root/1, mo_root/1, origin/2.
 % Defines: rule/2, depends_on/2, activated/2, uses_output/2, insert/5, new_command/2, new_kind/2,
 %   new_param/3.
 rule(resource_allocation, mandatory).
@@ -29,7 +29,7 @@ new_param(locking(R), automatic, "off") :- root(R).
 composite(S) :- kind(S, task).
 composite(S) :- kind(S, branch).
 composite(S) :- kind(S, ordering).
-scope(S) :- node(S), kind(S, segment).
+scope(S) :- kind(S, segment).
 scope(S) :- mo_root(S), not composite(S).
 scope_of(N, S) :- tparent(N, S), scope(S).
 scope_of(N, S) :- tparent(N, P), scope_of(P, S), not scope(P).

@@ -41,6 +41,8 @@
 %   remove(R, N)                   R removes node N (removal rules read the preliminary program only)
 % Defines (shown): the actions above (new_inner/1 not shown: an added node without a command is
 % inner), undeclared(R, R2), cyclic(R); origin(New, R) (not shown: insert/5 holds it).
+% Also defined here (not shown): the t-predicates below (the tree after every rule), and
+%   beside_ingress(W), inside_ingress(W): the insert positions W in the ingress's seat / in the ingress.
 
 % --- the preliminary program from its compact facts ---------------------------------------------
 % reasoner/program_compile.py writes one fact a node (clingo parses a fifth of the text):
@@ -76,39 +78,43 @@ removed(N) :- remove(_, N).
 tnode(N) :- node(N), not removed(N).
 tnode(N) :- insert(_, N, _, _, _).
 origin(N, R) :- insert(R, N, _, _, _).
+% (the t-predicates below read the compact facts and test "not removed(N)" themselves rather than
+% reading tnode/1, kind/2, parent/2: no atom of those is made unless a rule file reads it)
 
-tleaf(N) :- l(N, _, _, _), tnode(N).
+tleaf(N) :- l(N, _, _, _), not removed(N).
 tleaf(N) :- new_command(N, _).
-tinner(N) :- inner(N), tnode(N).
+tinner(N) :- inner(N), not removed(N).
 tinner(N) :- new_inner(N).
-tkind(N, K) :- kind(N, K), tnode(N).
+tkind(N, K) :- i(N, _, K, _), K != 0, not removed(N).
+tkind(N, K) :- l(N, _, T, _), lt(T, K, _, _, _, _), K != 0, not removed(N).
 tkind(N, K) :- new_kind(N, K).
-tcommand(N, C) :- command(N, C), tnode(N).
+tcommand(N, C) :- command(N, C), not removed(N).
 tcommand(N, C) :- new_command(N, C).
-tparam(N, K, V) :- param(N, K, V), tnode(N).
+tparam(N, K, V) :- param(N, K, V), not removed(N).
 tparam(N, K, V) :- new_param(N, K, V).
-tmanipulator(N, M) :- l(N, _, T, _), lt(T, _, _, M, _, _), M != 0, tnode(N).
+tmanipulator(N, M) :- l(N, _, T, _), lt(T, _, _, M, _, _), M != 0, not removed(N).
 tmanipulator(N, M) :- new_manipulator(N, M).
-tmo(N) :- i(N, _, _, 1), tnode(N).
-tmo(N) :- l(N, _, _, 1), tnode(N).
-tpre(N) :- has_pre(N), tnode(N).
+tmo(N) :- i(N, _, _, 1), not removed(N).
+tmo(N) :- l(N, _, _, 1), not removed(N).
+tpre(N) :- has_pre(N), not removed(N).
 tpre(N) :- new_pre(N, _, _).
 
 % resources of added leaves come from the target's command table
-tuses(N, R) :- l(N, _, T, _), lt(T, _, _, _, _, R), R != 0, tnode(N).
-tuses(N, R) :- iu(N, R), tnode(N).
+tuses(N, R) :- l(N, _, T, _), lt(T, _, _, _, _, R), R != 0, not removed(N).
+tuses(N, R) :- iu(N, R), not removed(N).
 tuses(N, R) :- new_command(N, C), command_uses(C, R), R != "$arm", R != "$hand".
 tuses(N, A) :- new_command(N, C), command_uses(C, "$arm"), tmanipulator(N, M), manipulator(M, A, _).
 tuses(N, H) :- new_command(N, C), command_uses(C, "$hand"), tmanipulator(N, M), manipulator(M, _, H).
 
 % where added nodes sit
-tparent(N, P) :- parent(N, P), tnode(N).
-tparent(N, P) :- insert(_, N, before, I, _), tparent(I, P).
-tparent(N, P) :- insert(_, N, after, I, _), tparent(I, P).
-tparent(N, P) :- insert(_, N, alternative, I, _), tparent(I, P).
-tparent(N, I) :- insert(_, N, first, I, _).
-tparent(N, I) :- insert(_, N, last, I, _).
-tparent(N, P) :- insert(_, N, under, P, _).
+tparent(N, P) :- i(N, P, _, _), not removed(N).
+tparent(N, P) :- l(N, P, _, _), not removed(N).
+% before / after / alternative: in the ingress's seat (under the ingress's parent); first / last / under:
+% in a seat of the ingress itself
+beside_ingress(before). beside_ingress(after). beside_ingress(alternative).
+inside_ingress(first). inside_ingress(last). inside_ingress(under).
+tparent(N, P) :- insert(_, N, W, I, _), beside_ingress(W), tparent(I, P).
+tparent(N, I) :- insert(_, N, W, I, _), inside_ingress(W).
 
 % --- rule dependencies --------------------------------------------------------------------------
 % a rule consumed another's output when its ingress, or a node its condition read, was added by it

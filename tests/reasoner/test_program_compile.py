@@ -336,3 +336,31 @@ def test_engine_rules_nothing_reads_are_left_out_and_the_shown_atoms_stay():
             with ctl.solve(yield_=True) as handle:
                 shown.append(_shown_rows(next(iter(handle)).symbols(shown=True)))
         assert shown[0] == shown[1] and len(shown[0]["insert"]) > 20
+
+
+def test_a_removed_node_is_not_in_the_tree_other_rules_match(tmp_path):
+    # seed 002, IV.C: rules match "the tree after all rules"; the engine's t-predicates test that a
+    # node was not removed themselves: a rule commenting every linear move skips the one dropped
+    from dataclasses import replace
+
+    from kb.targets import load_target, rule_file
+
+    target = load_target("dual-panda")
+    probe = tmp_path / "speech_comments.lp"
+    probe.write_text(
+        "% Rule speech_comments (test probe): a comment before every linear arm move of the tree.\n"
+        "rule(speech_comments, convenience).\n"
+        "activated(speech_comments, N) :- tkind(N, linear_move), tleaf(N).\n"
+        "insert(speech_comments, say(N), before, N, 40) :- activated(speech_comments, N).\n"
+        "new_command(say(N), say) :- activated(speech_comments, N).\n"
+        "new_kind(say(N), say) :- activated(speech_comments, N).\n"
+        'new_text(say(N), "now", N) :- activated(speech_comments, N).\n')
+    files = {r: rule_file(r) for r in target.rules} | {"speech_comments": probe}
+    mo = generated_macro("approach", 5)
+    linear = [c.id for c in mo.children if c.kind == "linear_move"]
+    tiny = replace(mo.children[0], params=(("length", "0.002"),))
+    for source, kept in ((mo, linear), (replace(mo, children=(tiny, *mo.children[1:])), linear[1:])):
+        program = compile_program(source, target, rule_files=files)
+        moves = {n.source: n.id for n in program.nodes() if n.command == "move_arm"}
+        said = sorted(n.id for n in program.nodes() if n.command == "say")
+        assert said == sorted(f"say({moves[o]})" for o in kept)
