@@ -548,10 +548,11 @@ class Extension:
     name: str          # local name in FOONX_IRI
     parent: str        # ontology local name: superclass (motion, object) or class (state)
     count: int         # occurrences in the graphs
+    node: bool = True  # an object of a node, not only named in a state (on [sheet])
 
     def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "label": self.label, "class": self.name, "parent": self.parent,
-                "count": self.count}
+                "count": self.count, "node": self.node}
 
 
 @dataclass(frozen=True)
@@ -569,16 +570,37 @@ class FoonMapping:
     states: dict[str, str]
     added: tuple[Extension, ...]
     extension: Any = field(compare=False, repr=False)  # rdflib.Graph
+    named: dict[str, str] = field(default_factory=dict)  # objects only named in a state -> class
 
     def ontology_class(self, label: str, kind: str = "object") -> str | None:
-        """The ontology class (local name) of a FOON label: its own, or the added class's parent."""
+        """The ontology class (local name) of a FOON label of a node: its own, or the added
+        class's parent."""
         table = {"motion": self.motions, "object": self.objects, "state": self.states}[kind]
         if label in table:
             return table[label]
         for ext in self.added:
-            if ext.kind == kind and ext.label == label:
+            if ext.kind == kind and ext.label == label and ext.node:
                 return ext.parent
         return None
+
+    def object_class(self, label: str) -> str | None:
+        """The class an object of this label is of: the ontology's, or the one the import added
+        (``Grinder``, a subclass of ``Container``), so that the planner tells it from the other
+        objects of the parent class (:attr:`vocabulary` knows the added classes)."""
+        if label in self.objects or label in self.named:
+            return self.objects.get(label) or self.named[label]
+        return next((ext.name for ext in self.added if ext.kind == "object" and ext.label == label), None)
+
+    @functools.cached_property
+    def vocabulary(self) -> Any:
+        """The ontology's vocabulary with the object and motion classes this import added, each a
+        subclass of its parent (:meth:`ontology.vocabulary.Vocabulary.with_subclasses`)."""
+        return self.extend(_terms().vocabulary)
+
+    def extend(self, vocabulary: Any) -> Any:
+        """``vocabulary`` (the ontology's, or one with a domain expert's classes) with the classes
+        this import added."""
+        return vocabulary.with_subclasses({e.name: e.parent for e in self.added if e.kind != "state"})
 
     def unmapped(self, kind: str) -> dict[str, int]:
         return {e.label: e.count for e in self.added if e.kind == kind}
@@ -589,7 +611,8 @@ class FoonMapping:
     def to_json(self) -> dict[str, Any]:
         return {"mapped": {"motions": dict(sorted(self.motions.items())),
                            "objects": dict(sorted(self.objects.items())),
-                           "states": dict(sorted(self.states.items()))},
+                           "states": dict(sorted(self.states.items())),
+                           "named": dict(sorted(self.named.items()))},
                 "added": [e.to_json() for e in self.added]}
 
 
@@ -663,6 +686,8 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     class its head noun names ("refined sugar" under Sugar), its first verb names ("cut open" under
     Cut), or by its role in the graphs (Food if it is an ingredient, Container if things are in it,
     else PhysicalObject; MainMotion) - recorded in the mapping's extension graph, never dropped.
+    Objects FOON names only in a state (``on [sheet]``, an ingredient set's ``{salt}``) are mapped
+    as the nodes are: a scene holds them too (:func:`scene_for`).
     """
     from collections import Counter
 
@@ -679,6 +704,7 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     containers: set[str] = set()
     ingredients: set[str] = set()
     sources: dict[tuple[str, str], str] = {}
+    named: Counter[str] = Counter()  # objects FOON names only in a state: on [sheet], {salt, pepper}
     for raw in graphs:
         g = _with_full_labels(raw, _shortened(raw))  # "ribs" in the sets is the node "rib"
         for unit in g.units:
@@ -690,12 +716,18 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
                 for s in obj.states:
                     if s.label in CONTAINMENT and s.related:
                         containers.add(s.related)
+                        named[s.related] += 1
+                        sources.setdefault(("object", s.related), g.source)
                     elif s.label == INGREDIENT_STATE:
                         containers.add(obj.label)
                         ingredients.update(s.ingredients or ())
+                        named.update(s.ingredients or ())
+                        for item in s.ingredients or ():
+                            sources.setdefault(("object", item), g.source)
                     if s.related is None and s.ingredients is None:
                         states[s.label] += 1
                         sources.setdefault(("state", s.label), g.source)
+    only_named = {label: count for label, count in named.items() if label not in objects and _norm(label) not in _HANDS}
     sous = Namespace(terms.sous)
     foonx = Namespace(FOONX_IRI)
     ext = Graph()
@@ -712,7 +744,7 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     added: list[Extension] = []
     used: set[str] = set()
 
-    def add(kind: str, label: str, parent: str, count: int) -> None:
+    def add(kind: str, label: str, parent: str, count: int, node: bool = True) -> None:
         base = _camel(label)
         name = base if base not in used else base + kind.capitalize()
         used.add(name)
@@ -725,7 +757,7 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
             ext.add((iri, RDFS.subClassOf, sous[parent]))
         ext.add((iri, RDFS.label, Literal(label, lang="en")))
         ext.add((iri, DCTERMS.source, Literal(sources[(kind, label)])))
-        added.append(Extension(kind, label, name, parent, count))
+        added.append(Extension(kind, label, name, parent, count, node))
 
     for label, count in sorted(motions.items()):
         cls, parent = terms.motion(label)
@@ -733,20 +765,22 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
             mapped["motion"][label] = cls
         else:
             add("motion", label, parent, count)
-    for label, count in sorted(objects.items()):
-        role = "Food" if label in ingredients else "Container" if label in containers else "PhysicalObject"
-        cls, parent = terms.object(label, role)
-        if cls:
-            mapped["object"][label] = cls
-        else:
-            add("object", label, parent, count)
+    named_classes: dict[str, str] = {}
+    for table, node in ((objects, True), (only_named, False)):
+        for label, count in sorted(table.items()):
+            role = "Food" if label in ingredients else "Container" if label in containers else "PhysicalObject"
+            cls, parent = terms.object(label, role)
+            if cls:
+                (mapped["object"] if node else named_classes)[label] = cls
+            else:
+                add("object", label, parent, count, node)
     for label, count in sorted(states.items()):
         name = terms.state(label)
         if name:
             mapped["state"][label] = name
         else:
             add("state", label, "ObjectState", count)
-    return FoonMapping(mapped["motion"], mapped["object"], mapped["state"], tuple(added), ext)
+    return FoonMapping(mapped["motion"], mapped["object"], mapped["state"], tuple(added), ext, named_classes)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -903,9 +937,9 @@ def _result_states(mapping: FoonMapping, before: FoonObject | None, after: FoonO
 
 
 def _class_of(mapping: FoonMapping, label: str) -> str:
-    """The ontology class of an object label; a label only named in an ingredient set is looked up
-    as a food."""
-    cls = mapping.ontology_class(label)
+    """The class of an object label (:meth:`FoonMapping.object_class`: one the import added is a
+    class of its own); a label the mapping does not know is looked up as a food."""
+    cls = mapping.object_class(label)
     if cls is None:
         found, parent = _terms().object(label, "Food")
         cls = found or parent
@@ -1102,7 +1136,7 @@ def dependency_order(graph: FoonGraph, mapping: FoonMapping | None = None) -> Fo
     return FoonGraph(tuple(units[k] for k in order), graph.source, graph.comments, graph.problems)
 
 
-def _stands_for(antecedent: Any, label: str, cls: str) -> str:
+def _stands_for(antecedent: Any, label: str, cls: str, vocabulary: Any) -> str:
     """The class a mention of an earlier instruction's product carries, so that the planner takes
     it for the right object of that instruction (seed 000, 3.2: a product is the food it was made
     from).  ``reasoner.plan`` resolves the mention to the antecedent's role of the mention's class,
@@ -1113,7 +1147,6 @@ def _stands_for(antecedent: Any, label: str, cls: str) -> str:
     seasonings, poured ones last): the meat mix of ground beef, wine and sauces is the beef, which
     a hand can carry to the grill, not the hot sauce.
     """
-    vocabulary = _terms().vocabulary
     objects = antecedent.objects
     named = [m.cls for m in (*objects, antecedent.tool, antecedent.target)
              if m is not None and m.refers_to is None]
@@ -1155,7 +1188,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
     mapping = _mapping(graph, mapping)
     shortened = _shortened(graph)
     graph = dependency_order(_with_full_labels(graph, shortened), mapping)
-    vocabulary = _terms().vocabulary
+    vocabulary = mapping.vocabulary
     text = ""
     out: list[Any] = []
     unit_of: list[int] = []
@@ -1203,7 +1236,7 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         if refers is None and label not in known:
             needed.setdefault(label, FoonObject(label))
             known.add(label)
-        cls = cls_of(label) if refers is None else _stands_for(out[refers], label, cls_of(label))
+        cls = cls_of(label) if refers is None else _stands_for(out[refers], label, cls_of(label), vocabulary)
         return Mention(label, (start, start + len(label)), cls, words[-1] if words else label,
                        None, refers)
 
@@ -1491,7 +1524,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     translation = translate(graph, mapping)
     for obj in translation.needed:
         firsts.setdefault(obj.label, obj)
-    vocabulary = _terms().vocabulary
+    vocabulary = mapping.vocabulary
     if not any(vocabulary.is_a(_class_of(mapping, label), "Stove") for label in firsts):
         firsts["stove"] = FoonObject("stove", (FoonState("off"),))
     classes = {label: _class_of(mapping, label) for label in firsts}

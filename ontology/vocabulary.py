@@ -15,6 +15,7 @@ wheel) when it is installed and plain English suffix rules otherwise.
 
 from __future__ import annotations
 
+import copy
 import difflib
 import functools
 import re
@@ -228,6 +229,16 @@ class Vocabulary:
                     graph.parse(data=item.read_text(encoding="utf-8"), format="turtle")
             return Vocabulary(graph)
         return Vocabulary(load_graph())
+
+    def with_subclasses(self, parents: dict[str, str]) -> Vocabulary:
+        """This vocabulary with more classes, each the subclass of a class it has (``{"Grinder":
+        "Container"}``: the terms a FOON import adds, kb.foon.FoonMapping).  The labels stay this
+        vocabulary's; only the class hierarchy grows, without rebuilding the index."""
+        view = copy.copy(self)
+        view._parents = {**self._parents}
+        for cls, parent in parents.items():
+            view._parents[cls] = {*view._parents.get(cls, ()), parent}
+        return view
 
     # -- the class hierarchy ----------------------------------------------------------------------------
 

@@ -14,7 +14,7 @@ from pathlib import Path
 from kb.foon import FoonGraph, FoonMapping, foon_unit_dir, map_to_ontology, scene_for, translate
 from kb.model import Plan
 from kb.scene import Robot, Scene
-from reasoner.plan import plan_reading
+from reasoner.plan import plan_reading, vocabulary_for
 from reasoner.solve import SolveOptions
 
 __all__ = ["plan_foon", "foon_reading", "plan_task_tree"]
@@ -32,11 +32,19 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
               units: Sequence[str | Path] = (), hands: int | None = None,
               options: SolveOptions | None = None) -> Plan:
     """Complete and schedule a FOON subgraph (seed 000, 3.2-3.3); raise PlanningError with the
-    reason in domain words when no plan exists."""
+    reason in domain words when no plan exists.
+
+    An object whose label the ontology lacks is of the class the import adds for it
+    (:meth:`kb.foon.FoonMapping.object_class`, ``Grinder`` under ``Container``); a ``scene`` given
+    for the graph types such objects with that class, as ``sous foon import`` reports it.
+    """
     mapping = map_to_ontology(graph)
     reading = foon_reading(graph, mapping)
-    return plan_reading(reading, scene if scene is not None else scene_for(graph, mapping), robot,
-                        units=(foon_unit_dir(), *units), hands=hands, options=options)
+    units = (foon_unit_dir(), *units)
+    # an object whose label the ontology lacks is of the class the import added (a subclass of its
+    # nearest ontology class), so that it is not mistaken for another object of that class
+    return plan_reading(reading, scene if scene is not None else scene_for(graph, mapping), robot, units=units,
+                        hands=hands, options=options, vocabulary=mapping.extend(vocabulary_for(units)))
 
 
 def plan_task_tree(tree, *, hands: int | None = 2, options: SolveOptions | None = None,

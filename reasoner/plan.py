@@ -27,10 +27,10 @@ from reasoner.facts import (
 from reasoner.library import UnitLibrary, load_library
 from reasoner.solve import SolveOptions, solve_plan
 
-__all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading"]
+__all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading", "vocabulary_for"]
 
 
-def _vocabulary(units: Sequence[str | Path] = ()):
+def vocabulary_for(units: Sequence[str | Path] = ()):
     """The reader's vocabulary: the ontology's labels, plus any Turtle files (new classes and their
     rdfs:label/skos:altLabel) in the unit directories a domain expert adds."""
     from ontology.vocabulary import Vocabulary
@@ -75,7 +75,7 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
     """The reader's instructions as planner input: the unit each motion is done by, the classes
     the text names for each role, pronouns resolved, parameters; raise PlanningError naming the
     word when a motion has no unit or an object is unknown."""
-    vocabulary = vocabulary or _vocabulary()
+    vocabulary = vocabulary or vocabulary_for()
     superclasses = _superclasses_of(vocabulary)
     known = sorted(camel(m) for m in library.main_motions)
     facts: list[InstructionFacts] = []
@@ -209,7 +209,7 @@ def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, ro
     """
     library = library or load_library()
     options = options or SolveOptions()
-    vocabulary = vocabulary or _vocabulary()
+    vocabulary = vocabulary or vocabulary_for()
     superclasses = _superclasses_of(vocabulary)
     if not instructions:
         raise PlanningError("nothing to plan: the text has no instruction with a known motion")
@@ -232,7 +232,7 @@ def plan_reading(reading, scene: Scene | str = "kitchen", robot: Robot | str | N
     if hands is not None:
         robot = robot.with_hands(hands)
     library = load_library(tuple(units))
-    vocabulary = vocabulary or _vocabulary(units)
+    vocabulary = vocabulary or vocabulary_for(units)
     instructions, sources = instructions_from_reading(reading, library, vocabulary)
     return plan_instructions(instructions, scene, robot, library=library, sources=sources,
                              recipe=reading.text, options=options, vocabulary=vocabulary)
@@ -245,7 +245,7 @@ def plan_recipe(text: str, scene: Scene | str = "kitchen", robot: Robot | str | 
     "paper-potato")`` gives the paper's Fig. 17 task graph with its two-hand schedule."""
     from kb.recipe import read_recipe, require_plannable
 
-    vocabulary = _vocabulary(units)
+    vocabulary = vocabulary_for(units)
     reading = read_recipe(text, vocabulary)
     require_plannable(reading, vocabulary)
     return plan_reading(reading, scene, robot, units=units, hands=hands, options=options,

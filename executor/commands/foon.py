@@ -72,14 +72,16 @@ def run_import(args: argparse.Namespace) -> int:
         return 0
     units = sum(len(g.units) for g in graphs)
     print(f"read {len(graphs)} FOON file{'s' if len(graphs) != 1 else ''}: {units} units")
-    tables = (("motions", mapping.motions), ("objects", mapping.objects), ("states", mapping.states))
+    tables = (("motions", mapping.motions), ("objects", mapping.objects), ("states", mapping.states),
+              ("objects only named in a state", mapping.named))
     for kind, table in tables:
         print(f"mapped {kind} ({len(table)}):")
         for label, cls in sorted(table.items()):
             print(f"  {label} -> {cls}")
     print(f"added ({len(mapping.added)}):")
     for ext in mapping.added:
-        print(f"  {ext.kind} {ext.label} -> foonx:{ext.name} (under sous:{ext.parent}, {ext.count}x)")
+        where = "" if ext.node else ", only named in a state"
+        print(f"  {ext.kind} {ext.label} -> foonx:{ext.name} (under sous:{ext.parent}, {ext.count}x{where})")
     for problem in problems:
         print(f"warning: {problem}", file=sys.stderr)
     if args.out:

@@ -159,6 +159,20 @@ def test_mapping_keeps_every_label_and_extends_the_ontology() -> None:
     assert sugar.parent == mapping.ontology_class("refined sugar") == "Sugar"
 
 
+def test_objects_only_named_in_a_state_are_mapped_and_of_their_own_class() -> None:
+    # 0047 lays the beans "on [sheet]" and grinds from a "shaker": labels of no node
+    _need_data()
+    mapping = map_to_ontology(read_foon(DATA / "FOON-111" / "0047-seasoned_green_beans.txt"))
+    sheet = next(e for e in mapping.added if e.label == "sheet")
+    assert (sheet.kind, sheet.name, sheet.parent, sheet.node) == ("object", "Sheet", "Container", False)
+    assert mapping.object_class("sheet") == "Sheet" and mapping.ontology_class("sheet") is None
+    assert mapping.named["pepper"] == "Pepper" and "pepper" not in mapping.objects
+    grinder = next(e for e in mapping.added if e.label == "grinder")  # a node's label
+    assert grinder.node and mapping.object_class("grinder") == "Grinder"
+    assert mapping.ontology_class("grinder") == "Container"
+    assert mapping.vocabulary.is_a("Sheet", "Container") and mapping.vocabulary.is_a("Grinder", "PhysicalObject")
+
+
 def test_cli_import_reports_and_writes_extension(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     _need_data()
     import json
@@ -278,11 +292,9 @@ def test_to_instructions_one_per_main_motion() -> None:
 
 def test_scene_for_places_starting_objects() -> None:
     _need_data()
-    from ontology.vocabulary import Vocabulary
-
     graph = read_foon(DATA / "FOON-111" / "0001-whipped_cream.txt")
     scene = scene_for(graph)
-    vocabulary = Vocabulary.default()
+    vocabulary = map_to_ontology(graph).vocabulary  # the ontology's classes and the import's
     labels = {o.label for o in graph.starting_objects}
     assert labels <= {o.props["foon_label"] for o in scene.objects}
     extra = {o.props["foon_label"]: o.type for o in scene.objects} .items() - {(lb, None) for lb in labels}
@@ -294,6 +306,9 @@ def test_scene_for_places_starting_objects() -> None:
     assert abs(sides.count("left_storage") - sides.count("right_storage")) <= 1
     cream = next(o for o in scene.objects if o.props["foon_label"] == "heavy cream")
     assert cream.place == next(o.name for o in scene.objects if o.props["foon_label"] == "carton")
+    # refined sugar, a label the ontology lacks, is of its own class, a kind of sugar
+    sugar = next(o for o in scene.objects if o.props["foon_label"] == "refined sugar")
+    assert sugar.type == "RefinedSugar" and vocabulary.superclasses("RefinedSugar")[0] == "Sugar"
     for obj in scene.objects:
         assert vocabulary.is_a(obj.type, "PhysicalObject"), obj
         x, y = scene.position(obj.name)

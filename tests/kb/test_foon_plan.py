@@ -441,6 +441,25 @@ def test_stages_of_three_instructions_release_a_tool_into_the_box_it_came_from()
     assert released and released[0].outputs[0].place == "box"
 
 
+def test_an_object_the_ontology_lacks_is_of_its_own_class_not_any_of_its_parent() -> None:
+    """FOON-111 0047 puts the beans, the spices and the oil "on [sheet]", a label the ontology lacks
+    and no node of the graph has: the import adds the class Sheet (under Container, by its role),
+    and every unit the text sends to the sheet works on the sheet -- not on any container, or (as
+    when the sheet was a mere Food) on the sweet pepper."""
+    from reasoner.foon_plan import plan_foon
+
+    graph = _graph("0047-seasoned_green_beans.txt")
+    sheet = next(o for o in scene_for(graph).objects if o.props["foon_label"] == "sheet")
+    assert sheet.type == "Sheet"
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=2.5))
+    onto = [u for u in plan.main_units if u.source is not None and "sheet" in u.source.text]
+    assert len(onto) >= 7
+    for unit in onto:
+        assert sheet.name in {getattr(o, "name", None) for o in unit.inputs}, unit
+    moved = {o.name: o.place for u in onto for o in u.outputs[:1]}
+    assert {"onion", "salt", "black_pepper", "water"} <= {name for name, at in moved.items() if at == sheet.name}
+
+
 def test_a_long_recipe_past_its_time_limit_still_gets_a_whole_plan_built_stage_by_stage() -> None:
     """Far too little time for 21 instructions: every stage still finds its first plan (it only
     skips improving it), so the plan is whole, valid and said not to be optimal."""

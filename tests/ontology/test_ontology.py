@@ -276,6 +276,18 @@ def test_cook_words_find_their_class_in_the_merged_ontology() -> None:
     assert motions["pick and place"] == {SOUS.PickAndPlace}
 
 
+def test_a_vocabulary_with_subclasses_knows_them_and_leaves_the_original_alone() -> None:
+    # kb.foon: the classes a FOON import adds hang under the ontology's (Grinder under Container)
+    from ontology.vocabulary import Vocabulary
+
+    base = Vocabulary.default()
+    extended = base.with_subclasses({"Grinder": "Container", "RefinedSugar": "Sugar"})
+    assert extended.superclasses("Grinder")[0] == "Container" and extended.is_a("Grinder", "PhysicalObject")
+    assert extended.is_a("RefinedSugar", "Seasoning") and not extended.is_a("Grinder", "Seasoning")
+    assert extended.superclasses("Bowl") == base.superclasses("Bowl")
+    assert base.superclasses("Grinder") == () and not base.is_a("RefinedSugar", "Seasoning")
+
+
 def test_alignment_files_load_only_on_request() -> None:
     names = [f.name for f in ontology_files()]
     assert names[0] == "sous.ttl" and "soma-alignment.ttl" not in names
