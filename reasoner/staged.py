@@ -261,6 +261,15 @@ def _changes(relevance: Relevance, fluents: dict[clingo.Symbol, set[clingo.Symbo
     return "; ".join(now) or "nothing about its objects"
 
 
+def _improvement_share(left: float, fixed: Sequence[float], later: int) -> float:
+    """Seconds a stage may spend improving its first plan, with ``left`` seconds of the time limit
+    left and ``later`` stages to go: an even share of what their own first plans will not need,
+    each estimated as the mean of what the stages so far took beside improving (``fixed``, this
+    stage's first plan last)."""
+    spare = left - later * sum(fixed) / len(fixed)
+    return max(0.0, spare / (later + 1))
+
+
 def _time_to_improve(until: float, search: Search) -> float:
     """Seconds a stage has left to improve its plan: until its share of the time limit ends."""
     return min(until - time.monotonic(), search.remaining())
@@ -289,18 +298,17 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
     used: list[frozenset[str]] = []
     whole: set[clingo.Symbol] = set()
     groups = [list(instructions[k:k + window]) for k in range(0, len(instructions), window)]
+    fixed: list[float] = []  # seconds each stage took beside improving its first plan
     position = -1
     while position + 1 < len(groups):
         position += 1
         group = groups[position]
         last = position == len(groups) - 1
         stage_started = time.monotonic()
-        left = time_limit - (stage_started - started)
         # a stage finds its first plan whatever the time (it must not fail for want of a second),
-        # and improves on it only within its share of the time left
-        share = left / (len(groups) - position)
-        improve_until = stage_started + share
-        budget = max(1.0, share)
+        # and improves on it only within its share of the time the later stages' own first plans
+        # leave (:func:`_improvement_share`)
+        budget = max(1.0, (time_limit - (stage_started - started)) / (len(groups) - position))
         # the objects of the text's instructions first; then the implied units over those objects
         # (one that puts an object where it lies is left out, unless an earlier instruction of the
         # stage may move that object: its instructions stay open)
@@ -378,6 +386,9 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
             raise PlanningError(f"no plan found for instruction {group[0].index + 1} within "
                                 f"{search.time_limit:.1f} s; raise --time-limit")
         search.settle("done")
+        first_plan = time.monotonic()
+        improve_until = first_plan + _improvement_share(
+            time_limit - (first_plan - started), fixed + [first_plan - stage_started], len(groups) - position - 1)
         # tighten this stage's end (bisection on the bound), then prefer fewer units and the nearer hand
         # the first plan is often the best: one refutation just below it settles the stage
         low, span = _stage_floor(search.ctl, group, ready), _stage_end(atoms, ready)
@@ -398,6 +409,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
             _, better, _ = search.solve(optimise=True, budget=_time_to_improve(improve_until, search))
             if better is not None and _stage_end(better, ready) <= span:
                 atoms = better
+        improving = time.monotonic() - first_plan
         steps, times = schedule(atoms, ready)
         step_used = used_by_step(atoms)
         offset = len(sequence)
@@ -435,6 +447,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                     done.append(f"init({fluent}).")
                 elif name in _CARRIED and fluent.arguments[0] in keep:
                     fluents[fluent.arguments[0]].add(fluent)
+        fixed.append(time.monotonic() - stage_started - improving)
     return Stages(sequence, used, max(ready.values(), default=0), list(whole))
 
 
