@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import clingo
+import pytest
 
-from reasoner.staged import _closure, _Facts
+from reasoner.staged import _closure, _Facts, _improvement_share
 
 
 def _symbols(*names: str) -> frozenset[clingo.Symbol]:
@@ -140,3 +141,13 @@ def test_an_object_a_stage_did_not_know_is_where_it_was_last_recorded() -> None:
     assert world.object_node("potato", 3).place == "left_hand" and world.object_node("potato", 3).state == ()
     assert world.holds_at(potato_on_board, 2) and not world.holds_at(potato_on_board, 3)
     assert world.hand_node("right", 1).holding == "knife"
+
+
+def test_a_stage_improves_only_within_what_the_later_first_plans_leave():
+    # 1 s left, three stages to go after this one, first plans of 0.1 s so far: 0.3 s stays for
+    # theirs, and the 0.7 s that remain are shared by the four stages
+    assert _improvement_share(1.0, [0.1, 0.1], 3) == pytest.approx(0.175)
+    # the last stage has all that is left
+    assert _improvement_share(0.4, [0.2], 0) == pytest.approx(0.4)
+    # when the later first plans will need more than is left, nothing is spent on improving
+    assert _improvement_share(0.2, [0.1, 0.3], 2) == 0.0
