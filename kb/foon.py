@@ -562,7 +562,8 @@ class FoonMapping:
     motions, objects, states: FOON label -> ontology local name, for labels the ontology has
     (by rdfs:label or skos:altLabel, matched on lemmas).  added: the labels it lacks, each a new
     subclass (or state individual) with FOON's label in :data:`FOONX_IRI`; ``extension`` holds them
-    as an rdflib Graph (:meth:`extension_turtle`).
+    as an rdflib Graph (:meth:`extension_turtle`).  named: the same as ``objects`` for objects FOON
+    names only in a state (``on [sheet]``), no node's label.
     """
 
     motions: dict[str, str]
@@ -570,7 +571,7 @@ class FoonMapping:
     states: dict[str, str]
     added: tuple[Extension, ...]
     extension: Any = field(compare=False, repr=False)  # rdflib.Graph
-    named: dict[str, str] = field(default_factory=dict)  # objects only named in a state -> class
+    named: dict[str, str] = field(default_factory=dict)
 
     def ontology_class(self, label: str, kind: str = "object") -> str | None:
         """The ontology class (local name) of a FOON label of a node: its own, or the added
@@ -587,9 +588,8 @@ class FoonMapping:
         """The class an object of this label is of: the ontology's, or the one the import added
         (``Grinder``, a subclass of ``Container``), so that the planner tells it from the other
         objects of the parent class (:attr:`vocabulary` knows the added classes)."""
-        if label in self.objects or label in self.named:
-            return self.objects.get(label) or self.named[label]
-        return next((ext.name for ext in self.added if ext.kind == "object" and ext.label == label), None)
+        found = self.objects.get(label) or self.named.get(label)
+        return found or next((e.name for e in self.added if e.kind == "object" and e.label == label), None)
 
     @functools.cached_property
     def vocabulary(self) -> Any:
@@ -687,7 +687,9 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     Cut), or by its role in the graphs (Food if it is an ingredient, Container if things are in it,
     else PhysicalObject; MainMotion) - recorded in the mapping's extension graph, never dropped.
     Objects FOON names only in a state (``on [sheet]``, an ingredient set's ``{salt}``) are mapped
-    as the nodes are: a scene holds them too (:func:`scene_for`).
+    the same way but kept apart (``named``, and extensions with ``node`` false): they are no node,
+    so what a unit does is decided without them, but a scene holds one that an instruction names
+    or a starting container holds, and it is then of its own class (:meth:`FoonMapping.object_class`).
     """
     from collections import Counter
 
