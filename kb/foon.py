@@ -744,7 +744,8 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
                                          "ontology lacks, each under its nearest sous class.", lang="en")))
     mapped: dict[str, dict[str, str]] = {"motion": {}, "object": {}, "state": {}}
     added: list[Extension] = []
-    used: set[str] = set()
+    # a new class never takes the local name of one the ontology has (FOON's food "wrap" is no Wrap)
+    used: set[str] = set(terms.vocabulary.class_names())
 
     def add(kind: str, label: str, parent: str, count: int, node: bool = True) -> None:
         base = _camel(label)

@@ -259,6 +259,10 @@ class Vocabulary:
             frontier = nxt
         return tuple(seen)
 
+    def class_names(self) -> frozenset[str]:
+        """The local names of every class the vocabulary knows (with a label or a superclass)."""
+        return frozenset(self._parents) | frozenset(self._labels)
+
     def is_a(self, cls: str, ancestor: str) -> bool:
         """True when ``cls`` is ``ancestor`` or one of its subclasses."""
         return cls == ancestor or ancestor in self.superclasses(cls)

@@ -173,6 +173,18 @@ def test_objects_only_named_in_a_state_are_mapped_and_of_their_own_class() -> No
     assert mapping.vocabulary.is_a("Sheet", "Container") and mapping.vocabulary.is_a("Grinder", "PhysicalObject")
 
 
+def test_an_added_class_never_takes_the_name_of_an_ontology_class() -> None:
+    # a tortilla "wrap" is a food the ontology lacks; Wrap is its motion (sous:Wrap)
+    text = "O1\twrap\t1\nS1\tflat\nO2\tlettuce\t1\nS2\twhole\nM1\twrap\t0:01\t0:05\nO1\twrap\t1\nS3\trolled\n//\n"
+    from ontology.vocabulary import Vocabulary
+
+    mapping = map_to_ontology(parse_foon(text))
+    food = next(e for e in mapping.added if e.kind == "object" and e.label == "wrap")
+    assert food.name == "WrapObject" and mapping.motions["wrap"] == "Wrap"
+    # so the motion keeps its own superclasses in the planner's vocabulary (it is no Food)
+    assert mapping.vocabulary.superclasses("Wrap") == Vocabulary.default().superclasses("Wrap")
+
+
 def test_cli_import_reports_and_writes_extension(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     _need_data()
     import json
