@@ -563,7 +563,8 @@ class FoonMapping:
     (by rdfs:label or skos:altLabel, matched on lemmas).  added: the labels it lacks, each a new
     subclass (or state individual) with FOON's label in :data:`FOONX_IRI`; ``extension`` holds them
     as an rdflib Graph (:meth:`extension_turtle`).  named: the same as ``objects`` for objects FOON
-    names only in a state (``on [sheet]``), no node's label.
+    names only in a state (``on [sheet]``), no node's label.  own_classes: whether an object of a
+    label the ontology lacks is of the class added for it or, coarser, of that class's parent.
     """
 
     motions: dict[str, str]
@@ -572,6 +573,7 @@ class FoonMapping:
     added: tuple[Extension, ...]
     extension: Any = field(compare=False, repr=False)  # rdflib.Graph
     named: dict[str, str] = field(default_factory=dict)
+    own_classes: bool = True  # objects of added classes are of them (False: of their parents)
 
     def ontology_class(self, label: str, kind: str = "object") -> str | None:
         """The ontology class (local name) of a FOON label of a node: its own, or the added
@@ -589,7 +591,8 @@ class FoonMapping:
         (``Grinder``, a subclass of ``Container``), so that the planner tells it from the other
         objects of the parent class (:attr:`vocabulary` knows the added classes)."""
         found = self.objects.get(label) or self.named.get(label)
-        return found or next((e.name for e in self.added if e.kind == "object" and e.label == label), None)
+        return found or next((e.name if self.own_classes else e.parent for e in self.added
+                              if e.kind == "object" and e.label == label), None)
 
     @functools.cached_property
     def vocabulary(self) -> Any:

@@ -9,10 +9,11 @@ with FOON's extra main units (:func:`kb.foon.foon_unit_dir`) beside the shipped 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 from kb.foon import FoonGraph, FoonMapping, foon_unit_dir, map_to_ontology, scene_for, translate
-from kb.model import Plan
+from kb.model import Plan, PlanningError
 from kb.scene import Robot, Scene
 from reasoner.plan import plan_reading, vocabulary_for
 from reasoner.solve import SolveOptions
@@ -35,16 +36,34 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
     reason in domain words when no plan exists.
 
     An object whose label the ontology lacks is of the class the import adds for it
-    (:meth:`kb.foon.FoonMapping.object_class`, ``Grinder`` under ``Container``); a ``scene`` given
-    for the graph types such objects with that class, as ``sous foon import`` reports it.
+    (:meth:`kb.foon.FoonMapping.object_class`, ``Grinder`` under ``Container``), so that it is not
+    mistaken for another object of that class; a ``scene`` given for the graph types such objects
+    with that class, as ``sous foon import`` reports it.  When the generated scene has no plan so,
+    the graph is planned with those objects of their parent classes, and ``plan.stats
+    ["coarse_classes"]`` lists their labels (the error is the first one when neither plans).
     """
     mapping = map_to_ontology(graph)
-    reading = foon_reading(graph, mapping)
     units = (foon_unit_dir(), *units)
-    # an object whose label the ontology lacks is of the class the import added (a subclass of its
-    # nearest ontology class), so that it is not mistaken for another object of that class
-    return plan_reading(reading, scene if scene is not None else scene_for(graph, mapping), robot, units=units,
-                        hands=hands, options=options, vocabulary=mapping.extend(vocabulary_for(units)))
+    vocabulary = mapping.extend(vocabulary_for(units))
+
+    def plan_as(mapping: FoonMapping) -> Plan:
+        return plan_reading(foon_reading(graph, mapping), scene if scene is not None else scene_for(graph, mapping),
+                            robot, units=units, hands=hands, options=options, vocabulary=vocabulary)
+
+    try:
+        return plan_as(mapping)
+    except PlanningError as precise:
+        coarse = [e.label for e in mapping.added if e.kind == "object"]
+        if not coarse or scene is not None:
+            raise
+        # FOON's label says too little of what the object is for (its "egg beater" is beaten with
+        # the eggs): as its parent class, another object of that class may take its place
+        try:
+            plan = plan_as(replace(mapping, own_classes=False))
+        except PlanningError:
+            raise precise from None
+        plan.stats["coarse_classes"] = coarse
+        return plan
 
 
 def plan_task_tree(tree, *, hands: int | None = 2, options: SolveOptions | None = None,

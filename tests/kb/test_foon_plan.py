@@ -458,6 +458,32 @@ def test_an_object_the_ontology_lacks_is_of_its_own_class_not_any_of_its_parent(
         assert sheet.name in {getattr(o, "name", None) for o in unit.inputs}, unit
     moved = {o.name: o.place for u in onto for o in u.outputs[:1]}
     assert {"onion", "salt", "black_pepper", "water"} <= {name for name, at in moved.items() if at == sheet.name}
+    assert "coarse_classes" not in plan.stats
+
+
+def test_a_graph_that_has_no_plan_with_its_added_classes_is_planned_with_their_parents() -> None:
+    """0078 beats the eggs with an "egg beater" given as an object of the beating (not its tool);
+    named so that the ontology does not know it (a "zapper", of the added class Zapper), that
+    object cannot be beaten.  The graph is then planned with the added classes' parents, and the
+    plan says which labels it took so coarsely."""
+    from kb.foon import map_to_ontology, parse_foon
+    from kb.model import PlanningError
+    from reasoner.foon_plan import foon_reading, plan_foon
+    from reasoner.plan import plan_reading
+
+    path = DATA / "0078-crispy_onion_ring.txt"
+    if not path.exists():
+        pytest.skip(f"FOON-111 file not found: {path}")
+    graph = parse_foon(path.read_text().replace("egg beater", "zapper"), "zapper.txt", strict=False)
+    precise = map_to_ontology(graph)
+    assert precise.object_class("zapper") == "Zapper"
+    with pytest.raises(PlanningError, match="Zapper"):
+        plan_reading(foon_reading(graph, precise), scene_for(graph, precise), units=[foon_unit_dir()],
+                     vocabulary=precise.vocabulary, options=SolveOptions(time_limit=1))
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=1))
+    assert "zapper" in plan.stats["coarse_classes"]
+    done = {u.source.instruction for u in plan.main_units if u.source is not None}
+    assert len(done) == len(translate(graph).instructions)
 
 
 def test_a_long_recipe_past_its_time_limit_still_gets_a_whole_plan_built_stage_by_stage() -> None:
