@@ -688,7 +688,8 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     lemma) maps to its class; one it lacks becomes a new subclass with FOON's label - under the
     class its head noun names ("refined sugar" under Sugar), its first verb names ("cut open" under
     Cut), or by its role in the graphs (Food if it is an ingredient, Container if things are in it,
-    else PhysicalObject; MainMotion) - recorded in the mapping's extension graph, never dropped.
+    Tool if a unit leaves it dirty, as FOON's utensils, else PhysicalObject; MainMotion) - recorded
+    in the mapping's extension graph, never dropped.
     Objects FOON names only in a state (``on [sheet]``, an ingredient set's ``{salt}``) are mapped
     the same way but kept apart (``named``, and extensions with ``node`` false): they are no node,
     so what a unit does is decided without them, but a scene holds one that an instruction names
@@ -710,6 +711,7 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     ingredients: set[str] = set()
     sources: dict[tuple[str, str], str] = {}
     named: Counter[str] = Counter()  # objects FOON names only in a state: on [sheet], {salt, pepper}
+    dirtied: set[str] = set()  # objects a unit leaves dirty: FOON's utensils
     for raw in graphs:
         g = _with_full_labels(raw, _shortened(raw))  # "ribs" in the sets is the node "rib"
         for unit in g.units:
@@ -718,6 +720,8 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
             for obj in (*unit.inputs, *unit.outputs):
                 objects[obj.label] += 1
                 sources.setdefault(("object", obj.label), g.source)
+                if obj in unit.outputs and "dirty" in obj.state_labels:
+                    dirtied.add(obj.label)
                 for s in obj.states:
                     if s.label in CONTAINMENT and s.related:
                         containers.add(s.related)
@@ -774,7 +778,8 @@ def map_to_ontology(graphs: FoonGraph | Iterable[FoonGraph]) -> FoonMapping:
     named_classes: dict[str, str] = {}
     for table, node in ((objects, True), (only_named, False)):
         for label, count in sorted(table.items()):
-            role = "Food" if label in ingredients else "Container" if label in containers else "PhysicalObject"
+            role = ("Food" if label in ingredients else "Container" if label in containers
+                    else "Tool" if label in dirtied else "PhysicalObject")
             cls, parent = terms.object(label, role)
             if cls:
                 (mapped["object"] if node else named_classes)[label] = cls

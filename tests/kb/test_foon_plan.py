@@ -462,8 +462,9 @@ def test_an_object_the_ontology_lacks_is_of_its_own_class_not_any_of_its_parent(
 
 
 def test_a_graph_that_has_no_plan_with_its_added_classes_is_planned_with_their_parents() -> None:
-    """0078 beats the eggs with an "egg beater" given as an object of the beating (not its tool);
-    named so that the ontology does not know it (a "zapper", of the added class Zapper), that
+    """0078 beats the eggs with an "egg beater" given as an object of the beating (not its tool).
+    Named so that the ontology does not know it (a "zapper") and left wet, not dirty (dirty would
+    make it a utensil, a Tool), it is of the added class Zapper under PhysicalObject, and that
     object cannot be beaten.  The graph is then planned with the added classes' parents, and the
     plan says which labels it took so coarsely."""
     from kb.foon import map_to_ontology, parse_foon
@@ -474,9 +475,10 @@ def test_a_graph_that_has_no_plan_with_its_added_classes_is_planned_with_their_p
     path = DATA / "0078-crispy_onion_ring.txt"
     if not path.exists():
         pytest.skip(f"FOON-111 file not found: {path}")
-    graph = parse_foon(path.read_text().replace("egg beater", "zapper"), "zapper.txt", strict=False)
+    text = re.sub(r"egg beater(\t0\r?\n)S38\tdirty", r"zapper\1S38\twet", path.read_text())
+    graph = parse_foon(text.replace("egg beater", "zapper"), "zapper.txt", strict=False)
     precise = map_to_ontology(graph)
-    assert precise.object_class("zapper") == "Zapper"
+    assert precise.object_class("zapper") == "Zapper" and precise.ontology_class("zapper") == "PhysicalObject"
     with pytest.raises(PlanningError, match="Zapper"):
         plan_reading(foon_reading(graph, precise), scene_for(graph, precise), units=[foon_unit_dir()],
                      vocabulary=precise.vocabulary, options=SolveOptions(time_limit=1))
@@ -484,6 +486,24 @@ def test_a_graph_that_has_no_plan_with_its_added_classes_is_planned_with_their_p
     assert "zapper" in plan.stats["coarse_classes"]
     done = {u.source.instruction for u in plan.main_units if u.source is not None}
     assert len(done) == len(translate(graph).instructions)
+
+
+def test_an_unknown_object_a_unit_leaves_dirty_is_a_utensil_and_the_units_tool() -> None:
+    """The same renamed egg beater, dirty after the beating as in FOON: a Tool, the beating's tool,
+    and the graph plans with every object of its own class."""
+    from kb.foon import map_to_ontology, parse_foon
+    from reasoner.foon_plan import plan_foon
+
+    path = DATA / "0078-crispy_onion_ring.txt"
+    if not path.exists():
+        pytest.skip(f"FOON-111 file not found: {path}")
+    graph = parse_foon(path.read_text().replace("egg beater", "zapper"), "zapper.txt", strict=False)
+    assert map_to_ontology(graph).ontology_class("zapper") == "Tool"
+    beat = [ins for ins in translate(graph).instructions if ins.verb == "beat"]
+    assert beat and all(ins.tool is not None and ins.tool.text == "zapper" for ins in beat)
+    plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=1))
+    assert "coarse_classes" not in plan.stats
+    assert any(getattr(o, "name", None) == "zapper" for u in plan.main_units for o in u.inputs)
 
 
 def test_a_long_recipe_past_its_time_limit_still_gets_a_whole_plan_built_stage_by_stage() -> None:
