@@ -151,6 +151,7 @@ class Vocabulary:
     def __init__(self, graph: Graph) -> None:
         self._graph = graph
         self._parents: dict[str, set[str]] = {}
+        self._ancestors: dict[str, tuple[str, ...]] = {}  # superclasses(), worked out once a class
         for sub, sup in graph.subject_objects(RDFS.subClassOf):
             if isinstance(sup, URIRef) and isinstance(sub, URIRef):
                 self._parents.setdefault(_local(sub), set()).add(_local(sup))
@@ -236,6 +237,7 @@ class Vocabulary:
         vocabulary's; only the class hierarchy grows, without rebuilding the index."""
         view = copy.copy(self)
         view._parents = {**self._parents}
+        view._ancestors = {}
         for cls, parent in parents.items():
             view._parents[cls] = {*view._parents.get(cls, ()), parent}
         return view
@@ -244,9 +246,11 @@ class Vocabulary:
 
     def superclasses(self, cls: str) -> tuple[str, ...]:
         """All named superclasses of ``cls`` (transitive, local names, nearest first, ``cls`` excluded)."""
-        return self._superclasses(cls)
+        found = self._ancestors.get(cls)
+        if found is None:
+            found = self._ancestors[cls] = self._superclasses(cls)
+        return found
 
-    @functools.lru_cache(maxsize=4096)  # noqa: B019 - a Vocabulary lives as long as the process
     def _superclasses(self, cls: str) -> tuple[str, ...]:
         seen: dict[str, None] = {}
         frontier = sorted(self._parents.get(cls, ()))
