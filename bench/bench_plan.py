@@ -4,7 +4,11 @@ Prints, for the paper's two recipes and for generated recipes of 5, 10, 20 and 4
 over the 30-object kitchen: parse+plan time (in-process median), makespan, whether optimal, the
 gap to the proven lower bound, units, and the one-hand makespan (the two-hand speed-up).
 
-    python bench/bench_plan.py [--repeat 5] [--sizes 5 10 20 40] [--quick]
+    python bench/bench_plan.py [--repeat 5] [--sizes 5 10 20 40] [--seeds 3]
+
+A generated size is planned for ``--seeds`` interleavings of its pipelines (random seeds 0, 1, ...): one
+seed is a noisy headline, as equal-cost choices of early stages move the makespan by several
+seconds either way.
 """
 
 from __future__ import annotations
@@ -79,6 +83,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--sizes", type=int, nargs="*", default=[5, 10, 20, 40])
+    parser.add_argument("--seeds", type=int, default=3, help="recipes per generated size (default 3)")
     args = parser.parse_args()
 
     vocabulary = Vocabulary.default()  # built once, as in a long-running process
@@ -87,21 +92,28 @@ def main() -> int:
     for name, text, scene in PAPER:
         rows.append((name, 2, measure(text, scene, 20.0, args.repeat), 0.3))
     for size in args.sizes:
-        text = generated_recipe(size)
-        mains = len(read_recipe(text, vocabulary).instructions)
-        rows.append((f"generated {size}", mains, measure(text, "kitchen", LIMITS.get(size, 30.0), 1),
-                     LIMITS.get(size, 30.0)))
+        for seed in range(args.seeds):
+            text = generated_recipe(size, seed)
+            mains = len(read_recipe(text, vocabulary).instructions)
+            name = f"generated {size}" + (f"/{seed}" if args.seeds > 1 else "")
+            rows.append((name, mains, measure(text, "kitchen", LIMITS.get(size, 30.0), 1), LIMITS.get(size, 30.0)))
 
-    header = (f"{'recipe':<14} {'main':>4} {'units':>5} {'time s':>7} {'limit':>6} {'makespan':>8} "
+    header = (f"{'recipe':<16} {'main':>4} {'units':>5} {'time s':>7} {'limit':>6} {'makespan':>8} "
               f"{'optimal':>7} {'bound':>6} {'gap':>6} {'1-hand':>7} {'speed-up':>8}")
     print(machine.describe())
     print(header)
     print("-" * len(header))
     for name, mains, r, limit in rows:
         p, one = r["plan"], r["one"]
-        print(f"{name:<14} {mains:>4} {len(p.units):>5} {r['time']:>7.3f} {limit:>6g} {p.makespan:>8g} "
+        print(f"{name:<16} {mains:>4} {len(p.units):>5} {r['time']:>7.3f} {limit:>6g} {p.makespan:>8g} "
               f"{str(p.optimal):>7} {p.lower_bound:>6g} {r['gap']:>6.1%} {one.makespan:>7g} "
               f"{one.makespan / p.makespan:>7.2f}x")
+    if args.seeds > 1:
+        print(f"\ngenerated recipes over {args.seeds} seeds (size: median gap, worst gap, slowest s)")
+        for size in args.sizes:
+            own = [r for name, _, r, _ in rows if name.startswith(f"generated {size}/")]
+            gaps = sorted(r["gap"] for r in own)
+            print(f"  {size:>3}: {statistics.median(gaps):.1%}, {gaps[-1]:.1%}, {max(r['time'] for r in own):.2f}")
     print("\nseed 000 reports 1-2 minutes per recipe for its whole pipeline (section 4.2).")
     print("targets: paper recipes < 0.3 s and optimal; 20 main motions < 5 s, optimal or within 5% of the bound;"
           " 40 main motions a valid plan < 30 s.")
