@@ -605,6 +605,15 @@ class FoonMapping:
         this import added."""
         return vocabulary.with_subclasses({e.name: e.parent for e in self.added if e.kind != "state"})
 
+    def plan_terms(self, types: Iterable[str], states: Iterable[str]) -> tuple[tuple[str, str, str], ...]:
+        """The added classes among a plan's object ``types`` and the added states among its
+        ``states`` (as the planner names them), each as :attr:`kb.model.Plan.extension` holds it."""
+        types, states = set(types), set(states)
+        terms = {(e.name, FOONX_IRI + e.name, e.parent) for e in self.added if e.kind == "object" and e.name in types}
+        terms |= {(_snake(e.label), FOONX_IRI + e.name, e.parent) for e in self.added
+                  if e.kind == "state" and _snake(e.label) in states}
+        return tuple(sorted(terms))
+
     def unmapped(self, kind: str) -> dict[str, int]:
         return {e.label: e.count for e in self.added if e.kind == kind}
 

@@ -226,6 +226,10 @@ class Plan:
     initial, final: object nodes before the first and after the last unit.
     recipe: the text planned (empty for plans made from other sources).
     scene: the scene's name.
+    extension: the classes and states the plan names that the ontology lacks (those a FOON import
+        adds, kb.foon), each as (name in the plan, its IRI, its parent in the ontology):
+        ``("Sheet", "https://w3id.org/sous/foon-extension#Sheet", "Container")``,
+        ``("empty", ".../foon-extension#Empty", "ObjectState")``; sorted by name.
     """
 
     units: tuple[FunctionalUnit, ...]
@@ -238,6 +242,7 @@ class Plan:
     recipe: str = ""
     scene: str = ""
     stats: dict[str, Any] = field(default_factory=dict, compare=False)
+    extension: tuple[tuple[str, str, str], ...] = ()
 
     def unit(self, unit_id: str) -> FunctionalUnit:
         for u in self.units:
@@ -266,6 +271,8 @@ class Plan:
             "initial": [n.to_json() for n in self.initial],
             "final": [n.to_json() for n in self.final],
             "stats": self.stats,
+            **({"extension": [{"name": n, "iri": i, "parent": p} for n, i, p in self.extension]}
+               if self.extension else {}),
         }
 
     @staticmethod
@@ -284,4 +291,5 @@ class Plan:
             recipe=data.get("recipe", ""),
             scene=data.get("scene", ""),
             stats=dict(data.get("stats", {})),
+            extension=tuple((e["name"], e["iri"], e["parent"]) for e in data.get("extension", ())),
         )

@@ -31,7 +31,7 @@ from decimal import Decimal
 from pathlib import Path
 from urllib.parse import quote
 
-from rdflib import RDF, RDFS, XSD, BNode, Dataset, Graph, Literal, Namespace, URIRef
+from rdflib import OWL, RDF, RDFS, XSD, BNode, Dataset, Graph, Literal, Namespace, URIRef
 from rdflib.collection import Collection
 from rdflib.namespace import DefinedNamespace
 from rdflib.term import Node as RDFNode
@@ -90,6 +90,7 @@ class SOUS_PLAN(DefinedNamespace):  # noqa: N801 - named like rdflib's namespace
     inputOrder: URIRef  # FunctionalUnit -> rdf:List of its input nodes
     outputOrder: URIRef  # FunctionalUnit -> rdf:List of its output nodes
     stats: URIRef  # Plan -> JSON text of the solver statistics
+    termName: URIRef  # a class or state of the plan's extension -> its name in the plan (Plan.extension)
 
 
 END_OF_PLAN = "end"
@@ -188,6 +189,28 @@ class _Writer:
         self.graph.bind("order", SOUS_PLAN._NS)
         self.objects: dict[str, URIRef] = {}
         self.types: dict[str, str] = {}
+        self.extension = {name: (iri, parent) for name, iri, parent in plan.extension}
+        self.declared: set[str] = set()
+
+    def term(self, name: str, kind: str, where: str) -> URIRef:
+        """An ontology term (:func:`_term`), or a class or state of the plan's extension, declared in
+        the graph the first time: a subclass of its parent, or an individual of sous:ObjectState."""
+        if name not in self.extension:
+            return _term(name, kind, where)
+        iri_text, parent = self.extension[name]
+        if (parent == "ObjectState") != (kind == "state"):
+            raise PlanRDFError(f"{where}: {name!r} of the plan's extension is not a {kind} (its parent is {parent})")
+        iri = URIRef(iri_text)
+        if name not in self.declared:
+            self.declared.add(name)
+            if kind == "state":
+                self.add(iri, RDF.type, OWL.NamedIndividual)
+                self.add(iri, RDF.type, SOUS.ObjectState)
+            else:
+                self.add(iri, RDF.type, OWL.Class)
+                self.add(iri, RDFS.subClassOf, _term(parent, "class", f"{where}: parent of {name!r}"))
+            self.add(iri, SOUS_PLAN.termName, Literal(name))
+        return iri
 
     def add(self, s: RDFNode, p: URIRef, o: RDFNode) -> None:
         self.graph.add((s, p, o))
@@ -226,12 +249,12 @@ class _Writer:
             raise PlanRDFError(
                 f"{where}: object {node.name!r} has type {node.type!r} here but {known!r} elsewhere in the plan"
             )
-        self.add(obj, RDF.type, _term(node.type, "class", where))
+        self.add(obj, RDF.type, self.term(node.type, "class", where))
         self.add(iri, RDF.type, SOUS.ObjectNode)
         self.add(iri, SOUS.ofObject, obj)
         self.add(iri, SOUS.hasPlace, self.place(node.place, where))
         for state in node.state:
-            self.add(iri, SOUS.hasState, _term(state, "state", where))
+            self.add(iri, SOUS.hasState, self.term(state, "state", where))
         return iri
 
     def ordered(self, subject: URIRef, prop: URIRef, items: Iterable[RDFNode]) -> None:
@@ -252,8 +275,10 @@ class _Writer:
         g(iri, SOUS.hasMotionNode, motion)
         g(motion, RDF.type, SOUS.MotionNode)
         g(motion, RDF.type, _term(unit.motion.motion, "class", where))
+        names = [name for name, _ in unit.motion.params]
         for name, value in unit.motion.params:
-            param = URIRef(str(motion) + "/" + _seg(name))
+            # a parameter given twice (FOON's results: raw and wrapped) is a node per value
+            param = URIRef(str(motion) + "/" + _seg(name) + ("/" + _seg(value) if names.count(name) > 1 else ""))
             g(motion, SOUS.hasParameter, param)
             g(param, RDF.type, SOUS.Parameter)
             g(param, SOUS.parameterName, Literal(name))
@@ -326,7 +351,8 @@ def plan_to_graph(plan: Plan, plan_id: str | None = None) -> Graph:
     """The plan as ontology individuals, in a graph named by the plan IRI (seed 000, 3.1-3.3).
 
     ``plan_id`` names the plan (``paper-potato``); by default it is :func:`plan_id`'s content hash.
-    Raises PlanRDFError for a type, state, hand or motion that the ontology does not define.
+    Raises PlanRDFError for a type, state, hand or motion that neither the ontology nor the plan's
+    extension (:attr:`kb.model.Plan.extension`, declared in the graph) defines.
     """
     return _Writer(plan, plan_id if plan_id is not None else _content_hash(plan)).build()
 
@@ -372,6 +398,23 @@ class _Reader:
         self.graph = graph
         self.iri = iri
         self.nodes: dict[RDFNode, Node] = {}
+        self.extension: dict[RDFNode, str] = dict(graph.subject_objects(SOUS_PLAN.termName))
+
+    def term(self, value: RDFNode, where: str) -> str:
+        """The name of an ontology term, or of a class or state of the plan's extension."""
+        return str(self.extension[value]) if value in self.extension else _local(value, where)
+
+    def extension_terms(self) -> tuple[tuple[str, str, str], ...]:
+        """Plan.extension: each extension term with its IRI and parent (its superclass, or ObjectState)."""
+        terms = []
+        for iri, name in self.extension.items():
+            parent = self.maybe(iri, RDFS.subClassOf)
+            if parent is None:
+                parent = next((t for t in self.graph.objects(iri, RDF.type) if t == SOUS.ObjectState), None)
+            if parent is None:
+                raise PlanRDFError(f"<{iri}> ({name}) of the plan's extension is neither a subclass nor a state")
+            terms.append((str(name), str(iri), _local(parent, f"parent of <{iri}>")))
+        return tuple(sorted(terms))
 
     def one(self, s: RDFNode, p: URIRef, what: str) -> RDFNode:
         values = list(self.graph.objects(s, p))
@@ -429,10 +472,10 @@ class _Reader:
             classes = [t for t in self.graph.objects(obj, RDF.type) if isinstance(t, URIRef)]
             if len(classes) != 1:
                 raise PlanRDFError(f"object <{obj}> has {len(classes)} rdf:type values; expected its one class")
-            states = sorted(_local(s, f"object node <{iri}>") for s in self.graph.objects(iri, SOUS.hasState))
+            states = sorted(self.term(s, f"object node <{iri}>") for s in self.graph.objects(iri, SOUS.hasState))
             node = ObjectNode(
                 self.object_name(obj, "object"),
-                _local(classes[0], f"object <{obj}>"),
+                self.term(classes[0], f"object <{obj}>"),
                 self.place(self.one(iri, SOUS.hasPlace, "object node"), "place"),
                 tuple(states),
             )
@@ -512,6 +555,7 @@ class _Reader:
             recipe=self.text(iri, SOUS.recipeText, what),
             scene=self.text(iri, SOUS.sceneName, what),
             stats=stats,
+            extension=self.extension_terms(),
         )
 
 

@@ -13,7 +13,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from kb.foon import FoonGraph, FoonMapping, foon_unit_dir, map_to_ontology, scene_for, translate
-from kb.model import Plan, PlanningError
+from kb.model import ObjectNode, Plan, PlanningError
 from kb.scene import Robot, Scene
 from reasoner.plan import plan_reading, vocabulary_for
 from reasoner.solve import SolveOptions
@@ -51,7 +51,7 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
                             robot, units=units, hands=hands, options=options, vocabulary=vocabulary)
 
     try:
-        return plan_as(mapping)
+        return _with_extension(plan_as(mapping), mapping)
     except PlanningError as precise:
         coarse = [e.label for e in mapping.added if e.kind == "object"]
         if not coarse or scene is not None:
@@ -63,7 +63,15 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
         except PlanningError:
             raise precise from None
         plan.stats["coarse_classes"] = coarse
-        return plan
+        return _with_extension(plan, mapping)
+
+
+def _with_extension(plan: Plan, mapping: FoonMapping) -> Plan:
+    """The plan with the classes and states of the FOON import that it names (Plan.extension), so
+    that its RDF declares them (kb.rdf)."""
+    nodes = [*plan.initial, *plan.final, *(n for u in plan.units for n in (*u.inputs, *u.outputs))]
+    objects = [n for n in nodes if isinstance(n, ObjectNode)]
+    return replace(plan, extension=mapping.plan_terms({n.type for n in objects}, {s for n in objects for s in n.state}))
 
 
 def plan_task_tree(tree, *, hands: int | None = 2, options: SolveOptions | None = None,

@@ -125,6 +125,18 @@ def test_cli_plan_foon_json(capsys: pytest.CaptureFixture) -> None:
     assert data["makespan"] > 0
 
 
+def test_cli_plan_foon_out_writes_the_plan_as_rdf_too(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    # FOON's states the ontology lacks (empty) are declared in the plan's RDF, not an error after
+    # plan.json was written
+    graph = _graph("0001-whipped_cream.txt")
+    assert main(["plan", "--foon", graph.source, "--out", str(tmp_path), "--time-limit", "1"]) == 0
+    capsys.readouterr()
+    data = json.loads((tmp_path / "plan.json").read_text())
+    assert {"name": "empty", "iri": "https://w3id.org/sous/foon-extension#Empty", "parent": "ObjectState"} in (
+        data["extension"])
+    assert "foon-extension#Empty" in (tmp_path / "plan.ttl").read_text()
+
+
 HEAT_SKILLET = "//\nO\tskillet\nS\tempty\nO\tstove\nS\ton\nM\theat\nO\tskillet\nS\thot\nS\tin\t[stove]\n//\n"
 
 
