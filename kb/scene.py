@@ -195,6 +195,25 @@ def robot_names() -> list[str]:
     return _names("robots")
 
 
+def scene_to_yaml(scene: Scene) -> str:
+    """The scene as the YAML :func:`load_scene` reads back to an equal scene (a generated scene,
+    such as a FOON graph's, saved beside its plan)."""
+    places = {p.name: {"center": list(p.center), "size": list(p.size), **({"type": p.type} if p.type else {})}
+              for p in scene.places.values()}
+    objects = {}
+    for o in scene.objects:
+        spec: dict[str, Any] = {"type": o.type, "place": o.place}
+        if o.state:
+            spec["state"] = list(o.state)
+        if o.at is not None:
+            spec["at"] = list(o.at)
+        if o.yaw:
+            spec["yaw"] = o.yaw
+        objects[o.name] = {**spec, **o.props}
+    return yaml.safe_dump({"name": scene.name, "robot": scene.robot, "places": places, "objects": objects},
+                          sort_keys=False, allow_unicode=True)
+
+
 def load_scene(name_or_path: str | Path) -> Scene:
     """Read and validate a scene by name (``paper-potato``) or path; raise SceneError naming the key."""
     path = _data_file("scenes", str(name_or_path))

@@ -18,7 +18,7 @@ from kb.scene import Robot, Scene
 from reasoner.plan import plan_reading, vocabulary_for
 from reasoner.solve import SolveOptions
 
-__all__ = ["plan_foon", "foon_reading", "plan_task_tree"]
+__all__ = ["plan_foon", "foon_reading", "plan_task_tree", "planned_scene"]
 
 
 def foon_reading(graph: FoonGraph, mapping: FoonMapping | None = None):
@@ -64,6 +64,13 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
             raise precise from None
         plan.stats["coarse_classes"] = coarse
         return _with_extension(plan, mapping)
+
+
+def planned_scene(graph: FoonGraph, plan: Plan) -> Scene:
+    """The scene :func:`plan_foon` generated for ``plan`` of ``graph`` (with the coarse classes when
+    the plan says it took them), to save beside the plan: ``sous run`` needs it."""
+    mapping = map_to_ontology(graph)
+    return scene_for(graph, replace(mapping, own_classes=False) if plan.stats.get("coarse_classes") else mapping)
 
 
 def _with_extension(plan: Plan, mapping: FoonMapping) -> Plan:

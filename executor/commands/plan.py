@@ -2,7 +2,8 @@
 
 Prints the schedule, one line per functional unit; ``--out DIR`` writes ``plan.json``,
 ``plan.ttl``, the task graph (``graph.svg``, ``graph.png``) and the Gantt chart
-(``schedule.png``); ``--json`` prints the plan JSON.
+(``schedule.png``), and for a FOON graph planned in the scene generated for it, that scene
+(``scene.yaml``, which ``sous run`` then uses); ``--json`` prints the plan JSON.
 """
 
 from __future__ import annotations
@@ -15,8 +16,12 @@ import tempfile
 from pathlib import Path
 
 from kb.model import ObjectNode, Plan
+from kb.scene import Scene
 
-__all__ = ["register", "format_schedule", "write_plan_dir"]
+__all__ = ["register", "format_schedule", "write_plan_dir", "SCENE_FILE"]
+
+SCENE_FILE = "scene.yaml"
+"""Beside a plan's files: the scene generated for it (a FOON graph's), which ``sous run`` reads."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -49,19 +54,22 @@ def run(args: argparse.Namespace) -> int:
     from reasoner.plan import plan_recipe
 
     options = SolveOptions(time_limit=args.time_limit)
+    scene = None  # a scene generated for the plan, saved beside it
     if args.foon:
         from kb.foon import read_foon
-        from reasoner.foon_plan import plan_foon
+        from reasoner.foon_plan import plan_foon, planned_scene
 
-        plan = plan_foon(read_foon(args.foon), args.scene, args.robot, units=args.units, hands=args.hands,
-                         options=options)
+        graph = read_foon(args.foon)
+        plan = plan_foon(graph, args.scene, args.robot, units=args.units, hands=args.hands, options=options)
+        if args.scene is None:
+            scene = planned_scene(graph, plan)
     else:
         if not args.recipe:
             raise ValueError("give a recipe (text or a file), or --foon FILE")
         plan = plan_recipe(_recipe_text(args.recipe), args.scene or "kitchen", args.robot, units=args.units,
                            hands=args.hands, options=options)
     if args.out:
-        written = write_plan_dir(plan, Path(args.out))
+        written = write_plan_dir(plan, Path(args.out), scene)
         print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stderr)
     if args.json:
         print(json.dumps(plan.to_json(), indent=2))
@@ -114,13 +122,20 @@ def _atomic_write(path: Path, data: bytes) -> None:
         raise
 
 
-def write_plan_dir(plan: Plan, out: Path) -> list[Path]:
-    """Write the plan's files into ``out`` (created if missing); each file is replaced atomically."""
+def write_plan_dir(plan: Plan, out: Path, scene: Scene | None = None) -> list[Path]:
+    """Write the plan's files into ``out`` (created if missing); each file is replaced atomically.
+    A ``scene`` generated for the plan (a FOON graph's) is written as ``scene.yaml``, which
+    ``sous run`` takes for the plan's scene."""
     from kb.rdf import plan_to_graph
     from kb.render import render_schedule, render_task_graph
+    from kb.scene import scene_to_yaml
 
     out.mkdir(parents=True, exist_ok=True)
     written = []
+    if scene is not None:
+        target = out / SCENE_FILE
+        _atomic_write(target, scene_to_yaml(scene).encode())
+        written.append(target)
     target = out / "plan.json"
     _atomic_write(target, (json.dumps(plan.to_json(), indent=2) + "\n").encode())
     written.append(target)

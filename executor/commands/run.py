@@ -7,7 +7,9 @@ import json
 from pathlib import Path
 from typing import Any
 
-__all__ = ["register", "load_plan_file", "execute_and_print"]
+from executor.commands.plan import SCENE_FILE
+
+__all__ = ["register", "load_plan_file", "execute_and_print", "scene_beside"]
 
 
 def load_plan_file(path: Path) -> Any:
@@ -52,8 +54,21 @@ def execute_and_print(plan: Any, args: argparse.Namespace, extra: dict[str, Any]
     return 0 if report.success else 1
 
 
+def scene_beside(path: Path, plan: Any) -> Path | None:
+    """The scene file saved beside a plan file for it (``sous plan --foon --out`` writes the scene
+    it generated), when there is one of the plan's scene name."""
+    from kb.scene import load_scene
+
+    beside = path.parent / SCENE_FILE
+    return beside if beside.is_file() and load_scene(beside).name == plan.scene else None
+
+
 def _run(args: argparse.Namespace) -> int:
-    return execute_and_print(load_plan_file(Path(args.plan)), args)
+    path = Path(args.plan)
+    plan = load_plan_file(path)
+    if args.scene is None and (beside := scene_beside(path, plan)) is not None:
+        args.scene = str(beside)
+    return execute_and_print(plan, args)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -135,6 +135,18 @@ def test_cli_plan_foon_out_writes_the_plan_as_rdf_too(tmp_path: Path, capsys: py
     assert {"name": "empty", "iri": "https://w3id.org/sous/foon-extension#Empty", "parent": "ObjectState"} in (
         data["extension"])
     assert "foon-extension#Empty" in (tmp_path / "plan.ttl").read_text()
+    # the scene it was planned in is saved beside it, and sous run takes it for the plan's scene
+    from dataclasses import replace
+
+    from executor.commands.run import load_plan_file, scene_beside
+    from kb.scene import load_scene
+
+    saved = load_scene(tmp_path / "scene.yaml")
+    generated = scene_for(graph)
+    assert replace(saved, source="") == replace(generated, source="")
+    assert [o.props for o in saved.objects] == [o.props for o in generated.objects]
+    plan = load_plan_file(tmp_path / "plan.json")
+    assert saved.name == plan.scene and scene_beside(tmp_path / "plan.json", plan) == tmp_path / "scene.yaml"
 
 
 HEAT_SKILLET = "//\nO\tskillet\nS\tempty\nO\tstove\nS\ton\nM\theat\nO\tskillet\nS\thot\nS\tin\t[stove]\n//\n"
