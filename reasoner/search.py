@@ -226,7 +226,7 @@ class Search:
 
     # -- grounding ----------------------------------------------------------------------
     def ground_base(self) -> None:
-        self.ctl.ground([("base", []), ("initial", []), ("derive", [clingo.Number(0)])])
+        self.ctl.ground([("base", []), ("initial", []), ("derive", [clingo.Number(0)]), ("landmarks", [])])
         actions = sorted((a.symbol.arguments[0] for a in self.ctl.symbolic_atoms.by_signature("action", 1)),
                          key=str)
         self.actions = actions
@@ -235,6 +235,12 @@ class Search:
         # only steps read the keys: they are grounded with the first steps (a ground call less)
         self._pending = [("keys", [])]
         self.theory.prepare(self.ctl)
+
+    def least_sub_units(self) -> int:
+        """No plan has fewer units than the text's instructions and this many (planning.lp's
+        landmarks: objects only a sub-unit of their own can bring where a text unit needs them)."""
+        return min((a.symbol.arguments[0].number for a in self.ctl.symbolic_atoms.by_signature("least_sub_units", 1)),
+                   default=0)
 
     def add_step(self, count: int = 1) -> None:
         """Ground ``count`` more steps in one call (two steps of a stage ground in about half the

@@ -341,6 +341,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         # the full problem's roles could all be filled (solve.py checked), and a stage keeps a
         # candidate of every role (Relevance.seed): the check is made again only when it has no plan
         search.settle("filled")
+        least = search.least_sub_units()
         atoms = None
         extended = False
         while search.horizon < _STAGE_STEPS * len(group):
@@ -350,8 +351,9 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 # a stage must not fail for want of a second: give it once more time than planned
                 search.time_limit += max(5.0, budget)
                 extended = True
-            # a unit for each of the text's instructions at least: the shorter horizons are not tried
-            search.add_step(max(1, len(group) - search.horizon))
+            # a unit for each of the text's instructions and for each of its landmarks at least: the
+            # shorter horizons are not tried
+            search.add_step(max(1, len(group) + least - search.horizon))
             status, atoms, core = search.solve(search.assumptions("done"))
             if status in ("sat", "optimal"):
                 break

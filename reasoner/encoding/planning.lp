@@ -153,6 +153,29 @@ inside(O3,O,t) :- holds(at(O3,O2),t), inside(O2,O,t), object(O2).
 #program initial.
 holds(F,0) :- init(F).
 
+#program landmarks.
+% --- the least number of units worth trying (seed 000, Fig. 9 C-2: an input node that the
+% configuration does not match needs an inserted sub-unit).  An object that every variant of a
+% text unit needs elsewhere than it is at first -- somewhere no text unit puts it -- is moved
+% there by a unit the text does not ask for (a sub-unit or an implied main unit); objects that no
+% single unit moves together are moved by different units.  The driver tries no plan of fewer
+% units than the text's instructions and these (least_sub_units/1; while roles are open, the
+% least of its values is the bound).
+% An object's position fluents: where it is (direct), and -- while it lies on a place or in a
+% hand, not in or on another object that could carry it -- what is derived from where it is.
+lm_anchored(O) :- init(at(O,P)), place(P).
+lm_anchored(O) :- init(at(O,H)), hand(H).
+lm_position(at(O,X),O,direct) :- wanted(at(O,X)).
+lm_position(at_type(O,PT),O,derived) :- wanted(at_type(O,PT)), lm_anchored(O).
+lm_position(accessible(O),O,derived) :- wanted(accessible(O)), lm_anchored(O).
+lm_position(loose(O),O,derived) :- wanted(loose(O)), lm_anchored(O).
+lm_by_text(F) :- lm_position(F,_,direct), main_of(A,I), text(I), add(A,F).
+lm_by_text(F) :- lm_position(F,O,derived), main_of(A,I), text(I), add(A,at(O,_)).
+lm_blocked(A,O) :- main_of(A,I), text(I), pre(A,F), lm_position(F,O,_), not holds(F,0), not lm_by_text(F).
+lm_must_move(O) :- text(I), object(O), main_of(_,I), lm_blocked(A,O) : main_of(A,I).
+lm_moved_with(O) :- lm_must_move(O), add(A,at(O,_)), add(A,at(O2,_)), O2 != O.
+least_sub_units(N) :- N = #count{ O : lm_must_move(O), not lm_moved_with(O) }.
+
 #program step(t).
 % guess: at most one unit a step; once a step is empty, so are all later ones
 { occ(A,t) : action(A) } 1.
