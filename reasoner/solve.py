@@ -60,7 +60,7 @@ class Solution:
     stats: dict[str, float | int | str] = field(default_factory=dict)
 
 
-_IMPROVE_UP_TO = 40
+_IMPROVE_UP_TO = 60
 """The longest stage-by-stage plan (in units) that the full search is asked to improve."""
 _IMPROVE_AFTER = 2.0
 """The least time (s) left after the stages for the full search to be asked to improve on them."""
@@ -75,8 +75,8 @@ def _first_plan(search: Search, max_steps: int, budget: float, fewest_possible: 
     step_budget = max(0.5, budget / 20)
     deadline = time.monotonic() + budget
     units_proven = True
-    while search.horizon < min(fewest_possible, max_steps) - 1:
-        search.add_step()
+    # the horizons below the least possible in one ground call: steps ground faster together
+    search.add_step(min(fewest_possible, max_steps) - 1 - search.horizon)
     while search.horizon < max_steps and search.remaining() > 0 and time.monotonic() < deadline:
         search.add_step()
         status, best, core = search.solve(search.assumptions("done"),
@@ -127,10 +127,9 @@ def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[st
                     hands_free_at_end=options.hands_free_at_end, heuristic=True)
     search.ground_base()
     search.settle("filled")
-    for _ in sequence:
-        if search.remaining() <= 0:
-            return None
-        search.add_step()
+    search.add_step(len(sequence))  # one ground call: steps ground much faster together than one by one
+    if search.remaining() <= 0:
+        return None
     search.settle("done")
     fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(sequence, start=1)]
     _, atoms, _ = search.solve(fixed, budget=max(search.remaining(), 1.0))
@@ -210,7 +209,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
     if text_instructions > 8:
         status, best, core, units_proven = "timeout", None, [], False
     else:
-        status, best, core, units_proven = _first_plan(search, max_steps, direct, unit_lower_bound(marks))
+        fewest_possible = max(unit_lower_bound(marks), text_instructions + search.least_sub_units())
+        status, best, core, units_proven = _first_plan(search, max_steps, direct, fewest_possible)
     strategy = "direct"
     if best is None and status == "unsat":
         core = search.minimal_core(core)
