@@ -193,11 +193,18 @@ def _mentions(symbol: clingo.Symbol) -> set[clingo.Symbol]:
 
 class _Facts:
     """Facts as text, each with the objects it names, so that a stage takes only those about its
-    own objects."""
+    own objects.  ``named`` remembers what each fact names across stages (the roles and ready
+    times of the earlier stages come back at every later one)."""
 
-    def __init__(self, facts: Sequence[str], objects: frozenset[clingo.Symbol]) -> None:
-        self.items = [(f, frozenset(_mentions(clingo.parse_term(f.rstrip().rstrip("."))) & objects))
-                      for f in facts]
+    def __init__(self, facts: Sequence[str], objects: frozenset[clingo.Symbol],
+                 named: dict[str, frozenset[clingo.Symbol]] | None = None) -> None:
+        named = {} if named is None else named
+        self.items = []
+        for f in facts:
+            found = named.get(f)
+            if found is None:
+                found = named[f] = frozenset(_mentions(clingo.parse_term(f.rstrip().rstrip("."))) & objects)
+            self.items.append((f, found))
 
     def about(self, keep: set[clingo.Symbol]) -> list[str]:
         return [f for f, named in self.items if named <= keep]
@@ -289,7 +296,8 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
     """
     started = time.monotonic()
     hands = {clingo.parse_term(f.rstrip(". ")).arguments[0] for f in static if f.startswith("hand(")}
-    static_facts = _Facts(static, relevance.objects)
+    named: dict[str, frozenset[clingo.Symbol]] = {}
+    static_facts = _Facts(static, relevance.objects, named)
     fluents: dict[clingo.Symbol, set[clingo.Symbol]] = {o: set(f) for o, f in relevance.initial.items()}
     done: list[str] = []
     roles: list[str] = []
@@ -332,7 +340,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
         state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
                  if f.name in ("at", "state", "prepared")]
-        dynamic = _Facts(roles + [f"ready({r},{v})." for r, v in sorted(ready.items())], relevance.objects)
+        dynamic = _Facts(roles + [f"ready({r},{v})." for r, v in sorted(ready.items())], relevance.objects, named)
         facts = (static_facts.about(keep) + state + done + dynamic.about(keep) + instruction_facts(group)
                  + implied_facts)
         search = Search(library, list(dict.fromkeys(facts)), time_limit=budget,
