@@ -412,13 +412,14 @@ def _substitute(value: str, ctx: dict[str, str], man: Manipulator) -> str:
     return ctx.get(key, "")
 
 
-def _goal(op: OperatorNode, ctx: dict[str, str], index: int, count: int) -> str | None:
-    """The symbolic location an arm move ends at, from where it sits in the operator hierarchy."""
+def _goal(op: OperatorNode, ctx: dict[str, str], index: int, count: int, params: dict[str, str]) -> str | None:
+    """The symbolic location an arm move ends at, from where it sits in the operator hierarchy
+    (``params``: the operator's parameters as a dict)."""
     phase, owner = ctx.get("parent_kind", ""), ctx.get("grand_kind", "")
     obj, target = ctx.get("object"), ctx.get("target")
     last = index == count - 1
-    if "goal" in dict(op.params):
-        return dict(op.params)["goal"]
+    if "goal" in params:
+        return params["goal"]
     if phase == "approach" and owner == "pick" and obj:
         return obj if last else f"above:{obj}"
     if phase == "disapproach" and owner == "pick" and obj:
@@ -506,7 +507,7 @@ def map_elementary(root: _Node, target: Target, *, first_id: int | None = None) 
     while stack:
         node, parent_ctx = stack.pop()
         op = node.op
-        ctx = dict(node.context)
+        ctx = node.context  # the node's own (structure mapping made it): completed in place, not copied
         if parent_ctx:
             ctx["grand_kind"] = parent_ctx.get("parent_kind", "")
         if op is not None:
@@ -553,7 +554,7 @@ def _map_leaf(node: _Node, op: OperatorNode, ctx: dict[str, str], man: Manipulat
             )
     params = dict(op.params)
     siblings = ctx.get("siblings", "1"), ctx.get("index", "0")
-    goal = _goal(op, ctx, int(siblings[1]), int(siblings[0]))
+    goal = _goal(op, ctx, int(siblings[1]), int(siblings[0]), params)
     leaf_ctx = dict(ctx)
     if goal:
         leaf_ctx["goal"] = goal
@@ -1405,13 +1406,13 @@ def _assemble(root: _Node, target: Target, by: dict[str, list[Any]]) -> None:
         for seat in n.seats:
             extend(seat)
     new: dict[str, _Node] = {}
+    everything = dict(index)  # the tree's nodes and the added ones, by id
 
     def get(key: str) -> _Node:
-        if key in index:
-            return index[key]
-        if key not in new:
-            new[key] = _Node(key, key, "", origin="")
-        return new[key]
+        node = everything.get(key)
+        if node is None:
+            node = everything[key] = new[key] = _Node(key, key, "", origin="")
+        return node
 
     for rule, sym, *_ in by.get("insert", []):
         get(sym).origin = rule
@@ -1507,7 +1508,6 @@ def _assemble(root: _Node, target: Target, by: dict[str, list[Any]]) -> None:
         else:
             raise RuleError(f"{target.rule_paths.get(str(_rule), _rule)}:1: insert position {w!r} is not "
                             "before, after, first, last, alternative or under")
-    everything = {**index, **{n.id: n for n in new.values()}}
     for key, items in unders.items():
         parent = everything[key]
         for _, child in sorted(items, key=lambda x: x[0]):
@@ -1638,13 +1638,13 @@ def parallelise(root: _Node, target: Target) -> int:
                 core = seat[0]
                 if not (core.before or core.after or core.alternatives):
                     # the common case: nothing inserted around the ingress, its seat is its unit
+                    if len(seat) == 1:
+                        units.append(_Unit([seat], core, g, res(core)))
+                        continue
                     for c in seat:
                         if c.alternatives and c is not core:
                             c.alternatives = []
-                    if len(seat) == 1:
-                        units.append(_Unit([[core]], core, g, res(core)))
-                    else:
-                        units.append(_Unit([list(seat)], core, g, frozenset().union(*(res(c) for c in seat))))
+                    units.append(_Unit([list(seat)], core, g, frozenset().union(*(res(c) for c in seat))))
                     continue
                 core_seat = [core, *seat[1:], *core.alternatives]
                 chunk = [[b, *b.alternatives] for _, b in sorted(core.before, key=_rank)]
@@ -1744,7 +1744,8 @@ def parallelise(root: _Node, target: Target) -> int:
                 formed += sum(1 for v in Counter(node.groups).values() if v > 1)
         for seat in node.seats:
             for c in seat:
-                stack.append(c)
+                if c.seats:  # a leaf has nothing to parallelise
+                    stack.append(c)
     return formed
 
 
