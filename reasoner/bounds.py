@@ -10,6 +10,7 @@ makespan meets this bound, the optimum is proven without trying longer plans.  I
 from __future__ import annotations
 
 import functools
+import weakref
 from collections import defaultdict
 
 import clingo
@@ -20,6 +21,132 @@ __all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "unit_lo
 
 _INF = float("inf")
 
+Key = tuple[str, ...]
+"""A fluent as plain strings: its name and its arguments (``("at", "knife", "right")``)."""
+
+
+class _Problem:
+    """The grounded problem's atoms that the bounds read, as plain Python values, each signature
+    converted once per :class:`GroundAtoms` (every read of a clingo symbol crosses into clingo, and
+    the landmarks, the temporal bound and the resource bound read the same atoms).  Units are
+    named by their text (``main(3,left,none)``), fluents by their text and their :data:`Key`.
+    """
+
+    def __init__(self, ground: GroundAtoms) -> None:
+        # weakly: the cache below maps each ground to its problem, which must not keep it alive
+        self._ground_ref = weakref.ref(ground)
+        self._texts: dict[clingo.Symbol, str] = {}
+        self._fluents: dict[clingo.Symbol, tuple[str, Key]] = {}
+        self._relaxed: tuple | None = None
+
+    @property
+    def _ground(self) -> GroundAtoms:
+        ground = self._ground_ref()
+        if ground is None:
+            raise RuntimeError("the grounding of these bounds is gone; this is a bug")
+        return ground
+
+    def text(self, symbol: clingo.Symbol) -> str:
+        """``str(symbol)``, once per symbol."""
+        found = self._texts.get(symbol)
+        if found is None:
+            found = self._texts[symbol] = str(symbol)
+        return found
+
+    def fluent(self, fluent: clingo.Symbol) -> tuple[str, Key]:
+        """A fluent's text and key, once per fluent."""
+        found = self._fluents.get(fluent)
+        if found is None:
+            found = self._fluents[fluent] = (str(fluent),
+                                             (fluent.name, *(self.text(x) for x in fluent.arguments)))
+        return found
+
+    @functools.cached_property
+    def actions(self) -> dict[str, clingo.Symbol]:
+        """Every grounded unit (action/1) by its text, in the grounding's order."""
+        return {self.text(a): a for a in self._ground.first("action", 1)}
+
+    @functools.cached_property
+    def kind(self) -> dict[str, str]:
+        """The name of each unit (``main``, ``grasp``, ``release``)."""
+        return {label: a.name if a.type == clingo.SymbolType.Function else "" for label, a in self.actions.items()}
+
+    @functools.cached_property
+    def pre(self) -> list[tuple[str, clingo.Symbol, str, Key, bool]]:
+        """pre/2: (unit, fluent, its text, its key, is a fact)."""
+        return [(self.text(a), f, *self.fluent(f), fact) for (a, f), fact in self._ground("pre", 2)]
+
+    @functools.cached_property
+    def add(self) -> list[tuple[str, str, Key]]:
+        """add/2: (unit, fluent's text, its key)."""
+        return [(self.text(a), *self.fluent(f)) for (a, f), _ in self._ground("add", 2)]
+
+    @functools.cached_property
+    def duration(self) -> list[tuple[str, bool, int | None, clingo.Symbol]]:
+        """duration/2: (unit or text instruction, whether it is a unit term, seconds or None, the seconds' term)."""
+        return [(self.text(a), a.type == clingo.SymbolType.Function,
+                 d.number if d.type == clingo.SymbolType.Number else None, d)
+                for (a, d), _ in self._ground("duration", 2)]
+
+    @functools.cached_property
+    def main_of(self) -> list[tuple[str, clingo.Symbol, str]]:
+        """main_of/2: (unit, text instruction, its text)."""
+        return [(self.text(a), i, self.text(i)) for (a, i), _ in self._ground("main_of", 2)]
+
+    @functools.cached_property
+    def main_units(self) -> dict[str, clingo.Symbol]:
+        """The units of main_of/2 by their text."""
+        return {self.text(a): a for (a, _), _ in self._ground("main_of", 2)}
+
+    @functools.cached_property
+    def after(self) -> list[tuple[clingo.Symbol, str, clingo.Symbol, str]]:
+        """after/2 facts: (earlier instruction, its text, later instruction, its text)."""
+        return [(b, self.text(b), later, self.text(later)) for b, later in self._ground.facts("after", 2)]
+
+    @functools.cached_property
+    def place_type(self) -> dict[str, set[str]]:
+        found: dict[str, set[str]] = {}
+        for (place, kind), _ in self._ground("place_type", 2):
+            found.setdefault(self.text(place), set()).add(self.text(kind))
+        return found
+
+    @functools.cached_property
+    def objects(self) -> set[str]:
+        return {self.text(o) for o in self._ground.first("object", 1)}
+
+    @functools.cached_property
+    def init(self) -> list[tuple[str, Key]]:
+        return [self.fluent(f) for f in self._ground.first("init", 1)]
+
+    @functools.cached_property
+    def texts(self) -> list[clingo.Symbol]:
+        return self._ground.first("text", 1)
+
+    @functools.cached_property
+    def hands(self) -> set[str]:
+        return {self.text(h) for h in self._ground.first("hand", 1)}
+
+    @functools.cached_property
+    def roles(self) -> list[tuple[clingo.Symbol, str]]:
+        """role/3 facts: (text instruction, object)."""
+        return [(i, self.text(o)) for i, _, o in self._ground.facts("role", 3)]
+
+    @functools.cached_property
+    def uses(self) -> list[tuple[str, str]]:
+        """uses/2: (unit, object)."""
+        return [(self.text(a), self.text(o)) for (a, o), _ in self._ground("uses", 2)]
+
+
+_PROBLEMS: weakref.WeakKeyDictionary[GroundAtoms, _Problem] = weakref.WeakKeyDictionary()
+
+
+def _problem(ground: GroundAtoms) -> _Problem:
+    """The problem's atoms as Python values, converted once per ``ground``."""
+    found = _PROBLEMS.get(ground)
+    if found is None:
+        found = _PROBLEMS[ground] = _Problem(ground)
+    return found
+
 
 def temporal_lower_bound(ground: GroundAtoms) -> int:
     """The earliest time every text instruction can be done in the relaxed problem (seconds).
@@ -27,65 +154,72 @@ def temporal_lower_bound(ground: GroundAtoms) -> int:
     Preconditions of a main unit that depend on a role the solver still has to choose are
     dropped (their atoms are not facts), which keeps the bound admissible.
     """
+    problem = _problem(ground)
     earliest, _, texts = relaxed_times(ground)
-    bound = max((earliest(clingo.Function("done", [i])) for i in texts), default=0)
+    bound = max((earliest(("done", problem.text(i))) for i in texts), default=0)
     return 0 if bound == _INF else int(bound)
 
 
 def unreachable_inputs(ground: GroundAtoms, index: clingo.Symbol) -> list[clingo.Symbol]:
     """Input nodes of a text instruction's unit that no sequence of units can ever make true
     (even ignoring hands and time): why the instruction cannot be carried out."""
+    problem = _problem(ground)
     earliest, pre, _ = relaxed_times(ground)
-    missing = []
-    for action, fluents in pre.items():
+    missing: list[clingo.Symbol] = []
+    for label, fluents in pre.items():
+        action = problem.actions.get(label) or problem.main_units.get(label)
         if action.type == clingo.SymbolType.Function and action.name == "main" and action.arguments[0] == index:
-            missing += [f for f in fluents if earliest(f) == _INF and f not in missing]
+            found = [fluent if isinstance(fluent, clingo.Symbol) else clingo.Function("done", [fluent[1]])
+                     for fluent, key in fluents if earliest(key) == _INF]
+            missing += [f for f in found if f not in missing]
     return missing
 
 
-def _key(fluent: clingo.Symbol) -> tuple[str, ...]:
-    """A fluent as plain strings, so that the fixpoint below does not touch clingo symbols."""
-    return (fluent.name, *(str(x) for x in fluent.arguments))
-
-
 def relaxed_times(ground: GroundAtoms):
-    """Earliest time of every fluent in the relaxed problem: (earliest(fluent), pre, text ids)."""
-    pre: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-    add: dict[clingo.Symbol, list[tuple[str, ...]]] = defaultdict(list)
-    duration: dict[clingo.Symbol, int] = {}
-    for action in ground.first("action", 1):
-        pre.setdefault(action, [])
-    actions = set(pre)
-    for (action, fluent), fact in ground("pre", 2):
-        if action not in actions or (action.name == "main" and not fact):
-            continue
-        pre[action].append(fluent)
-    for (action, fluent), _ in ground("add", 2):
-        add[action].append(_key(fluent))
-    for (action, d), _ in ground("duration", 2):
-        if action.type == clingo.SymbolType.Function and d.type == clingo.SymbolType.Number:
-            duration[action] = d.number
-    main_of = {}
-    units_of: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-    for (action, index), _ in ground("main_of", 2):
-        main_of[action] = index
-        units_of[index].append(action)
-    for before, later in ground.facts("after", 2):
-        for action in units_of.get(later, ()):
-            pre[action].append(clingo.Function("done", [before]))
-    place_type: dict[str, set[str]] = defaultdict(set)
-    for (place, kind), _ in ground("place_type", 2):
-        place_type[str(place)].add(str(kind))
-    objects = {str(o) for o in ground.first("object", 1)}
-    texts = ground.first("text", 1)
-    needs = {action: [_key(f) for f in fluents] for action, fluents in pre.items()}
-    effects = {action: add.get(action, []) + ([("done", str(main_of[action]))] if action in main_of else [])
-               for action in actions}
+    """Earliest time of every fluent in the relaxed problem: (earliest(key), pre, text ids), with
+    ``pre`` each unit's preconditions as (fluent, key) -- the fluent ``("done", instruction)`` for
+    what an ``after/2`` adds.  Computed once per ``ground``."""
+    problem = _problem(ground)
+    if problem._relaxed is None:
+        problem._relaxed = _relaxed_times(problem)
+    return problem._relaxed
 
-    time: dict[tuple[str, ...], float] = {}
+
+def _relaxed_times(problem: _Problem):
+    actions = problem.actions
+    kind = problem.kind
+    pre: dict[str, list[tuple[clingo.Symbol | tuple[str, clingo.Symbol], Key]]] = defaultdict(list)
+    for label in actions:
+        pre[label] = []
+    for label, fluent, _, key, fact in problem.pre:
+        if label not in actions or (kind[label] == "main" and not fact):
+            continue
+        pre[label].append((fluent, key))
+    add: dict[str, list[Key]] = defaultdict(list)
+    for label, _, key in problem.add:
+        add[label].append(key)
+    duration: dict[str, int] = {}
+    for label, is_unit, seconds, _ in problem.duration:
+        if is_unit and seconds is not None:
+            duration[label] = seconds
+    main_of: dict[str, str] = {}
+    units_of: dict[str, list[str]] = defaultdict(list)
+    for label, _, index in problem.main_of:
+        main_of[label] = index
+        units_of[index].append(label)
+    for before, before_text, _, later in problem.after:
+        for label in units_of.get(later, ()):
+            pre[label].append((("done", before), ("done", before_text)))
+    place_type = problem.place_type
+    objects = problem.objects
+    needs = {label: [key for _, key in fluents] for label, fluents in pre.items()}
+    effects = {label: add.get(label, []) + ([("done", main_of[label])] if label in main_of else [])
+               for label in actions}
+
+    time: dict[Key, float] = {}
     at: dict[str, dict[str, float]] = defaultdict(dict)  # object -> where -> earliest
 
-    def reach(key: tuple[str, ...], t: float) -> bool:
+    def reach(key: Key, t: float) -> bool:
         if t >= time.get(key, _INF):
             return False
         time[key] = t
@@ -93,12 +227,12 @@ def relaxed_times(ground: GroundAtoms):
             at[key[1]][key[2]] = t
         return True
 
-    for fluent in ground.first("init", 1):
-        reach(_key(fluent), 0)
+    for _, key in problem.init:
+        reach(key, 0)
 
-    memo: dict[tuple[str, ...], float] = {}  # derived fluents of this pass of the fixpoint
+    memo: dict[Key, float] = {}  # derived fluents of this pass of the fixpoint
 
-    def derived(key: tuple[str, ...]) -> float:
+    def derived(key: Key) -> float:
         """Earliest time of a fluent, derived ones (accessible, at_type) through what the object
         lies in; a cycle of containers counts as unreachable.  Memoised within one pass."""
         name = key[0]
@@ -130,98 +264,111 @@ def relaxed_times(ground: GroundAtoms):
     while changed:
         changed = False
         memo.clear()
-        for action, keys in needs.items():
-            if action not in duration:
+        for label, keys in needs.items():
+            if label not in duration:
                 continue
             start = max((derived(k) for k in keys), default=0)
             if start == _INF:
                 continue
-            end = start + duration[action]
-            for key in effects[action]:
+            end = start + duration[label]
+            for key in effects[label]:
                 changed |= reach(key, end)
 
-    def earliest(fluent: clingo.Symbol) -> float:
+    def earliest(key: Key) -> float:
         memo.clear()
-        return derived(_key(fluent))
+        return derived(key)
 
-    return earliest, pre, texts
+    return earliest, pre, problem.texts
 
 
 class Landmarks:
     """What every plan must contain, read off the grounded program: the text's units, and for
-    each input node of theirs that does not hold at first, the units that can make it true."""
+    each input node of theirs that does not hold at first, the units that can make it true
+    (seed 000, 3.2.2, Fig. 11: the sub-units inserted for a main unit's inputs).  Units are
+    named by their text, fluents by theirs."""
 
     def __init__(self, ground: GroundAtoms) -> None:
-        actions = set(ground.first("action", 1))
-        self.duration: dict[clingo.Symbol, int] = {}
-        for (action, seconds), _ in ground("duration", 2):
-            if action in actions:
-                self.duration[action] = seconds.number
-        self.uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for (action, obj), _ in ground("uses", 2):
-            if action in actions:
-                self.uses[action].add(str(obj))
-        self.adders: dict[str, set[clingo.Symbol]] = defaultdict(set)
-        for (action, fluent), _ in ground("add", 2):
-            if action in actions:
-                self.adders[str(fluent)].add(action)
-        self.initial = {str(f) for f in ground.first("init", 1)}
-        self.place_type: dict[str, set[str]] = defaultdict(set)
-        for (place, kind), _ in ground("place_type", 2):
-            self.place_type[str(place)].add(str(kind))
-        hands = {str(h) for h in ground.first("hand", 1)}
-        self.texts = set(ground.first("text", 1))
+        problem = _problem(ground)
+        actions = problem.actions
+        self.duration: dict[str, int] = {}
+        for label, _, seconds, term in problem.duration:
+            if label in actions:
+                self.duration[label] = seconds if seconds is not None else term.number
+        self.uses: dict[str, set[str]] = defaultdict(set)
+        for label, obj in problem.uses:
+            if label in actions:
+                self.uses[label].add(obj)
+        self.adders: dict[str, set[str]] = defaultdict(set)
+        for label, fluent, _ in problem.add:
+            if label in actions:
+                self.adders[fluent].add(label)
+        self.initial = {fluent for fluent, _ in problem.init}
+        self.place_type = problem.place_type
+        hands = problem.hands
+        self.texts = set(problem.texts)
         self.roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for index, _, obj in ground.facts("role", 3):
-            self.roles[index].add(str(obj))
-        self.after = set(ground.facts("after", 2))
-        self.variants: dict[clingo.Symbol, list[clingo.Symbol]] = defaultdict(list)
-        for (action, index), _ in ground("main_of", 2):
+        for index, obj in problem.roles:
+            self.roles[index].add(obj)
+        self.after = {(before, later) for before, _, later, _ in problem.after}
+        self.variants: dict[clingo.Symbol, list[str]] = defaultdict(list)
+        for label, index, _ in problem.main_of:
             if index in self.texts:
-                self.variants[index].append(action)
-        self.pre_facts: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        self.held: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for action, fluent in ground.facts("pre", 2):
-            if action in actions:
-                self.pre_facts[action].add(str(fluent))
-                if fluent.name == "at":
-                    obj, where = fluent.arguments
-                    if str(where) in hands:
-                        self.held[action].add(str(obj))
+                self.variants[index].append(label)
+        self.pre_facts: dict[str, set[str]] = defaultdict(set)
+        self.held: dict[str, set[str]] = defaultdict(set)
+        for label, _, fluent, key, fact in problem.pre:
+            if fact and label in actions:
+                self.pre_facts[label].add(fluent)
+                if key[0] == "at" and key[2] in hands:
+                    self.held[label].add(key[1])
         self.text_units = {v for found in self.variants.values() for v in found}
-        self.release = min((d for a, d in self.duration.items() if a.name == "release"), default=0)
+        self.release = min((d for a, d in self.duration.items() if problem.kind[a] == "release"), default=0)
         self.text_duration = {i: min(self.duration.get(v, 0) for v in self.variants[i])
                               for i in self.texts if self.variants[i]}
+        # at(obj,where) adders by obj (for adders_of), and what adders_of and needed found
+        self._at_adders: dict[str, list[tuple[str, set[str]]]] = defaultdict(list)
+        for fluent, acts in self.adders.items():
+            if fluent.startswith("at(") and "," in fluent:
+                obj, _, rest = fluent[len("at("):].partition(",")
+                self._at_adders[obj].append((rest[:-1], acts))
+        self._adders_of: dict[str, set[str]] = {}
+        self._needed: dict[clingo.Symbol, dict[str, set[str]]] = {}
 
-    def adders_of(self, fluent: str) -> set[clingo.Symbol]:
+    def adders_of(self, fluent: str) -> set[str]:
+        """The units that can make a fluent true (an ``at_type`` or ``accessible`` fluent: those
+        that put the object where it is so).  The set is shared: do not change it."""
+        found = self._adders_of.get(fluent)
+        if found is not None:
+            return found
         found = set(self.adders.get(fluent, ()))
         if fluent.startswith("at_type(") or fluent.startswith("accessible("):
             inner = fluent[fluent.index("(") + 1:-1]
             obj = inner.split(",")[0]
             kind = inner.split(",")[1] if "," in inner else None
-            for key, acts in self.adders.items():
-                if key.startswith(f"at({obj},"):
-                    where = key[len(f"at({obj},"):-1]
-                    if (kind is None and "storage" not in self.place_type.get(where, {"storage"}) or
-                            kind is not None and kind in self.place_type.get(where, ())):
-                        found |= acts
+            for where, acts in self._at_adders.get(obj, ()):
+                if (kind is None and "storage" not in self.place_type.get(where, {"storage"}) or
+                        kind is not None and kind in self.place_type.get(where, ())):
+                    found |= acts
+        self._adders_of[fluent] = found
         return found
 
-    def needed(self, i: clingo.Symbol) -> dict[str, set[clingo.Symbol]]:
+    def needed(self, i: clingo.Symbol) -> dict[str, set[str]]:
         """Input nodes of text unit i (whichever hand does it) that do not hold at first, with the
         units that can make each true -- unless a text unit can: that one runs anyway, and its
         time is counted as the text's ("stir the butter in the skillet" after "pour the butter into
         the skillet" needs no unit more)."""
         if not self.variants[i]:
             return {}
-        common = set.intersection(*(self.pre_facts[v] for v in self.variants[i]))
-        found = {f: self.adders_of(f) for f in common if f not in self.initial}
-        return {f: acts for f, acts in found.items() if not acts & self.text_units}
+        if i not in self._needed:
+            common = set.intersection(*(self.pre_facts[v] for v in self.variants[i]))
+            found = {f: self.adders_of(f) for f in common if f not in self.initial}
+            self._needed[i] = {f: acts for f, acts in found.items() if not acts & self.text_units}
+        return dict(self._needed[i])
 
     @staticmethod
-    def distinct(needs: dict[str, set[clingo.Symbol]], duration) -> list[tuple[set[clingo.Symbol], int]]:
+    def distinct(needs: dict[str, set[str]], duration) -> list[tuple[set[str], int]]:
         """Landmarks that need distinct units: no unit can make two of them true."""
-        chosen: list[tuple[set[clingo.Symbol], int]] = []
+        chosen: list[tuple[set[str], int]] = []
         for _fluent, acts in sorted(needs.items(), key=lambda p: -min((duration.get(a, 0) for a in p[1]),
                                                                      default=0)):
             if not acts or any(acts & other for other, _ in chosen):
@@ -232,7 +379,7 @@ class Landmarks:
 
 def unit_lower_bound(marks: Landmarks) -> int:
     """Fewer units than this cannot make a plan: one per text instruction, one per landmark."""
-    needs: dict[str, set[clingo.Symbol]] = {}
+    needs: dict[str, set[str]] = {}
     for i in marks.texts:
         needs.update(marks.needed(i))
     return len(marks.texts) + len(marks.distinct(needs, marks.duration))
@@ -268,7 +415,7 @@ def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:
     best = 0
     for obj in {o for i in marks.texts for o in marks.roles[i]}:
         using = {i for i in marks.texts if obj in marks.roles[i] and marks.variants[i]}
-        needs: dict[str, set[clingo.Symbol]] = {}
+        needs: dict[str, set[str]] = {}
         for i in using:
             needs.update({f: acts for f, acts in marks.needed(i).items()
                           if acts and all(obj in marks.uses[a] for a in acts)})

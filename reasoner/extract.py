@@ -40,39 +40,73 @@ class TextSource:
 
 _READ = {"holds": 2, "motion": 2, "acting": 2, "support": 2, "uses": 2, "pre": 2, "add": 2, "main_of": 2, "role": 3}
 """The atoms a plan is built from, by name and arity (the names are the planning encoding's)."""
+_TIMING = (("occ", 2), ("used", 2), ("step_duration", 2), ("duration", 2))
+"""The atoms :func:`reasoner.search.schedule` reads (it is given only those)."""
+_ARITY = {**_READ, **dict(_TIMING)}
 
 
-def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list[clingo.Symbol]]:
-    by: dict[tuple[str, int], list[clingo.Symbol]] = defaultdict(list)
+def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list]:
+    """The atoms a plan is built from and scheduled by, by signature, each atom read once (every
+    read of a symbol crosses into clingo).  A ``holds(F,T)`` atom -- most of a model -- is read as
+    text, to (F's text, T); the others stay symbols."""
+    by: dict[tuple[str, int], list] = defaultdict(list)
+    holds = by[("holds", 2)]
     for s in atoms:
-        arity = _READ.get(s.name)
-        if arity is not None:
-            by[(s.name, arity)].append(s)
+        text = str(s)
+        name = text.partition("(")[0]
+        if name == "holds":
+            fluent, _, step = text[len("holds("):-1].rpartition(",")
+            holds.append((fluent, int(step)))
+        elif name in _ARITY:
+            by[(name, _ARITY[name])].append(s)
     return by
+
+
+class _Names:
+    """:func:`reasoner.facts.name_of` and ``str`` of symbols, each symbol converted once (a plan
+    names the same objects, hands and units in many atoms)."""
+
+    def __init__(self) -> None:
+        self._names: dict[clingo.Symbol, str] = {}
+        self._labels: dict[clingo.Symbol, str] = {}
+
+    def name(self, symbol: clingo.Symbol) -> str:
+        found = self._names.get(symbol)
+        if found is None:
+            found = self._names[symbol] = name_of(symbol)
+        return found
+
+    def label(self, symbol: clingo.Symbol) -> str:
+        found = self._labels.get(symbol)
+        if found is None:
+            found = self._labels[symbol] = str(symbol)
+        return found
 
 
 class _World:
     """The configuration after every step, indexed for node construction."""
 
-    def __init__(self, by: dict[tuple[str, int], list[clingo.Symbol]], hands: tuple[str, ...],
-                 types: dict[str, str]) -> None:
+    def __init__(self, by: dict[tuple[str, int], list], hands: tuple[str, ...],
+                 types: dict[str, str], names: _Names | None = None) -> None:
+        """``by`` as :func:`_index` reads the atoms; ``names`` the converted names to share."""
         self.hands = hands
         self.types = types
+        self.names = names or _Names()
         self.place: dict[tuple[str, int], str] = {}
         self.states: dict[tuple[str, int], set[str]] = defaultdict(set)
         self._held: dict[tuple[str, int], str] | None = None
-        self.holds: set[tuple[clingo.Symbol, int]] = set()
-        # a fluent holds at many steps: each is read once
-        read: dict[clingo.Symbol, tuple[str, str, str] | None] = {}
-        for s in by[("holds", 2)]:
-            fluent, step = s.arguments
-            t = step.number
+        self.holds: set[tuple[str, int]] = set()  # (fluent's text, step)
+        self._about: dict[str, str | None] = {}  # the object a fluent is about (its first argument)
+        # a fluent holds at many steps, and a step has many fluents: each is read once
+        read: dict[str, tuple[str, str, str] | None] = {}
+        for fluent, t in by[("holds", 2)]:
             self.holds.add((fluent, t))
-            if fluent not in read:
-                name = fluent.name
-                read[fluent] = ((name, *(name_of(a) for a in fluent.arguments))
-                                if name in ("at", "state") else None)
-            found = read[fluent]
+            found = read.get(fluent, False)
+            if found is False:
+                symbol = clingo.parse_term(fluent)
+                args = [self.names.name(a) for a in symbol.arguments]
+                self._about[fluent] = args[0] if args else None
+                found = read[fluent] = (symbol.name, *args) if symbol.name in ("at", "state") else None
             if found is None:
                 continue
             if found[0] == "at":
@@ -83,7 +117,6 @@ class _World:
         # the steps at which each object's fluents are recorded (a plan built stage by stage records
         # an object only at the steps of the stages that know it; in between it is as it was)
         self._recorded: dict[str, list[int]] = {}
-        self._about: dict[clingo.Symbol, str | None] = {}  # the object a fluent is about (its first argument)
         for obj, t in sorted(self.place):
             self._recorded.setdefault(obj, []).append(t)
 
@@ -103,15 +136,17 @@ class _World:
 
     def holds_at(self, fluent: clingo.Symbol, t: int) -> bool:
         """Whether a fluent holds after step t (about an object: as recorded last at or before t)."""
-        obj = self._about.get(fluent, False)
+        text = self.names.label(fluent)
+        obj = self._about.get(text, False)
         if obj is False:
-            obj = self._about[fluent] = name_of(fluent.arguments[0]) if fluent.arguments else None
+            args = fluent.arguments
+            obj = self._about[text] = self.names.name(args[0]) if args else None
         if obj in self._recorded:
             step = self._recorded_at(obj, t)
             if step is None:
                 return False
             t = step
-        return (fluent, t) in self.holds
+        return (text, t) in self.holds
 
     def where(self, obj: str, t: int) -> str:
         place = self.place[(obj, self._step(obj, t))]
@@ -150,7 +185,7 @@ def describe_fluent(fluent: clingo.Symbol) -> str:
 
 
 def _node_for(fluent: clingo.Symbol, world: _World, t: int) -> ObjectNode | HandNode:
-    args = [name_of(a) for a in fluent.arguments]
+    args = [world.names.name(a) for a in fluent.arguments]
     if fluent.name == "free":
         return world.hand_node(args[0], t)
     if fluent.name == "at" and args[1] in world.hands:
@@ -162,41 +197,49 @@ _ROLE_ORDER = ("object", "tool", "source", "target", "heater")
 
 
 def _ordered_objects(action: clingo.Symbol, uses: list[clingo.Symbol], roles: dict[str, dict[str, str]],
-                     hands: tuple[str, ...]) -> list[str]:
+                     hands: tuple[str, ...], names: _Names | None = None) -> list[str]:
     """The unit's objects, what it acts on first: a main unit's roles in the order object(s), tool,
     source, target; a sub-unit's moved object first."""
-    names = [name_of(o) for o in uses if name_of(o) not in hands]
+    name = (names or _Names()).name
+    objects = [n for n in map(name, uses) if n not in hands]
     if action.name == "main":
         bound = roles.get(str(action.arguments[0]), {})
         rank = {obj: (_ROLE_ORDER.index(role.rstrip("0123456789")) if role.rstrip("0123456789") in _ROLE_ORDER
                       else len(_ROLE_ORDER), role) for role, obj in bound.items()}
-        return sorted(dict.fromkeys(names), key=lambda o: rank.get(o, (99, o)))
-    first = name_of(action.arguments[0]) if action.arguments else ""
-    return sorted(dict.fromkeys(names), key=lambda o: (o != first, names.index(o)))
+        return sorted(dict.fromkeys(objects), key=lambda o: rank.get(o, (99, o)))
+    first = name(action.arguments[0]) if action.arguments else ""
+    return sorted(dict.fromkeys(objects), key=lambda o: (o != first, objects.index(o)))
 
 
 def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, str],
                sources: dict[int, TextSource], main_motions: frozenset[str], recipe: str,
                scene: str, initial: tuple[ObjectNode, ...], motion_class: Callable[[str], str] = camel,
                ) -> Plan:
-    """Turn the solution's atoms into the plan's functional units with nodes and provenance."""
+    """Turn the solution's atoms into the plan's functional units with nodes and provenance
+    (seed 000, 3.1.4 and Fig. 11).  Each atom's name is read once, and each symbol (unit,
+    object, hand) is converted to its name once."""
     by = _index(solution.atoms)
-    world = _World(by, hands, types)
-    steps, times = schedule(solution.atoms)
+    names = _Names()
+    name, label = names.name, names.label
+    world = _World(by, hands, types, names)
+    steps, times = schedule([s for key in _TIMING for s in by[key]])
     # one entry per step: the same unit (grasp the knife) may run at several steps
-    step_list = [(str(a), t) for t, a in zip(sorted(times), steps, strict=True)]
+    action_at = dict(zip(sorted(times), steps, strict=True))
+    step_list = [(label(a), t) for t, a in action_at.items()]
     occurring = {a for a, _ in step_list}
 
     facts_of: dict[str, dict[str, list[clingo.Symbol]]] = defaultdict(lambda: defaultdict(list))
     for key in ("motion", "acting", "support", "uses", "pre", "add", "main_of"):
         for s in by[(key, 2)]:
-            action = str(s.arguments[0])
+            unit, value = s.arguments
+            action = label(unit)
             if action in occurring:
-                facts_of[action][key].append(s.arguments[1])
+                facts_of[action][key].append(value)
 
     roles: dict[str, dict[str, str]] = defaultdict(dict)
     for r in by[("role", 3)]:
-        roles[str(r.arguments[0])][name_of(r.arguments[1])] = name_of(r.arguments[2])
+        index, role, obj = r.arguments
+        roles[label(index)][name(role)] = name(obj)
 
     # which step first made each fluent true before a later step needed it (Fig. 11 provenance)
     def established_by(fluent: clingo.Symbol, before: int) -> int | None:
@@ -223,10 +266,10 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
     units: list[FunctionalUnit] = []
     for action, t in step_list:
         facts = facts_of[action]
-        motion = name_of(facts["motion"][0])
-        acting = name_of(facts["acting"][0])
-        unit_hands = (acting, *(name_of(h) for h in facts["support"]))
-        objects = _ordered_objects(steps[sorted(times).index(t)], facts["uses"], roles, hands)
+        motion = name(facts["motion"][0])
+        acting = name(facts["acting"][0])
+        unit_hands = (acting, *(name(h) for h in facts["support"]))
+        objects = _ordered_objects(action_at[t], facts["uses"], roles, hands, names)
         inputs = tuple([world.object_node(o, t - 1) for o in objects]
                        + [world.hand_node(h, t - 1) for h in unit_hands])
         outputs = tuple([world.object_node(o, t) for o in objects]
@@ -237,7 +280,7 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
         if not text:
             if t in needed_by:
                 later, fluent = needed_by[t]
-                later_motion = name_of(facts_of[str(steps[sorted(times).index(later)])]["motion"][0])
+                later_motion = name(facts_of[label(action_at[later])]["motion"][0])
                 inserted_for = InsertedFor(ids[later], _node_for(fluent, world, later - 1),
                                            f"{motion_class(later_motion)} needs {describe_fluent(fluent)}")
             else:

@@ -49,6 +49,11 @@ def name_of(symbol: clingo.Symbol) -> str:
     return str(symbol)
 
 
+def _term_text(name: str) -> str:
+    """``str(term(name))`` without building the clingo symbol: a constant is written as it is."""
+    return name if _CONSTANT.match(name) else str(clingo.String(name))
+
+
 def _fact(pred: str, *args: clingo.Symbol | int | str) -> str:
     terms = []
     for a in args:
@@ -57,7 +62,7 @@ def _fact(pred: str, *args: clingo.Symbol | int | str) -> str:
         elif isinstance(a, int):
             terms.append(str(a))
         else:
-            terms.append(str(term(a)))
+            terms.append(_term_text(a))
     return f"{pred}({','.join(terms)})."
 
 
@@ -120,7 +125,7 @@ def instruction_facts(instructions: Sequence[InstructionFacts]) -> list[str]:
         for role, other, other_role in ins.same_as:
             facts.append(_fact("same_object", ins.index, role, other, other_role))
         for key, value in ins.params:
-            facts.append(f"param({ins.index},{term(key)},{clingo.String(value)}).")
+            facts.append(f"param({ins.index},{_term_text(key)},{clingo.String(value)}).")
             if _CONSTANT.match(value):
                 facts.append(_fact("param", ins.index, key, value))
     return facts
