@@ -60,7 +60,7 @@ class Solution:
     stats: dict[str, float | int | str] = field(default_factory=dict)
 
 
-_IMPROVE_UP_TO = 60
+_IMPROVE_UP_TO = 80
 """The longest stage-by-stage plan (in units) that the full search is asked to improve."""
 _IMPROVE_AFTER = 2.0
 """The least time (s) left after the stages for the full search to be asked to improve on them."""
