@@ -238,7 +238,8 @@ class Search:
 
     def least_sub_units(self) -> int:
         """No plan has fewer units than the text's instructions and this many (planning.lp's
-        landmarks: objects only a sub-unit of their own can bring where a text unit needs them)."""
+        landmarks: objects that only a unit the text does not ask for, one each, can bring where a
+        text unit needs them)."""
         return min((a.symbol.arguments[0].number for a in self.ctl.symbolic_atoms.by_signature("least_sub_units", 1)),
                    default=0)
 
