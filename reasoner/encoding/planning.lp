@@ -163,7 +163,7 @@ holds(F,0) :- init(F).
 % least of its values is the bound).
 % An object's position fluents: where it is (direct), and -- while it lies on a place or in a
 % hand, not in or on another object that could carry it -- what is derived from where it is.
-lm_anchored(O) :- init(at(O,P)), place(P).
+lm_anchored(O) :- init(at(O,P)), place(P), not object(P).
 lm_anchored(O) :- init(at(O,H)), hand(H).
 lm_position(at(O,X),O,direct) :- wanted(at(O,X)).
 lm_position(at_type(O,PT),O,derived) :- wanted(at_type(O,PT)), lm_anchored(O).
