@@ -161,6 +161,10 @@ holds(F,0) :- init(F).
 % single unit moves together are moved by different units.  The driver tries no plan of fewer
 % units than the text's instructions and these (least_sub_units/1; while roles are open, the
 % least of its values is the bound).
+% Why no plan has fewer: at/2 changes only through add/2 (inertia, step(t)), so a position that
+% does not hold at first is made by a unit that adds it; a derived position of an anchored object
+% changes only when that object itself moves; every text instruction runs once, in one of its
+% variants; and a counted object is moved by no unit together with another object.
 % An object's position fluents: where it is (direct), and -- while it lies on a place or in a
 % hand, not in or on another object that could carry it -- what is derived from where it is.
 lm_anchored(O) :- init(at(O,P)), place(P), not object(P).
