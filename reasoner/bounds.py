@@ -15,6 +15,7 @@ from collections import defaultdict
 
 import clingo
 
+from reasoner.facts import Converted
 from reasoner.search import GroundAtoms
 
 __all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
@@ -35,9 +36,8 @@ class _Problem:
     def __init__(self, ground: GroundAtoms) -> None:
         # weakly: the cache below maps each ground to its problem, which must not keep it alive
         self._ground_ref = weakref.ref(ground)
-        self._texts: dict[clingo.Symbol, str] = {}
+        self._texts = Converted(str)
         self._fluents: dict[clingo.Symbol, tuple[str, Key]] = {}
-        self._relaxed: tuple | None = None
 
     @property
     def _ground(self) -> GroundAtoms:
@@ -48,10 +48,7 @@ class _Problem:
 
     def text(self, symbol: clingo.Symbol) -> str:
         """``str(symbol)``, once per symbol."""
-        found = self._texts.get(symbol)
-        if found is None:
-            found = self._texts[symbol] = str(symbol)
-        return found
+        return self._texts[symbol]
 
     def fluent(self, fluent: clingo.Symbol) -> tuple[str, Key]:
         """A fluent's text and key, once per fluent."""
@@ -60,6 +57,11 @@ class _Problem:
             found = self._fluents[fluent] = (str(fluent),
                                              (fluent.name, *(self.text(x) for x in fluent.arguments)))
         return found
+
+    @functools.cached_property
+    def relaxed(self):
+        """The relaxed problem's earliest times (:func:`relaxed_times`), computed once."""
+        return _relaxed_times(self)
 
     @functools.cached_property
     def actions(self) -> dict[str, clingo.Symbol]:
@@ -179,10 +181,7 @@ def relaxed_times(ground: GroundAtoms):
     """Earliest time of every fluent in the relaxed problem: (earliest(key), pre, text ids), with
     ``pre`` each unit's preconditions as (fluent, key) -- the fluent ``("done", instruction)`` for
     what an ``after/2`` adds.  Computed once per ``ground``."""
-    problem = _problem(ground)
-    if problem._relaxed is None:
-        problem._relaxed = _relaxed_times(problem)
-    return problem._relaxed
+    return _problem(ground).relaxed
 
 
 def _relaxed_times(problem: _Problem):

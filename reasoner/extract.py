@@ -23,7 +23,7 @@ from kb.model import (
     Plan,
     SourceSpan,
 )
-from reasoner.facts import camel, name_of
+from reasoner.facts import Converted, camel, name_of
 from reasoner.search import schedule
 from reasoner.solve import Solution
 
@@ -67,20 +67,8 @@ class _Names:
     names the same objects, hands and units in many atoms)."""
 
     def __init__(self) -> None:
-        self._names: dict[clingo.Symbol, str] = {}
-        self._labels: dict[clingo.Symbol, str] = {}
-
-    def name(self, symbol: clingo.Symbol) -> str:
-        found = self._names.get(symbol)
-        if found is None:
-            found = self._names[symbol] = name_of(symbol)
-        return found
-
-    def label(self, symbol: clingo.Symbol) -> str:
-        found = self._labels.get(symbol)
-        if found is None:
-            found = self._labels[symbol] = str(symbol)
-        return found
+        self.name = Converted(name_of).__getitem__
+        self.label = Converted(str).__getitem__
 
 
 class _World:

@@ -9,7 +9,7 @@ and become strings otherwise.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
@@ -47,6 +47,19 @@ def name_of(symbol: clingo.Symbol) -> str:
     if symbol.type == clingo.SymbolType.Number:
         return str(symbol.number)
     return str(symbol)
+
+
+class Converted(dict):
+    """Each clingo symbol converted once (``str``, :func:`name_of`): every conversion crosses into
+    clingo, and a grounding or a plan names the same symbols in many atoms."""
+
+    def __init__(self, convert: Callable[[clingo.Symbol], str]) -> None:
+        super().__init__()
+        self._convert = convert
+
+    def __missing__(self, symbol: clingo.Symbol) -> str:
+        value = self[symbol] = self._convert(symbol)
+        return value
 
 
 def _term_text(name: str) -> str:
