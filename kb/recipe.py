@@ -514,7 +514,10 @@ class _Reader:
             if k + 1 < len(verbs):
                 region, moved = self.split_trailing_preamble(sent, region)
                 verbs[k + 1].pre = moved + verbs[k + 1].pre
-            self.make_instruction(sent, verb, region, sentence_span)
+            if verb.cls:
+                self.make_instruction(sent, verb, region, sentence_span)
+            else:
+                self.report_phrase_verb(sent[verb.index], verb.lemma)
         # a verb with no argument of its own shares the next verb's ("Measure and add 2 tbsp flour")
 
     def split_trailing_preamble(self, sent: list[_Token], region: list[int]) -> tuple[list[int], list[int]]:
@@ -609,7 +612,7 @@ class _Reader:
                 while (
                     j < n
                     and sent[j].norm != "to"
-                    and self.verb_lemma(sent[j]) is None
+                    and self.motion_lemma(sent, j) is None
                     and sent[j].text not in ",;"
                 ):
                     np_tokens.append(j)
@@ -663,8 +666,10 @@ class _Reader:
             if lemma is not None and not participle and self.is_ambiguous(lemma, tok):
                 if not self.ambiguous_is_verb(sent, i, slot_kind, bool(verbs)):
                     lemma = None
-            if lemma is not None:
-                verb = self.match_phrase(sent, i, lemma)
+            verb = self.match_phrase(sent, i, lemma) if lemma is not None else None
+            if verb is not None and not verb.cls and not self.phrase_verb_stands(sent, i, slot_kind):
+                verb = None  # "a large, deep pan": 'deep' names a motion only as "deep fry"
+            if verb is not None:
                 verb.pre = pending_pre
                 verb.pending_objects = pending_objects
                 verb.pending_tool = pending_tool
@@ -693,7 +698,7 @@ class _Reader:
                     j += 1
                 if j >= n:  # "In a separate bowl beat the cream cheese": no comma before the verb
                     j = self.clause_verb_ahead(sent, i + 2, j)
-                if j < n and (sent[j].text == "," or self.verb_lemma(sent[j]) is not None):
+                if j < n and (sent[j].text == "," or self.motion_lemma(sent, j) is not None):
                     pending_pre = [*pending_pre, *range(i, j)]
                     skipped.update(range(i, j))
                     i = j
@@ -715,7 +720,7 @@ class _Reader:
         """The first unambiguous imperative verb in ``sent[start:stop]`` after a noun, else ``stop``."""
         for j in range(start, stop):
             tok = sent[j]
-            lemma = self.verb_lemma(tok)
+            lemma = self.motion_lemma(sent, j)
             prev = sent[j - 1].norm
             if (
                 lemma is not None
@@ -762,7 +767,7 @@ class _Reader:
                 return not have_verb and slot_kind == "control"
             if (
                 tok.is_word
-                and self.verb_lemma(tok) is None
+                and self.motion_lemma(sent, nxt) is None
                 and tok.norm not in _PREPOSITIONS
                 and tok.norm not in _DETERMINERS
                 and tok.norm not in _PRONOUNS
@@ -798,6 +803,43 @@ class _Reader:
         near = ", ".join(nearest) if nearest else "none"
         self.unrecognized.append(
             Unrecognized(tok.text, (tok.start, tok.end), f"unknown verb '{lemma}' (nearest: {near})")
+        )
+
+    def motion_lemma(self, sent: list[_Token], i: int) -> str | None:
+        """:meth:`verb_lemma` of ``sent[i]``, unless its motions all need a phrase that does not follow.
+
+        'deep' names a motion only as "deep fry" and 'power' only as "power on"/"power off"; without
+        the rest of the phrase the word is no motion here.
+        """
+        lemma = self.verb_lemma(sent[i])
+        if lemma is None or any(not rest for rest, _ in self.vocab.motion_phrases(lemma)):
+            return lemma
+        return lemma if self.match_phrase(sent, i, lemma).cls else None
+
+    def phrase_verb_stands(self, sent: list[_Token], i: int, slot_kind: str) -> bool:
+        """Is a verb without its motion phrase ("Switch the oven to ...", "and keep warm") a clause's verb?
+
+        Such a verb still ends the previous instruction's arguments; it gives no instruction and is
+        reported (:meth:`report_phrase_verb`).
+        """
+        word = sent[i].norm
+        known = _dictionary_pos(word)
+        return (
+            slot_kind in ("start", "comma", "conj", "control", "to")
+            and (known is None or "VERB" in known)
+            and not self.vocab.is_object_word(self.vocab.object_noun(word))
+            and not self.vocab.is_object_word(word)
+        )
+
+    def report_phrase_verb(self, tok: _Token, lemma: str) -> None:
+        phrases = sorted({" ".join((lemma, *rest)) for rest, _ in self.vocab.motion_phrases(lemma) if rest})
+        said = ", ".join(f"'{p}'" for p in phrases)
+        self.unrecognized.append(
+            Unrecognized(
+                tok.text,
+                (tok.start, tok.end),
+                f"'{lemma}' names a motion only as part of a phrase ({said}); write the whole phrase",
+            )
         )
 
     def match_phrase(self, sent: list[_Token], i: int, lemma: str) -> _Verb:
@@ -917,7 +959,12 @@ class _Reader:
             and prev.target is None
             and re.fullmatch(r"\s*(and|or|&|,)\s*", gap, re.IGNORECASE)
         ):
-            objects = tuple(m for m in last.objects)
+            # the objects are shared when the text names them; in "drain and set aside" the second
+            # verb's objects are the first one's product, which the first cannot take
+            named = any(m.text for m in last.objects) and all(
+                m.refers_to is None or m.refers_to < prev.index for m in last.objects
+            )
+            objects = tuple(last.objects) if named else prev.objects
             self.instructions[-2] = Instruction(
                 prev.index,
                 prev.motion,

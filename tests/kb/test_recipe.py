@@ -188,6 +188,32 @@ def test_unknown_verb_is_reported_with_nearest_words() -> None:
     assert isinstance(err.value, ValueError) and err.value.word == "blorp"
 
 
+def test_a_verb_that_names_a_motion_only_in_a_phrase_is_reported_alone() -> None:
+    """'power' is a motion only as 'power on' / 'power off': alone it is reported, never read as a motion."""
+    reading = read_recipe("Power the stove.")
+    assert reading.instructions == ()
+    (item,) = reading.unrecognized
+    assert (item.text, item.span) == ("Power", (0, 5))
+    assert "'power on'" in item.reason and "'power off'" in item.reason
+    with pytest.raises(RecipeError, match="write the whole phrase"):
+        require_plannable(reading)
+    (on,) = read_recipe("Power on the stove.").instructions
+    assert (on.motion, [m.cls for m in on.objects]) == ("TurnOn", ["Stove"])
+    (split,) = read_recipe("Switch the stove on.").instructions
+    assert split.motion == "TurnOn"
+
+
+def test_a_bare_verb_before_one_on_its_product_takes_the_earlier_product() -> None:
+    """ "Drain and set aside": the pasta is drained; set aside takes what was drained, not itself."""
+    cook, drain, aside = read_recipe("Cook the pasta, then drain and set aside.").instructions
+    assert [m.cls for m in cook.objects] == ["Pasta"]
+    assert [(m.cls, m.refers_to) for m in drain.objects] == [("Pasta", 0)]
+    assert [(m.cls, m.refers_to) for m in aside.objects] == [("Pasta", 1)]
+    # named objects are still shared: "Peel and dice the onion"
+    peel, dice = read_recipe("Peel and dice the onion.").instructions
+    assert [m.text for m in peel.objects] == [m.text for m in dice.objects] == ["the onion"]
+
+
 def test_require_plannable_accepts_a_clean_reading_and_rejects_empty_text() -> None:
     require_plannable(read_recipe("Cut a potato into half."))
     with pytest.raises(RecipeError, match="no cooking instruction"):

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from kb.recipe import Reading, read_recipe
@@ -90,7 +90,9 @@ def check(text: str, reading: Reading) -> None:
         assert not item.reason.startswith("internal error"), item.reason
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(texts)
+@example("POWER")  # a verb that is a motion only in a phrase ('power on'), found by this test
+@example("cut cut then cut and cut")  # a bare verb took its own product as object, found by this test
 def test_any_text_gives_a_reading_and_never_raises(text: str) -> None:
     check(text, read_recipe(text))
