@@ -1504,7 +1504,8 @@ def _snake(label: str) -> str:
     return re.sub(r"[^0-9a-z]+", "_", label.lower()).strip("_") or "object"
 
 
-def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
+def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
+              translation: FoonTranslation | None = None) -> Any:
     """A generated :class:`kb.scene.Scene` holding the graph's starting objects (seed 000, Fig. 15).
 
     The starting objects are the inputs no unit produces, one per label, plus what a starting
@@ -1513,10 +1514,14 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
     another object of the scene stays there (cream in its carton); the others are placed
     alternately in the left and right storage spaces at distinct positions.  A stove stands on the
     stove place (one is added, switched off, when the graph names none); the work space is free.
+    ``translation`` is the graph's :func:`translate` under ``mapping`` when the caller has it (the
+    one that is planned); the scene serves its instructions.
     """
     from kb.scene import Place, Scene, SceneObject
 
     mapping = _mapping(graph, mapping)
+    if translation is None:
+        translation = translate(graph, mapping)
     graph = dependency_order(_with_full_labels(graph, _shortened(graph)), mapping)
     firsts: dict[str, FoonObject] = {}
     for obj in graph.starting_objects:
@@ -1541,7 +1546,6 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None) -> Any:
             if (item not in firsts and item != obj.label and item not in made_here
                     and not named_by(item, obj.label)):
                 firsts[item] = FoonObject(item, (FoonState("in", related=obj.label),))
-    translation = translate(graph, mapping)
     for obj in translation.needed:
         firsts.setdefault(obj.label, obj)
     vocabulary = mapping.vocabulary

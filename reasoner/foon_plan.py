@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from kb.foon import FoonGraph, FoonMapping, foon_unit_dir, map_to_ontology, scene_for, translate
+from kb.foon import FoonGraph, FoonMapping, FoonTranslation, foon_unit_dir, map_to_ontology, scene_for, translate
 from kb.model import ObjectNode, Plan, PlanningError
 from kb.scene import Robot, Scene
 from reasoner.plan import plan_reading, vocabulary_for
@@ -21,11 +21,14 @@ from reasoner.solve import SolveOptions
 __all__ = ["plan_foon", "foon_reading", "plan_task_tree", "planned_scene"]
 
 
-def foon_reading(graph: FoonGraph, mapping: FoonMapping | None = None):
-    """The graph as a :class:`kb.recipe.Reading` (what ``sous plan --foon`` plans)."""
+def foon_reading(graph: FoonGraph, mapping: FoonMapping | None = None,
+                 translation: FoonTranslation | None = None):
+    """The graph as a :class:`kb.recipe.Reading` (what ``sous plan --foon`` plans); ``translation``
+    is its :func:`kb.foon.translate` when the caller has it."""
     from kb.recipe import Reading
 
-    translation = translate(graph, mapping)
+    if translation is None:
+        translation = translate(graph, mapping)
     return Reading(translation.text, translation.instructions, ())
 
 
@@ -47,8 +50,10 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
     vocabulary = mapping.extend(vocabulary_for(units))
 
     def plan_as(mapping: FoonMapping) -> Plan:
-        return plan_reading(foon_reading(graph, mapping), scene if scene is not None else scene_for(graph, mapping),
-                            robot, units=units, hands=hands, options=options, vocabulary=vocabulary)
+        translation = translate(graph, mapping)  # one translation: the instructions and their scene
+        start = scene if scene is not None else scene_for(graph, mapping, translation)
+        return plan_reading(foon_reading(graph, mapping, translation), start, robot, units=units,
+                            hands=hands, options=options, vocabulary=vocabulary)
 
     try:
         return _with_extension(plan_as(mapping), mapping)

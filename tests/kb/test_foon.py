@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -329,6 +330,19 @@ def test_scene_for_places_starting_objects() -> None:
             assert abs(x - place.center[0]) <= place.size[0] / 2
             assert abs(y - place.center[1]) <= place.size[1] / 2
     assert all(re.fullmatch(r"[a-z0-9_]+", o.name) for o in scene.objects)
+
+
+def test_scene_for_serves_the_translation_that_is_planned() -> None:
+    """The scene holds what the planned translation needs; the default is the graph's own translation."""
+    _need_data()
+    graph = read_foon(DATA / "FOON-111" / "0001-whipped_cream.txt")
+    mapping = map_to_ontology(graph)
+    planned = translate(graph, mapping)
+    assert scene_for(graph, mapping, planned).objects == scene_for(graph).objects
+    needing = replace(planned, needed=(*planned.needed, FoonObject("strainer")))
+    held = {o.props["foon_label"]: o.type for o in scene_for(graph, mapping, needing).objects}
+    assert held["strainer"] == "Sieve" and "strainer" not in {
+        o.props["foon_label"] for o in scene_for(graph).objects}
 
 
 def test_foon_hand_is_the_robots_own_hand() -> None:
