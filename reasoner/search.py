@@ -8,10 +8,13 @@ checks are added as program parts.  Clingo symbols stay inside the reasoner.
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
 import functools
 import os
+import queue
 import re
+import threading
 import time
 from collections.abc import Sequence
 from importlib import resources
@@ -192,6 +195,55 @@ class GroundAtoms:
         return [args[0] for args, _ in self(name, arity)]
 
 
+class _Reaper:
+    """Frees ground programs on a thread of their own.
+
+    Freeing a ground program takes clingo 2-10 ms, and clingo does it with the GIL released.  A
+    stage's search is done before the next stage's is grounded, so it can be freed on the other
+    core meanwhile.  The reaper drops the references it is given in order (a Control before its
+    theory, as Python frees a Search's attributes); when it held the last one, clingo frees the
+    program there.  At exit the interpreter waits for what is queued, so that no free is still
+    running when clingo's library is unloaded.
+    """
+
+    def __init__(self) -> None:
+        self._queue: queue.SimpleQueue[tuple[object, ...] | None] = queue.SimpleQueue()
+        self._thread: threading.Thread | None = None
+        self._lock = threading.Lock()
+        os.register_at_fork(after_in_child=self._forked)
+
+    def _forked(self) -> None:
+        """A forked process (a benchmark's worker) has no reaper thread: it starts its own."""
+        self._queue = queue.SimpleQueue()
+        self._thread = None
+        self._lock = threading.Lock()
+
+    def free(self, *held: object) -> None:
+        with self._lock:
+            if self._thread is None:
+                self._thread = threading.Thread(target=self._run, args=(self._queue,), name="sous-clingo-reaper",
+                                                daemon=True)
+                self._thread.start()
+                atexit.register(self._drain, self._queue, self._thread)
+        self._queue.put(held)
+
+    @staticmethod
+    def _run(pending: queue.SimpleQueue[tuple[object, ...] | None]) -> None:
+        while (item := pending.get()) is not None:
+            held = list(item)
+            del item
+            while held:
+                del held[0]
+
+    @staticmethod
+    def _drain(pending: queue.SimpleQueue[tuple[object, ...] | None], thread: threading.Thread) -> None:
+        pending.put(None)
+        thread.join()
+
+
+_REAPER = _Reaper()
+
+
 class Search:
     def __init__(self, library: UnitLibrary, facts: list[str], *, time_limit: float, hands_free_at_end: bool = True,
                  heuristic: bool = False) -> None:
@@ -219,6 +271,12 @@ class Search:
         self._pending: list[tuple[str, list[clingo.Symbol]]] = []  # parts to ground with the next steps
         self.costed = 0  # the steps whose costs (weak constraints, planning.lp's cost(t)) are grounded
         self.trace = bool(os.environ.get("SOUS_TRACE_SOLVER"))
+
+    def release(self) -> None:
+        """Done with this search: its ground program is freed on the reaper's thread (:class:`_Reaper`)
+        while the caller goes on.  The search cannot be used after this."""
+        _REAPER.free(self.ctl, self.theory)
+        del self.ctl, self.theory
 
     # -- time ---------------------------------------------------------------------------
     def remaining(self) -> float:
@@ -388,6 +446,9 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.
     establishes = [a.symbol.arguments for a in atoms.by_signature("establishes", 2)]
     objects = {a.symbol.arguments[0] for a in atoms.by_signature("object", 1)}
     wanted = [a.symbol.arguments for a in atoms.by_signature("wanted_by_text", 2)]
+    del atoms
+    _REAPER.free(ctl)  # read out: freed on the other core (see _Reaper)
+    del ctl
     implied: dict[clingo.Symbol, set[str]] = {}
     for motion, effect in establishes:
         for index, fluent in wanted:

@@ -177,14 +177,27 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
     Small problems are searched directly; when no plan turns up within a quarter of the time
     limit, a plan is built stage by stage and the full search continues from it.
     ``explain(core_symbols, kind, control)`` turns an unsatisfiable core into a PlanningError
-    message in domain words.
+    message in domain words.  The searches' ground programs are freed on the reaper's thread
+    (:meth:`reasoner.search.Search.release`) once the plan is read out of them.
     """
+    searches: list[Search] = []
+    try:
+        return _solve_plan(library, facts, instructions=instructions, hands=hands, options=options,
+                           explain=explain, searches=searches)
+    finally:
+        for search in searches:
+            search.release()
+
+
+def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: int,
+                options: SolveOptions, explain, searches: list[Search]) -> Solution:
     text_instructions = len(instructions)
     started = time.monotonic()
     implied = implied_instructions(library, facts)
     facts = facts + all_implied(implied)
     search = Search(library, facts, time_limit=options.time_limit - min(1.0, options.time_limit / 10),
                     hands_free_at_end=options.hands_free_at_end)
+    searches.append(search)
     search.ground_base()
     status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
     if status == "unsat":
@@ -233,6 +246,8 @@ def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: i
         if (left > _IMPROVE_AFTER and len(stages.sequence) <= _IMPROVE_UP_TO
                 and all(str(a) in key for a in stages.sequence)):
             improved = _improve_stages(library, facts, stages, key, options, left)
+            if improved is not None:
+                searches.append(improved)
         def staged_solution() -> Solution:
             span = stages.makespan
             return Solution(

@@ -430,6 +430,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 ready[r] = max(ready.get(r, 0), times[t][1])
         horizon = max(times, default=0)
         full = search.full_atoms(atoms)
+        search.release()  # freed on the other core while the next stage grounds
         whole.update(_shifted(full, offset, horizon, position == 0))
         # the objects the stage did not know about stay where and as they were: the plan records
         # an object's fluents at the steps of the stages that know it (and every object's at the
