@@ -427,9 +427,12 @@ class _Reader:
             return None
         word = tok.norm
         if word.startswith(("re-", "pre-")) and len(word) > 5:
-            base = self.verb_lemma(_Token(word, tok.start, tok.end, "word", word.split("-", 1)[1]))
-            if base is not None:
-                return base
+            # "pre-heat" is "preheat" when that is a motion word; "re-fry" is frying again
+            prefix, rest = word.split("-", 1)
+            for form in (prefix + rest, rest):
+                lemma = self.verb_lemma(_Token(word, tok.start, tok.end, "word", form))
+                if lemma is not None:
+                    return lemma
         for lemma in Lemmatizer.verb(word):
             if not self.vocab.is_verb(lemma):
                 continue
