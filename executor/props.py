@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import copy
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
@@ -214,16 +215,43 @@ def load_props() -> dict[str, PropSpec]:
     return {cls: _parse(cls, raw, f"kb/props.yaml: {cls}") for cls, raw in _raw_props().items()}
 
 
-_FOOD = {"Potato", "Pork", "Onion", "Carrot", "Tomato", "Egg", "Garlic", "Beef", "Chicken", "Fish"}
-_LIQUID = {"Oil", "Water", "Salt", "Pepper", "Sauce", "Milk"}
+_LIQUID_FOODS = {"Milk", "Cream", "Broth", "Juice", "Wine", "Vinegar"}
+"""Foods the ontology files under Food that pour like a seasoning (as particles, the Oil entry)."""
 
 
-def _default_class(type_: str) -> str:
-    if type_ in _LIQUID:
+def _lineage(type_: str, parents: Mapping[str, str]) -> list[str]:
+    """``type_`` and its superclasses, nearest first: the plan's own classes (a FOON import's
+    ``RefinedSugar`` under ``Sugar``) lead into the ontology's."""
+    from ontology.vocabulary import Vocabulary
+
+    vocabulary = Vocabulary.default()
+    chain = [type_]
+    while chain[-1] in parents and parents[chain[-1]] not in chain:
+        chain.append(parents[chain[-1]])
+    try:
+        chain += [c for c in vocabulary.superclasses(chain[-1]) if c not in chain]
+    except KeyError:
+        pass
+    return chain
+
+
+def _default_class(type_: str, parents: Mapping[str, str] | None = None) -> str:
+    """The props entry of a class that has none of its own (seed 000, 3.4: every scene object is
+    a body the cameras can find): its nearest superclass's (a ``Glass`` is a ``Cup``), else the
+    generic entry of its kind in the ontology.  A Seasoning or a liquid food pours as particles
+    (the ``Oil`` entry), a Food is a solid food, a Container a container, anything else a tool;
+    the generic container and tool carry an ArUco marker like the classes' own."""
+    raw = _raw_props()
+    chain = _lineage(type_, parents or {})
+    for cls in chain[1:]:
+        if cls in raw:
+            return cls
+    kinds = set(chain)
+    if "Seasoning" in kinds or kinds & _LIQUID_FOODS:
         return "Oil"
-    if type_ in _FOOD:
+    if "Food" in kinds:
         return "_food"
-    if type_ in {"Pot", "Jug", "SaltShaker", "PepperShaker", "Glass", "MixingBowl"}:
+    if "Container" in kinds:
         return "_container"
     return "_tool"
 
@@ -238,10 +266,12 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def prop_for(obj: SceneObject) -> PropSpec:
-    """The props of one scene object: its class entry (or a generic one) with the scene's overrides."""
+def prop_for(obj: SceneObject, parents: Mapping[str, str] | None = None) -> PropSpec:
+    """The props of one scene object: its class entry (or its superclass's, or a generic one,
+    :func:`_default_class`; ``parents`` names the parent of each class the ontology lacks) with
+    the scene's overrides."""
     raw = _raw_props()
-    cls = obj.type if obj.type in raw else _default_class(obj.type)
+    cls = obj.type if obj.type in raw else _default_class(obj.type, parents)
     data = _merge(raw[cls], obj.props) if obj.props else raw[cls]
     spec = _parse(obj.type, data, f"{obj.name} ({obj.type})")
     return spec
@@ -262,9 +292,9 @@ def marker_ids(specs: dict[str, PropSpec]) -> dict[str, int]:
     return out
 
 
-def scene_props(scene: Scene) -> dict[str, PropSpec]:
-    """PropSpec for every object of a scene, marker ids made unique."""
-    specs = {o.name: prop_for(o) for o in scene.objects}
+def scene_props(scene: Scene, parents: Mapping[str, str] | None = None) -> dict[str, PropSpec]:
+    """PropSpec for every object of a scene, marker ids made unique (``parents``: see :func:`prop_for`)."""
+    specs = {o.name: prop_for(o, parents) for o in scene.objects}
     ids = marker_ids(specs)
     for name, mid in ids.items():
         spec = specs[name]

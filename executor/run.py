@@ -73,7 +73,8 @@ class Executor:
             ],
         )
         try:
-            world = World(self.scene, self.robot, seed=self.seed, perturb=self.perturb, gui=self.gui)
+            world = World(self.scene, self.robot, seed=self.seed, perturb=self.perturb, gui=self.gui,
+                          parents={name: parent for name, _, parent in plan.extension})
         except Exception as exc:  # noqa: BLE001 - the report says why nothing ran
             report.failure = {"type": type(exc).__name__, "unit": None, "object": None, "message": str(exc)}
             return report

@@ -13,6 +13,7 @@ import math
 import random
 import shutil
 import tempfile
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -92,6 +93,8 @@ class World:
 
     ``perturb`` = (metres, degrees): every object standing directly in a place starts that far (uniformly)
     from its scene pose, drawn from ``seed``.  ``gui`` opens the PyBullet window instead of DIRECT.
+    ``parents`` names the parent class of each class the ontology lacks (a plan's ``extension``):
+    their objects take the props of their nearest known class.
     """
 
     def __init__(
@@ -102,6 +105,7 @@ class World:
         seed: int = 0,
         perturb: tuple[float, float] | None = None,
         gui: bool = False,
+        parents: Mapping[str, str] | None = None,
     ) -> None:
         self.scene = scene
         self.robot = robot
@@ -111,7 +115,7 @@ class World:
         self.plan = p.connect(p.DIRECT)
         self.tmp = Path(tempfile.mkdtemp(prefix="sous-world-"))
         self.time = 0.0
-        self.specs = scene_props(scene)
+        self.specs = scene_props(scene, parents)
         self.bodies: dict[str, Body] = {}
         self.by_id: dict[int, str] = {}
         self.particles: dict[str, list[int]] = {}

@@ -180,22 +180,26 @@ _food:
   cut: {axis: x, gap: 0.012}
   grasps:
     - {at: [0.0, 0.0, 0.025], rpy: [180, 0, 0], priority: 1}
-_tool:
+_tool:   # a class with no entry of its own and none of its superclasses (a whisk, a spoon)
   kind: tool
   mass: 0.12
   friction: 0.8
   parts:
     - {box: [0.14, 0.03, 0.045], at: [-0.07, 0.0, 0.0225], color: [0.3, 0.3, 0.3, 1]}
+    - {box: [0.05, 0.05, 0.004], at: [-0.105, 0.0, 0.047], color: [0.9, 0.9, 0.9, 1]}
     - {box: [0.06, 0.02, 0.01], at: [0.03, 0.0, 0.005], color: [0.6, 0.6, 0.6, 1]}
+  marker: {id: 20, size: 0.035, at: [-0.105, 0.0, 0.049]}
   grasps:
     - {at: [-0.03, 0.0, 0.03], rpy: [180, 0, 0], priority: 1}
-_container:
+_container:   # a container class with no entry of its own and none of its superclasses (a carton)
   kind: container
   mass: 0.2
   friction: 0.7
   parts:
     - {cylinder: [0.032, 0.006], at: [0.0, 0.0, 0.003], color: [0.6, 0.7, 0.9, 1]}
     - {ring: [0.032, 0.08, 0.004, 12], at: [0.0, 0.0, 0.04], color: [0.6, 0.7, 0.9, 1]}
+    - {box: [0.045, 0.045, 0.004], at: [0.052, 0.0, 0.078], color: [0.9, 0.9, 0.9, 1]}
+  marker: {id: 30, size: 0.032, at: [0.052, 0.0, 0.08]}
   support: {at: [0.0, 0.0], z: 0.006}
   inner_radius: 0.028
   grasps:

@@ -1,0 +1,53 @@
+"""Props of classes without an entry of their own (seed 000, 3.4): an object of such a class is a
+body of its kind in the ontology -- a FOON import's carton a container, its sugar a poured seasoning
+-- and every generic tool and container carries an ArUco marker, so that the cameras find it."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from executor.perception import perceive
+from executor.props import load_props, prop_for, scene_props
+from executor.world import World
+from kb.scene import SceneObject, load_robot, load_scene
+
+
+def _spec(type_: str, parents: dict[str, str] | None = None):
+    return prop_for(SceneObject(type_.lower(), type_, "work_space"), parents)
+
+
+def test_a_class_without_props_takes_its_nearest_superclass_or_its_kind() -> None:
+    entries = load_props()
+    assert _spec("Glass").parts == entries["Cup"].parts  # a Glass is a Cup
+    assert _spec("Onion").kind == "food" and _spec("Salt").kind == "liquid"
+    assert _spec("Cream").kind == "liquid"  # a dairy food that pours
+    # the classes a FOON import adds, by the parents the plan records for them
+    assert _spec("RefinedSugar", {"RefinedSugar": "Sugar"}).kind == "liquid"
+    carton = _spec("Carton", {"Carton": "Container"})
+    assert carton.kind == "container" and carton.marker is not None
+    assert _spec("Carton").kind == "tool"  # without the plan's word, nothing says it is a container
+    whisk = _spec("Whisk")
+    assert whisk.kind == "tool" and whisk.marker is not None
+
+
+def test_generic_tools_and_containers_are_perceived_by_their_markers() -> None:
+    scene = load_scene("paper-potato")
+    scene = replace(scene, objects=(
+        *scene.objects,
+        SceneObject("carton", "Carton", "left_storage", at=(-0.40, 0.42)),
+        SceneObject("whisk", "Whisk", "right_storage", at=(0.50, 0.41)),
+    ))
+    parents = {"Carton": "Container"}
+    specs = scene_props(scene, parents)
+    ids = [s.marker.id for s in specs.values() if s.marker is not None]
+    assert len(ids) == len(set(ids)) == 5  # board, knife, bowl, carton, whisk: one id each
+    world = World(scene, load_robot("dual-panda"), parents=parents)
+    try:
+        seen = perceive(world, ["carton", "whisk"])
+        for name in ("carton", "whisk"):
+            assert seen[name].marker == world.bodies[name].spec.marker.id
+            assert math.dist(seen[name].pose[0], world.pose(name)[0]) < 0.01, name
+        assert world.bodies["carton"].spec.kind == "container"
+    finally:
+        world.close()
