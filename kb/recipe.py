@@ -670,6 +670,17 @@ class _Reader:
                 if not self.ambiguous_is_verb(sent, i, slot_kind, bool(verbs)):
                     lemma = None
             verb = self.match_phrase(sent, i, lemma) if lemma is not None else None
+            purpose = slot_kind == "to" or (slot_kind == "comma" and word.endswith("ing") and word != lemma)
+            if verb is not None and not verb.cls and purpose and self.phrase_verb_stands(sent, i, slot_kind):
+                # "cover to keep them warm", "slice them, keeping them apart": what the instruction
+                # before is for or how it is done, no instruction; its words are no arguments
+                j = i + 1
+                while j < n and sent[j].text not in ",;" and sent[j].norm not in _CONJUNCTIONS:
+                    j += 1
+                skipped.update(range(i, j))
+                slot = False
+                i = j
+                continue
             if verb is not None and not verb.cls and not self.phrase_verb_stands(sent, i, slot_kind):
                 verb = None  # "a large, deep pan": 'deep' names a motion only as "deep fry"
             if verb is not None:
@@ -823,7 +834,9 @@ class _Reader:
         """Is a verb without its motion phrase ("Switch the oven to ...", "and keep warm") a clause's verb?
 
         Such a verb still ends the previous instruction's arguments; it gives no instruction and is
-        reported (:meth:`report_phrase_verb`).
+        reported (:meth:`report_phrase_verb`), unless it follows "to" or is a participle after a
+        comma: then it says what the instruction before is for or how it is done ("cover to keep
+        warm", "slice them, keeping them apart") and its clause is skipped.
         """
         word = sent[i].norm
         known = _dictionary_pos(word)

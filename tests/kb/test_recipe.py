@@ -201,6 +201,12 @@ def test_a_verb_that_names_a_motion_only_in_a_phrase_is_reported_alone() -> None
     assert (on.motion, [m.cls for m in on.objects]) == ("TurnOn", ["Stove"])
     (split,) = read_recipe("Switch the stove on.").instructions
     assert split.motion == "TurnOn"
+    # after "to", or as a participle after a comma, it says what the instruction is for: skipped
+    for text in ("Cover the pan to keep it warm.", "Slice the greens, keeping them separate."):
+        reading = read_recipe(text)
+        require_plannable(reading)
+        (only,) = reading.instructions
+        assert only.target is None and [m.text for m in only.objects] in (["the pan"], ["the greens"])
 
 
 def test_a_bare_verb_before_one_on_its_product_takes_the_earlier_product() -> None:
