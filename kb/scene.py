@@ -33,6 +33,7 @@ __all__ = [
     "scene_names",
     "robot_names",
     "hand_costs",
+    "out_of_reach",
 ]
 
 
@@ -112,7 +113,8 @@ class Scene:
 
 @dataclass(frozen=True)
 class Arm:
-    """One arm of a robot: its hand's name and where its base stands on the table."""
+    """One arm of a robot: its hand's name, where its base stands on the table, and how far from
+    the base (in the table plane) its hand reaches (:func:`out_of_reach`)."""
 
     hand: str
     base: tuple[float, float, float]
@@ -286,6 +288,26 @@ def load_robot(name_or_path: str | Path) -> Robot:
         arms.append(Arm(str(hand), (float(base[0]), float(base[1]), float(base[2])),
                         str(spec.get("model", "franka_panda/panda.urdf")), float(spec.get("reach", 0.85))))
     return Robot(str(data.get("name", path.stem)), tuple(arms), src)
+
+
+def out_of_reach(scene: Scene, robot: Robot) -> set[tuple[str, str]]:
+    """The (hand, object or place) pairs beyond that hand's reach which another arm reaches.
+
+    Distances are planar, from the arm's base (:attr:`Arm.reach`): an object's position in the
+    scene, a place's centre.  The paper gives an object to the hand nearer to it (seed 000, 3.3,
+    Fig. 13).  The planner must not give it to a hand that cannot reach it at all, only because
+    that shortens the schedule.  What no arm reaches is left to the executor to report: a robot's
+    only arm (``--hands 1``) is taken to reach its whole table.
+    """
+    targets = [o.name for o in scene.objects] + list(scene.places)
+    reached: dict[str, set[str]] = {}
+    for arm in robot.arms:
+        for target in targets:
+            x, y = scene.position(target)
+            if math.hypot(x - arm.base[0], y - arm.base[1]) <= arm.reach:
+                reached.setdefault(target, set()).add(arm.hand)
+    return {(arm.hand, target) for target, hands in reached.items() for arm in robot.arms
+            if arm.hand not in hands}
 
 
 def hand_costs(scene: Scene, robot: Robot) -> dict[tuple[str, str], int]:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import clingo
 
 from kb.names import camel, snake
-from kb.scene import Robot, Scene, hand_costs
+from kb.scene import Robot, Scene, hand_costs, out_of_reach
 
 __all__ = [
     "snake",
@@ -112,6 +112,7 @@ def scene_facts(scene: Scene, robot: Robot, superclasses) -> list[str]:
     for (hand, target), cost in sorted(hand_costs(scene, robot).items()):
         pred = "place_cost" if target in scene.places else "object_cost"
         facts.append(_fact(pred, hand, target, cost))
+    facts.extend(_fact("out_of_reach", hand, target) for hand, target in sorted(out_of_reach(scene, robot)))
     facts.extend(_fact("object_role", role) for role in OBJECT_ROLES)
     return facts
 

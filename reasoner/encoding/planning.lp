@@ -18,6 +18,8 @@
 %   param(I,K,V)                   parameter K of instruction I is V ("manner","half")
 %   object_role(R)                 R is a role for an ingredient (object, object2, ...)
 %   place_cost(H,P,C), object_cost(H,O,C)  cost C of hand H working at place P / on object O (cm)
+%   out_of_reach(H,X)              hand H cannot reach object X where the scene has it, or place X,
+%                                  and another hand can (kb.scene.out_of_reach)
 %   hint(A,T) (optional)           a known plan runs unit A at step T (a search heuristic only)
 % Expects (from the unit library):
 %   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
@@ -112,6 +114,14 @@ wanted(F) :- pre(A,F), action(A).
 % the order of the text binds only between instructions that share an object (DESIGN.md)
 after(I,J) :- text(I), text(J), I < J, role(I,_,O), role(J,_,O).
 
+% --- reach: a hand does not put an object where its arm cannot reach (seed 000, Fig. 13) ---
+% back at its home: the object's own position in the scene; elsewhere on a place: its centre
+unreachable(A) :- acting(A,H), add(A,at(O,X)), origin(O,X), place(X), out_of_reach(H,O).
+unreachable(A) :- acting(A,H), add(A,at(O,P)), place(P), not origin(O,P), out_of_reach(H,P).
+% a hand-over to a hand that could not have taken the object where the scene has it is no
+% detour (the dominance rule of step/1 lets it follow the grasp)
+relay(hand_over(O,H1,H2)) :- action(hand_over(O,H1,H2)), out_of_reach(H2,O).
+
 % --- generic bookkeeping --------------------------------------------------------------
 motion_kind(M, main) :- main_motion(M).
 uses(A,H) :- acting(A,H).
@@ -147,6 +157,9 @@ holds(accessible(O),t) :- wanted(accessible(O)), not in_storage(O,t).
 held_obj(O,t) :- holds(at(O,H),t), hand(H).
 holds(loose(O),t) :- wanted(loose(O)), not held_obj(O,t).
 at_home(O,t) :- origin(O,X), holds(at(O,X),t).
+% where the scene has it: at home, and so is what it lies on or in (the butter on its plate)
+at_scene_pose(O,t) :- at_home(O,t), origin(O,P), place(P).
+at_scene_pose(O,t) :- at_home(O,t), origin(O,C), object(C), at_scene_pose(C,t).
 inside(O2,O,t) :- holds(at(O2,O),t), object(O).
 inside(O3,O,t) :- holds(at(O3,O2),t), inside(O2,O,t), object(O2).
 
@@ -182,7 +195,7 @@ least_sub_units(N) :- N = #count{ O : lm_must_move(O), not lm_moved_with(O) }.
 
 #program step(t).
 % guess: at most one unit a step; once a step is empty, so are all later ones
-{ occ(A,t) : action(A) } 1.
+{ occ(A,t) : action(A), not unreachable(A) } 1.
 busy(t) :- occ(_,t).
 % a plan found before (hint/2, from the stage-by-stage construction) guides the search when the
 % solver runs with --heuristic=Domain
@@ -191,6 +204,9 @@ busy(t) :- occ(_,t).
 
 % check: every input node of the unit matches the configuration before it
 :- occ(A,t), pre(A,F), not holds(F,t-1).
+% nor takes an object from where the scene has it beyond its arm's reach (a pour into a far bowl
+% only reaches over it, with the source in the hand)
+:- occ(A,t), acting(A,H), add(A,at(O,_)), at_scene_pose(O,t-1), out_of_reach(H,O).
 % a main unit runs once; units sharing an object keep the text's order (DESIGN.md)
 :- occ(A,t), main_of(A,I), holds(done(I),t-1).
 :- occ(A,t), main_of(A,I), unfilled(I).
@@ -207,12 +223,13 @@ holds(done(I),t) :- occ(A,t), main_of(A,I).
 holds(done(I),t) :- holds(done(I),t-1).
 
 % dominance: a unit that only brings an object into position (prepares/2) is pointless when the
-% object was brought into position by the previous such unit and nothing used it since
+% object was brought into position by the previous such unit and nothing used it since (but for
+% a relay/1 between hands)
 holds(prepared(O),t) :- occ(A,t), prepares(A,O).
 holds(prepared(O),t) :- holds(prepared(O),t-1), not touched(O,t).
 touched(O,t) :- occ(A,t), uses(A,O), not prepares(A,O).
 touched(O,t) :- occ(A,t), prepares(A,O).
-:- occ(A,t), prepares(A,O), holds(prepared(O),t-1).
+:- occ(A,t), prepares(A,O), holds(prepared(O),t-1), not relay(A).
 
 % what a step touches: its objects, its hands, and whatever lies on or in what it moves
 used(R,t) :- occ(A,t), uses(A,R).
@@ -230,3 +247,5 @@ used(O2,t) :- occ(A,t), add(A,at(O,_)), inside(O2,O,t-1).
 #external query(t).
 :- query(t), text(I), not holds(done(I),t), check(done(I)).
 :- query(t), hands_free_at_end = 1, holding(H,t), hand(H).
+% nor with a hand holding what it cannot put back (the other hand could)
+:- query(t), holds(at(O,H),t), hand(H), out_of_reach(H,O).
