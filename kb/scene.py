@@ -290,6 +290,18 @@ def load_robot(name_or_path: str | Path) -> Robot:
     return Robot(str(data.get("name", path.stem)), tuple(arms), src)
 
 
+def _distances(scene: Scene, robot: Robot) -> dict[tuple[str, str], float]:
+    """Planar distance (metres) from each arm's base to each object where the scene has it and
+    to each place's centre, by (hand, object or place)."""
+    targets = [o.name for o in scene.objects] + list(scene.places)
+    out: dict[tuple[str, str], float] = {}
+    for arm in robot.arms:
+        for target in targets:
+            x, y = scene.position(target)
+            out[(arm.hand, target)] = math.hypot(x - arm.base[0], y - arm.base[1])
+    return out
+
+
 def out_of_reach(scene: Scene, robot: Robot) -> set[tuple[str, str]]:
     """The (hand, object or place) pairs beyond that hand's reach which another arm reaches.
 
@@ -299,15 +311,10 @@ def out_of_reach(scene: Scene, robot: Robot) -> set[tuple[str, str]]:
     that shortens the schedule.  What no arm reaches is left to the executor to report: a robot's
     only arm (``--hands 1``) is taken to reach its whole table.
     """
-    targets = [o.name for o in scene.objects] + list(scene.places)
-    reached: dict[str, set[str]] = {}
-    for arm in robot.arms:
-        for target in targets:
-            x, y = scene.position(target)
-            if math.hypot(x - arm.base[0], y - arm.base[1]) <= arm.reach:
-                reached.setdefault(target, set()).add(arm.hand)
-    return {(arm.hand, target) for target, hands in reached.items() for arm in robot.arms
-            if arm.hand not in hands}
+    reach = {arm.hand: arm.reach for arm in robot.arms}
+    distances = _distances(scene, robot)
+    reached = {target for (hand, target), d in distances.items() if d <= reach[hand]}
+    return {(hand, target) for (hand, target), d in distances.items() if d > reach[hand] and target in reached}
 
 
 def hand_costs(scene: Scene, robot: Robot) -> dict[tuple[str, str], int]:
@@ -316,10 +323,4 @@ def hand_costs(scene: Scene, robot: Robot) -> dict[tuple[str, str], int]:
     Seed 000, 3.3 (Fig. 13): an object is grasped by the hand nearer to it; the cost is what the
     reasoner minimises after makespan and unit count.
     """
-    costs: dict[tuple[str, str], int] = {}
-    targets = [o.name for o in scene.objects] + list(scene.places)
-    for arm in robot.arms:
-        for target in targets:
-            x, y = scene.position(target)
-            costs[(arm.hand, target)] = round(100 * math.hypot(x - arm.base[0], y - arm.base[1]))
-    return costs
+    return {key: round(100 * d) for key, d in _distances(scene, robot).items()}
