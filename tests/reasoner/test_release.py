@@ -13,8 +13,8 @@ import clingo
 import pytest
 
 from kb.foon import read_foon
-from reasoner import plan_recipe
 from reasoner.foon_plan import plan_foon
+from reasoner.library import load_library
 from reasoner.search import Search
 from reasoner.solve import SolveOptions
 
@@ -56,12 +56,10 @@ def test_every_control_of_a_staged_plan_is_freed_on_the_reaper_thread(monkeypatc
 
 
 def test_a_released_search_cannot_be_used() -> None:
-    plan = plan_recipe("Cut a potato into half, and pour it into a bowl.", "paper-potato")
-    assert plan.units  # the planner's own searches were released and freed
-    search = Search.__new__(Search)
-    search.ctl, search.theory = clingo.Control(), None
+    search = Search(load_library(), ["object(potato)."], time_limit=1.0)
+    search.ground_base()
     held = weakref.ref(search.ctl)
     search.release()
     with pytest.raises(AttributeError):
-        search.ctl.ground([("base", [])])
+        search.solve()
     assert _wait_until(lambda: held() is None)
