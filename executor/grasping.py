@@ -13,7 +13,7 @@ simulation, interleaving the actions of both arms so that they move at the same 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Generator
+from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -178,6 +178,15 @@ def _approach_hits(
     finally:
         for j, v in zip(FINGERS, saved, strict=True):
             p.resetJointState(twin, j, v, physicsClientId=world.plan)
+
+
+@dataclass(frozen=True)
+class Spot:
+    """Where a held object may be put down: its frame's pose, and on a place the box it then takes
+    (centre x, y and half extents; None on another object's support), reserved while it goes there."""
+
+    pose: Pose
+    footprint: tuple[float, float, float, float] | None = None
 
 
 @dataclass
@@ -421,36 +430,76 @@ class Skills:
             yield from self.straight(hand, up, unit, allow=allow | {"table"}, check=False)
             self.check_held(hand, name, unit)
 
+    def reach_down(
+        self, hand: str, goal: Pose, dzs: Sequence[float], checker: CollisionChecker, down: CollisionChecker,
+        unit: str, what: str,
+    ) -> tuple[float, ...]:
+        """A configuration ``dz`` above ``goal`` (the first of ``dzs`` that works) from which the
+        straight descent to it exists; IK from near a joint limit may have none, so it is seeded
+        from HOME, the arm's configuration and random ones in turn."""
+        w = self.world
+        arm = w.arms[hand]
+        seeds = [HOME, w.arm_q(hand)] + [tuple(self.rng.uniform(arm.lower, arm.upper)) for _ in range(8)]
+        for dz in dzs:
+            for seed in seeds:
+                q = solve_ik(w, hand, offset(goal, dz=dz), seed, checker=checker, restarts=0)
+                if q is None:
+                    continue
+                try:
+                    cartesian_path(w, hand, q, interpolate_poses(offset(goal, dz=dz), goal, 0.01), checker=down)
+                except IKUnsolvable:
+                    continue
+                return q
+        raise IKUnsolvable(
+            f"cannot reach above {what} with the {hand} hand (or not straight down from there)", unit=unit, obj=what
+        )
+
+    def reach_spot(
+        self, hand: str, spots: Sequence[Spot], allow: set[str], unit: str
+    ) -> tuple[tuple[float, ...], Spot, Pose]:
+        """The first of ``spots`` that the held object can be lowered onto (:meth:`reach_down`):
+        the configuration above it, the spot, and the hand's pose there."""
+        w = self.world
+        hold = w.holds[hand]
+        checker = CollisionChecker(w, hand, held=hold.name)
+        down = CollisionChecker(w, hand, held=hold.name, allow=allow)
+        for spot in spots:
+            ee_goal = compose(spot.pose, invert(hold.in_ee))
+            try:
+                q = self.reach_down(hand, offset(ee_goal, dz=0.008), (0.112, 0.072, 0.042), checker, down, unit,
+                                    hold.name)
+            except IKUnsolvable:
+                continue
+            return q, spot, ee_goal
+        where = "the spot" if len(spots) == 1 else f"any of {len(spots)} free spots"
+        raise IKUnsolvable(
+            f"cannot reach above {where} for {hold.name} with the {hand} hand (or not straight down from there)",
+            unit=unit, obj=hold.name,
+        )
+
     def place_at(
-        self, hand: str, obj_pose: Pose, unit: str, *, onto: str | None, retreat: bool = True
+        self, hand: str, spots: Sequence[Spot], unit: str, *, onto: str | None, retreat: bool = True
     ) -> SkillGen:
-        """Put the held object down with its frame at ``obj_pose`` (on a place or on/in an object)."""
+        """Put the held object down with its frame at the first of ``spots`` (in order of
+        preference) that the arm reaches above and straight down from.
+
+        Seed 000, 4.2: a place is a region, not a point; a spot the arm cannot come down on with the
+        grasp it holds gives way to the next free one (or the object turned on it), so that a
+        plan's place is not lost for one awkward pose."""
         w = self.world
         hold = w.holds[hand]
         name = hold.name
-        ee_goal = compose(obj_pose, invert(hold.in_ee))
-
-        def above() -> tuple[float, ...]:
-            checker = CollisionChecker(w, hand, held=name)
-            why = "out of reach"
-            for dz in (0.12, 0.08, 0.05):  # lower when the arm cannot reach that high so far out
-                pre_dz = offset(ee_goal, dz=dz)
-                q = solve_ik(w, hand, pre_dz, HOME, checker=checker, rng=self.rng)
-                if q is not None:
-                    return q
-                free = solve_ik(w, hand, pre_dz, HOME, rng=self.rng, restarts=4)
-                if free is not None and checker.valid(free):
-                    return free
-                if free is not None:
-                    why = checker.why(free)
-            raise IKUnsolvable(
-                f"cannot reach above the spot for {name} with the {hand} hand ({why})", unit=unit, obj=name
-            )
-
-        q_pre = yield from self._until_free(hand, unit, above)
+        candidates = list(spots)
+        allow = {"table"} | ({onto} if onto else set()) | set(self._contents(onto))
+        q_pre, spot, ee_goal = yield from self._until_free(
+            hand, unit, lambda: self.reach_spot(hand, candidates, allow, unit)
+        )
+        if spot.footprint is not None:  # the spot is taken while the object goes there
+            if not hasattr(w, "reserved"):
+                w.reserved = {}  # type: ignore[attr-defined]
+            w.reserved[name] = spot.footprint  # type: ignore[attr-defined]
         yield from self.goto(hand, q_pre, unit)
         self.check_held(hand, name, unit)
-        allow = {"table"} | ({onto} if onto else set()) | set(self._contents(onto))
         down = interpolate_poses(w.ee_pose(hand), offset(ee_goal, dz=0.008), 0.01)
         yield from self.straight(hand, down, unit, allow=allow)
         self.check_held(hand, name, unit)
@@ -482,8 +531,9 @@ class Skills:
         w = self.world
         return [n for n, b in w.bodies.items() if n != container and in_container(w, b.id, container)]
 
-    def spot_on(self, name: str, target: str, unit: str) -> tuple[Pose, str | None]:
-        """Where an object goes: the support spot of a target object, or a free spot of a place."""
+    def spot_on(self, name: str, target: str, unit: str) -> tuple[list[Spot], str | None]:
+        """Where an object goes: the support spot of a target object, or the free spots of a place
+        in order of preference (:meth:`free_spots`)."""
         w = self.world
         yaw = p.getEulerFromQuaternion(w.pose(name)[1])[2]
         if target in w.scene.places:
@@ -506,27 +556,25 @@ class Skills:
             at = compose(tpose, ((sx, sy, sz + 0.004), (0, 0, 0, 1)))
             tyaw = p.getEulerFromQuaternion(tpose[1])[2]
             keep = yaw if w.bodies[name].spec.kind != "food" else tyaw
-            return (at[0], tuple(p.getQuaternionFromEuler((0, 0, keep)))), target  # type: ignore[return-value]
+            return [Spot((at[0], tuple(p.getQuaternionFromEuler((0, 0, keep)))))], target  # type: ignore[arg-type]
         if target in w.scene.places:
-            return (self.free_spot(name, target, yaw), tuple(p.getQuaternionFromEuler((0, 0, yaw)))), None  # type: ignore[return-value]
+            spots = self.free_spots(name, target, yaw)
+            if not spots:
+                raise EffectFailed(f"no free spot for {name} in {target}", obj=name)
+            return spots, None
         raise EffectFailed(f"{target!r} is neither an object nor a place of the scene", unit=unit, obj=name)
 
-    def free_spot(self, name: str, place: str, yaw: float) -> tuple[float, float, float]:
-        """A free position in a place for an object, nearest the place's centre on the acting side."""
+    def free_spots(self, name: str, place: str, yaw: float, count: int = 10) -> list[Spot]:
+        """Free spots of a place for an object, up to ``count``: the nearest to the place's centre on
+        the acting side first, as the object lies (``yaw``), and, taking turns with the further
+        ones, the nearest with the object turned a quarter or half round -- where the arm cannot
+        come down with its grasp, a turn of the object often lets it."""
         w = self.world
         region = w.scene.places[place]
-        spec = w.bodies[name].spec
-        fx0, fx1, fy0, fy1 = spec.footprint()
-        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
-        hx = (fx1 - fx0) / 2 * c + (fy1 - fy0) / 2 * s
-        hy = (fx1 - fx0) / 2 * s + (fy1 - fy0) / 2 * c
-        off_x = (fx0 + fx1) / 2 * math.cos(yaw) - (fy0 + fy1) / 2 * math.sin(yaw)
-        off_y = (fx0 + fx1) / 2 * math.sin(yaw) + (fy0 + fy1) / 2 * math.cos(yaw)
+        fx0, fx1, fy0, fy1 = w.bodies[name].spec.footprint()
         boxes = []
         for other, b in w.bodies.items():
-            if other == name or b.piece_of is not None and False:
-                continue
-            if w.holder_of(other) is not None:
+            if other == name or w.holder_of(other) is not None:
                 continue
             (ox, oy, _), oorn = w.pose(other)
             oyaw = p.getEulerFromQuaternion(oorn)[2]
@@ -537,31 +585,43 @@ class Skills:
             ocx = ox + (a0 + a1) / 2 * math.cos(oyaw) - (b0 + b1) / 2 * math.sin(oyaw)
             ocy = oy + (a0 + a1) / 2 * math.sin(oyaw) + (b0 + b1) / 2 * math.cos(oyaw)
             boxes.append((ocx, ocy, ohx, ohy))
-        boxes += list(getattr(w, "reserved", {}).values())
+        boxes += [box for other, box in getattr(w, "reserved", {}).items() if other != name]
         (cx, cy), (sw, sd) = region.center, region.size
         side = -1.0 if w.holder_of(name) == "left" else 1.0
         prefer = (cx + side * sw / 4, cy)
-        best = None
-        for i in range(-12, 13):
-            for j in range(-12, 13):
-                x, y = cx + i * 0.02, cy + j * 0.02
-                bx, by = x + off_x, y + off_y
-                if abs(x - cx) > sw / 2 + 0.05 or abs(y - cy) > sd / 2 + 0.05:
-                    continue
-                if any(
-                    abs(bx - ox) < hx + ohx + 0.02 and abs(by - oy) < hy + ohy + 0.02
-                    for ox, oy, ohx, ohy in boxes
-                ):
-                    continue
-                d = math.hypot(x - prefer[0], y - prefer[1])
-                if best is None or d < best[0]:
-                    best = (d, x, y)
-        if best is None:
-            raise EffectFailed(f"no free spot for {name} in {place}", obj=name)
-        if not hasattr(w, "reserved"):
-            w.reserved = {}  # type: ignore[attr-defined]
-        w.reserved[name] = (best[1] + off_x, best[2] + off_y, hx, hy)  # type: ignore[attr-defined]
-        return (best[1], best[2], 0.001)
+        found: list[tuple[int, int, Spot]] = []
+        for order, (turn, later) in enumerate(((0.0, 0), (math.pi / 2, 1), (-math.pi / 2, 1), (math.pi, 2))):
+            at_yaw = yaw + turn
+            c, s = abs(math.cos(at_yaw)), abs(math.sin(at_yaw))
+            hx = (fx1 - fx0) / 2 * c + (fy1 - fy0) / 2 * s
+            hy = (fx1 - fx0) / 2 * s + (fy1 - fy0) / 2 * c
+            off_x = (fx0 + fx1) / 2 * math.cos(at_yaw) - (fy0 + fy1) / 2 * math.sin(at_yaw)
+            off_y = (fx0 + fx1) / 2 * math.sin(at_yaw) + (fy0 + fy1) / 2 * math.cos(at_yaw)
+            free: list[tuple[float, float, float]] = []
+            for i in range(-12, 13):
+                for j in range(-12, 13):
+                    x, y = cx + i * 0.02, cy + j * 0.02
+                    bx, by = x + off_x, y + off_y
+                    if abs(x - cx) > sw / 2 + 0.05 or abs(y - cy) > sd / 2 + 0.05:
+                        continue
+                    if any(
+                        abs(bx - ox) < hx + ohx + 0.02 and abs(by - oy) < hy + ohy + 0.02
+                        for ox, oy, ohx, ohy in boxes
+                    ):
+                        continue
+                    free.append((math.hypot(x - prefer[0], y - prefer[1]), x, y))
+            # the nearest few, at least 6 cm apart: a spot the arm cannot reach has near ones it cannot either
+            kept: list[tuple[float, float, float]] = []
+            for d, x, y in sorted(free):
+                if all(math.hypot(x - kx, y - ky) >= 0.06 for _, kx, ky in kept):
+                    kept.append((d, x, y))
+                if len(kept) == count:
+                    break
+            orn = tuple(p.getQuaternionFromEuler((0, 0, at_yaw)))
+            found += [(rank + later, order, Spot(((x, y, 0.001), orn), (x + off_x, y + off_y, hx, hy)))  # type: ignore[arg-type]
+                      for rank, (_, x, y) in enumerate(kept)]
+        found.sort(key=lambda item: item[:2])
+        return [spot for _, _, spot in found[:count]]
 
     def pick_and_place(self, hand: str, name: str, target: str, unit: str) -> SkillGen:
         """PickAndPlace (seed 000, 4.2): pick an object and put it on a place or into/onto an object."""
@@ -798,8 +858,7 @@ class Skills:
             (start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
             tuple(p.getQuaternionFromEuler((0, 0, yaw0))),
         )
-        onto = support_of(w, -1) if False else None
-        yield from self.place_at(hand, back, unit, onto=onto)  # type: ignore[arg-type]
+        yield from self.place_at(hand, [Spot(back)], unit, onto=None)  # type: ignore[arg-type]
         yield from self.go_home(hand, unit)
 
     def _finger_boxes(self, hand: str, source: str) -> list[tuple[np.ndarray, np.ndarray]]:

@@ -242,30 +242,6 @@ class PyBulletRobot(Announcing):
         self.at[hand] = name
         return d
 
-    def _above_with_descent(self, hand: str, goal: Pose, dzs: tuple[float, ...], checker: Any, down: Any,
-                            what: str) -> tuple[float, ...]:
-        """A configuration ``dz`` above ``goal`` from which the straight descent to it exists (IK from
-        near a joint limit may have none): seeds HOME, the arm's configuration, then random ones."""
-        from executor.failures import IKUnsolvable
-        from executor.motion import cartesian_path, interpolate_poses, offset, solve_ik
-        from executor.world import HOME
-
-        w = self.world
-        arm = w.arms[hand]
-        seeds = [HOME, w.arm_q(hand)] + [tuple(self.skills.rng.uniform(arm.lower, arm.upper)) for _ in range(8)]
-        for dz in dzs:
-            for seed in seeds:
-                q = solve_ik(w, hand, offset(goal, dz=dz), seed, checker=checker, restarts=0)
-                if q is None:
-                    continue
-                try:
-                    cartesian_path(w, hand, q, interpolate_poses(offset(goal, dz=dz), goal, 0.01), checker=down)
-                except IKUnsolvable:
-                    continue
-                return q
-        raise IKUnsolvable(f"cannot reach above {what} with the {hand} hand (or not straight down from there)",
-                           unit=self.unit, obj=what)
-
     def _pre_grasp(self, hand: str, obj: str) -> float:
         from executor.grasping import choose_grasp
         from executor.motion import CollisionChecker
@@ -284,8 +260,8 @@ class PyBulletRobot(Announcing):
             self._grasp[hand] = (obj, grasp, pose, gpose)
             support = support_of(w, w.bodies[obj].id)
             allow = {obj, "table"} | ({support} if support else set())
-            q_pre = self._above_with_descent(hand, gpose, (0.1,), CollisionChecker(w, hand),
-                                             CollisionChecker(w, hand, allow=allow), obj)
+            q_pre = self.skills.reach_down(hand, gpose, (0.1,), CollisionChecker(w, hand),
+                                           CollisionChecker(w, hand, allow=allow), self.unit, obj)
             yield from self.skills.goto(hand, q_pre, self.unit)
 
         self._let_go.pop(hand, None)
@@ -320,25 +296,17 @@ class PyBulletRobot(Announcing):
         return d
 
     def _above_spot(self, hand: str, held: str, where: str) -> float:
-        from executor.motion import CollisionChecker, compose, invert, offset
-
-        w, s = self.world, self.skills
+        s = self.skills
         try:
-            spot, onto = s.spot_on(held, where, self.unit)
+            spots, onto = s.spot_on(held, where, self.unit)
         except ExecutionFailure as exc:
             raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
-        ee_goal = compose(spot, invert(w.holds[hand].in_ee))
-        self._place[hand] = (where, ee_goal, onto)
-
         allow = {"table"} | ({onto} if onto else set())
 
-        def above() -> tuple[float, ...]:
-            return self._above_with_descent(hand, offset(ee_goal, dz=0.008), (0.112, 0.072, 0.042),
-                                            CollisionChecker(w, hand, held=held),
-                                            CollisionChecker(w, hand, held=held, allow=allow), where)
-
         def gen() -> Generator[Any, Any, None]:
-            q_pre = yield from s._until_free(hand, self.unit, above)
+            q_pre, _, ee_goal = yield from s._until_free(hand, self.unit,
+                                                         lambda: s.reach_spot(hand, spots, allow, self.unit))
+            self._place[hand] = (where, ee_goal, onto)
             yield from s.goto(hand, q_pre, self.unit)
             s.check_held(hand, held, self.unit)
 

@@ -389,3 +389,66 @@ def test_arms_moving_at_once_are_checked_with_what_they_hold() -> None:
                            world.pose("cutting_board")[0])
     finally:
         world.close()
+
+
+def test_a_held_object_goes_to_the_next_free_spot_when_the_first_is_out_of_reach() -> None:
+    """Seed 000, 4.2: a place is a region.  The free spots of the work space come nearest the
+    acting side first, clear of what stands there, as the object lies and turned; a spot the arm
+    cannot come down on gives way to the next (FOON 0001's bowl stopped on one such spot)."""
+    import math
+    from dataclasses import replace
+
+    import numpy as np
+    import pybullet as p
+
+    from executor.failures import IKUnsolvable
+    from executor.grasping import Skills, Spot, grasp_world_pose
+    from executor.motion import solve_ik
+    from executor.world import ARM_JOINTS, EE_LINK, HOME, World
+
+    scene = load_scene("paper-potato")
+    board = replace(scene.object("cutting_board"), place="work_space", at=(0.08, 0.40))
+    scene = replace(scene, objects=tuple(board if o.name == "cutting_board" else o for o in scene.objects))
+    world = World(scene, load_robot("dual-panda"), seed=0)
+    try:
+        grasp = world.bodies["bowl"].spec.grasps_by_priority()[0]
+        gpose = grasp_world_pose(world.pose("bowl"), grasp)
+        q = solve_ik(world, "right", gpose, HOME, rng=np.random.default_rng(0))
+        assert q is not None
+        for j, v in zip(ARM_JOINTS, q, strict=True):
+            p.resetJointState(world.arms["right"].body, j, v, physicsClientId=world.sim)
+        world.attach("right", "bowl", grasp.label)
+        skills = Skills(world, seed=0)
+
+        spots = skills.free_spots("bowl", "work_space", 0.0)
+        assert len(spots) == 10
+        region = world.scene.places["work_space"]
+        (ox, oy, _), _ = world.pose("cutting_board")
+        a0, a1, b0, b1 = world.bodies["cutting_board"].spec.footprint()
+        for spot in spots:  # in the region (the object's frame within its margin), clear of the board
+            x, y, _ = spot.pose[0]
+            assert abs(x - region.center[0]) <= region.size[0] / 2 + 0.05
+            assert abs(y - region.center[1]) <= region.size[1] / 2 + 0.05
+            bx, by, hx, hy = spot.footprint
+            assert abs(bx - ox) >= hx + (a1 - a0) / 2 or abs(by - oy) >= hy + (b1 - b0) / 2
+        # the right hand's side first, which the board takes: the nearest free spot beside it
+        assert spots[0].pose[0][0] > region.center[0] and math.dist(spots[0].pose[0][:2], (ox, oy)) > 0.1
+        yaws = {round(p.getEulerFromQuaternion(s.pose[1])[2], 2) for s in spots}
+        assert len(yaws) > 1  # turned spots are among the choices
+
+        far = Spot(((1.6, 1.4, 0.001), (0.0, 0.0, 0.0, 1.0)))
+        try:
+            skills.reach_spot("right", [far], {"table"}, "u1")
+        except IKUnsolvable as exc:
+            assert "cannot reach above the spot for bowl" in str(exc)
+        else:
+            raise AssertionError("a spot 1.7 m from the arm was reached")
+        q_pre, chosen, ee_goal = skills.reach_spot("right", [far, *spots], {"table"}, "u1")
+        assert chosen == spots[0]
+        for j, v in zip(ARM_JOINTS, q_pre, strict=True):
+            p.resetJointState(world.arms["right"].twin, j, v, physicsClientId=world.plan)
+        above = p.getLinkState(world.arms["right"].twin, EE_LINK, computeForwardKinematics=True,
+                               physicsClientId=world.plan)[4]
+        assert math.dist(above[:2], ee_goal[0][:2]) < 0.01 and above[2] > ee_goal[0][2] + 0.03
+    finally:
+        world.close()
