@@ -122,7 +122,7 @@ Cup:
   support: {at: [0.0, 0.0], z: 0.006}
   inner_radius: 0.028
   spout: [0.032, 0.0, 0.08]
-  grasps:   # side grasps first: the wrist's roll then tilts the cup to pour (seed 000, 4.2: Pour)
+  grasps: &pouring_grasps   # side grasps first: the wrist's roll then tilts the cup to pour (seed 000, 4.2: Pour)
     - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 0], priority: 6}
     - {at: [0.0, 0.0, 0.045], rpy: [0, 90, 90], priority: 5}
     - {at: [0.0, 0.0, 0.045], rpy: [0, 90, -90], priority: 4}
@@ -202,5 +202,5 @@ _container:   # a container class with no entry of its own and none of its super
   marker: {id: 30, size: 0.032, at: [0.052, 0.0, 0.08]}
   support: {at: [0.0, 0.0], z: 0.006}
   inner_radius: 0.028
-  grasps:
-    - {at: [0.0, 0.0, 0.05], rpy: [180, 0, 0], priority: 1}
+  spout: [0.032, 0.0, 0.08]
+  grasps: *pouring_grasps   # a cup's body: it is held and poured as a cup is

@@ -51,3 +51,24 @@ def test_generic_tools_and_containers_are_perceived_by_their_markers() -> None:
         assert world.bodies["carton"].spec.kind == "container"
     finally:
         world.close()
+
+
+def test_a_container_without_an_entry_is_held_and_poured_as_a_cup() -> None:
+    """Seed 000, 4.2 (Pour): a jug has no props of its own, so it is the generic container -- a
+    cup's body -- and it is grasped from the side and tilted over the bowl as a cup is, until its
+    water is in the bowl (it was grasped at its mouth from above, and no pour pose could tilt it)."""
+    from executor import execute
+    from reasoner import plan_recipe
+
+    scene = load_scene("paper-potato")
+    scene = replace(scene, objects=(
+        *scene.objects,
+        SceneObject("water_jug", "Jug", "work_space", at=(-0.05, 0.32)),
+        SceneObject("water", "Water", "water_jug", ("raw",)),
+    ))
+    assert prop_for(scene.object("water_jug")).parts == load_props()["_container"].parts
+    plan = plan_recipe("Pour the water into the bowl.", scene)
+    assert [u.motion.motion for u in plan.units] == ["PickAndPlace", "Pour"]
+    report = execute(plan, scene, load_robot("dual-panda"))
+    assert [u.status for u in report.units] == ["done", "done"], report.units
+    assert report.success and report.mismatches == []
