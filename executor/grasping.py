@@ -122,8 +122,13 @@ def choose_grasp(
         any_ik = True
         q_grasp = solve_ik(world, hand, pose, q_pre, checker=touch, restarts=2, rng=rng)
         if q_grasp is None or float(np.max(np.abs(np.subtract(q_grasp, q_pre)))) > 0.8:
-            rejected.append(f"{name}:{g.label}: grasp: no collision-free IK near the pre-grasp")
-            continue
+            # IK from the pre-grasp may land on another branch: the straight descent the pick makes
+            # (IK step by step from the pre-grasp) is what counts
+            try:
+                q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
+            except IKUnsolvable:
+                rejected.append(f"{name}:{g.label}: grasp: no collision-free IK near the pre-grasp")
+                continue
         hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow)
         if hit:
             rejected.append(f"{name}:{g.label}: approach: {hit}")

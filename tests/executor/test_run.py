@@ -452,3 +452,57 @@ def test_a_held_object_goes_to_the_next_free_spot_when_the_first_is_out_of_reach
         assert math.dist(above[:2], ee_goal[0][:2]) < 0.01 and above[2] > ee_goal[0][2] + 0.03
     finally:
         world.close()
+
+
+def test_a_grasp_is_reached_by_the_straight_descent_the_pick_makes() -> None:
+    """Seed 000, 3.4: IK for the grasp pose, seeded at the pre-grasp, may land on another branch
+    of the arm (a jump of the joints); the straight descent the pick then makes, IK step by step,
+    decides.  The bowl near the right arm's base, seen 5 mm off by the camera, had no grasp."""
+    import math
+    from dataclasses import replace
+
+    import numpy as np
+    import pybullet as p
+
+    from executor.grasping import choose_grasp
+    from executor.world import ARM_JOINTS, EE_LINK, World
+
+    scene = load_scene("paper-potato")
+    scene = replace(scene, objects=tuple(replace(o, at=(0.64, 0.14)) if o.name == "bowl" else o
+                                         for o in scene.objects))
+    world = World(scene, load_robot("dual-panda"), seed=0)
+    try:
+        seen = ((0.64273, 0.13511, -0.00265), (0.0052359, -0.0035784, 0.0038579, 0.9999724))
+        rejected: list[str] = []
+        grasp, q_pre, q_grasp, pose = choose_grasp(world, "right", "bowl", seen, unit="u1",
+                                                   rng=np.random.default_rng(0), rejected=rejected)
+        assert grasp.label == "g2(p3)" and all("g2" not in r for r in rejected)
+        # the grasp configuration puts the grasp point at the grasp pose
+        for j, v in zip(ARM_JOINTS, q_grasp, strict=True):
+            p.resetJointState(world.arms["right"].twin, j, v, physicsClientId=world.plan)
+        at = p.getLinkState(world.arms["right"].twin, EE_LINK, computeForwardKinematics=True,
+                            physicsClientId=world.plan)[4]
+        assert math.dist(at, pose[0]) < 0.005
+    finally:
+        world.close()
+
+
+def test_a_fixed_appliance_is_observed_where_it_stands_with_a_pan_on_it() -> None:
+    """Seed 000, 3.4 (the final-state check): the frying pan standing on the stove is on the stove;
+    the stove is not in the pan, whatever their frames' heights say."""
+    from dataclasses import replace
+
+    from executor.observe import observe
+    from executor.world import World
+
+    scene = load_scene("paper-fry")
+    burner = scene.object("stove_burner")
+    scene = replace(scene, objects=tuple(replace(o, place="stove", at=burner.at) if o.name == "frying_pan" else o
+                                         for o in scene.objects))
+    world = World(scene, load_robot("dual-panda"), seed=0)
+    try:
+        seen = observe(world)
+        assert seen["stove_burner"].place == "stove"
+        assert seen["frying_pan"].place in ("stove", "stove_burner")
+    finally:
+        world.close()
