@@ -99,7 +99,10 @@ def observe(world: World) -> dict[str, ObjectNode]:
     out: dict[str, ObjectNode] = {}
     for obj in world.scene.objects:
         ids = world.ids_of(obj.name)
-        if not ids:
+        body = world.bodies.get(obj.name)
+        if body is not None and body.spec.fixed:  # a fixed appliance stays where it stands (the pan on it
+            place = obj.place                     # is on it, not it in the pan)
+        elif not ids:
             place = "gone"
         else:
             places = [_place_of_body(world, i) for i in ids]
