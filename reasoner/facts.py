@@ -127,6 +127,10 @@ class InstructionFacts:
     roles: tuple[tuple[str, str], ...]
     same_as: tuple[tuple[str, int, str], ...] = ()
     params: tuple[tuple[str, str], ...] = ()
+    kinds: tuple[tuple[str, str], ...] = ()
+    """(role, class): every class the object the text names in a role is of, its own and its
+    ontology superclasses (``("object", "seasoning")`` for "salt"), so that a unit can tell what
+    the text named where (mention_isa/3)."""
 
 
 def instruction_facts(instructions: Sequence[InstructionFacts]) -> list[str]:
@@ -136,6 +140,8 @@ def instruction_facts(instructions: Sequence[InstructionFacts]) -> list[str]:
         facts.append(_fact("instruction", ins.index, ins.motion))
         for role, cls in ins.roles:
             facts.append(_fact("mention", ins.index, role, snake(cls)))
+        for role, cls in ins.kinds:
+            facts.append(_fact("mention_isa", ins.index, role, snake(cls)))
         for role, other, other_role in ins.same_as:
             facts.append(_fact("same_object", ins.index, role, other, other_role))
         for key, value in ins.params:

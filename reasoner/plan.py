@@ -94,6 +94,7 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
         if snake(ins.motion) != motion:
             params.append(("variant", snake(ins.motion)))
         roles: list[tuple[str, str]] = []
+        kinds: list[tuple[str, str]] = []
         same_as: list[tuple[str, int, str]] = []
         slots = [(OBJECT_ROLES[k], m) for k, m in enumerate(_ingredients(ins)[: len(OBJECT_ROLES)])]
         slots += [(r, m) for r, m in (("tool", ins.tool), ("target", ins.target)) if m is not None]
@@ -102,13 +103,14 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
                 same_as.append((role, mention.refers_to, _product_role(by_index[mention.refers_to], mention)))
             elif mention.cls is not None:
                 roles.append((role, mention.cls))
+                kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]
             else:
                 near = vocabulary.nearest(mention.head, "object") if hasattr(vocabulary, "nearest") else []
                 raise PlanningError(
                     f"unknown object '{mention.text}' at {mention.span[0]}-{mention.span[1]} "
                     f"(in '{ins.verb}'); nearest known: {', '.join(near[:3]) or 'none'}. "
                     "Add it as a class with an rdfs:label to the ontology")
-        fact = InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params)))
+        fact = InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params)), tuple(kinds))
         facts.append(fact)
         by_index[ins.index] = fact
         # the unit's text runs from its verb to the next instruction's verb or the sentence's end

@@ -14,6 +14,7 @@
 %   origin(O,X)                    object O stood at X in the scene, before any plan
 %   instruction(I,M), text(I)      instruction I of the text asks for main motion M
 %   mention(I,R,C)                 the text names an object of class C in role R of instruction I
+%   mention_isa(I,R,C)             ... and that class is C or a subclass of C (what a unit may test)
 %   same_object(I,R,J,R2)          role R of I is the object of role R2 of J (a pronoun, "it")
 %   param(I,K,V)                   parameter K of instruction I is V ("manner","half")
 %   object_role(R)                 R is a role for an ingredient (object, object2, ...)

@@ -161,3 +161,25 @@ def test_the_costs_are_grounded_for_every_step_just_before_an_optimising_solve(m
     assert any(costed < horizon for optimise, costed, horizon in seen if not optimise)
     by_object = {u.objects[0]: u.hand for u in plan.sub_units if u.motion.motion == "PickAndPlace"}
     assert by_object == {"potato": "left", "cutting_board": "left", "bowl": "right"}
+
+
+@pytest.mark.parametrize(("text", "seasoning"), [
+    ("Put the tomato in the bowl. Season the tomato with salt.", "salt"),      # the food first
+    ("Put the tomato in the bowl. Sprinkle pepper over the tomato.", "pepper"),  # the seasoning first
+    ("Put the tomato in the bowl. Season the tomato.", None),                  # a seasoning of the planner's
+])
+def test_the_food_named_is_what_gets_seasoned(text: str, seasoning: str | None) -> None:
+    """"Season the tomato with salt" seasons the tomato with the salt from its shaker.  The food
+    named first once filled the seasoning's role, and the planner seasoned whatever object cost
+    least (the stove, a potato)."""
+    plan = plan_recipe(text, "kitchen")
+    [season] = [u for u in plan.main_units if u.motion.motion == "Season"]
+    before = {n.name: n for n in season.inputs if not isinstance(n, HandNode)}
+    after = {n.name: n for n in season.outputs if not isinstance(n, HandNode)}
+    gained = {name for name, node in after.items() if "seasoned" in node.state and "seasoned" not in before[name].state}
+    assert gained == {"tomato"}
+    # the seasoning is shaken out of its shaker: it and everything else stays where and as it was
+    assert all(after[name] == before[name] for name in after if name != "tomato")
+    assert seasoning is None or seasoning in after
+    assert any(name in ("salt", "pepper", "oil") for name in after)
+    assert plan.optimal
