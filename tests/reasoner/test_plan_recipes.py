@@ -183,3 +183,25 @@ def test_the_food_named_is_what_gets_seasoned(text: str, seasoning: str | None) 
     assert seasoning is None or seasoning in after
     assert any(name in ("salt", "pepper", "oil") for name in after)
     assert plan.optimal
+
+
+def test_what_is_sprinkled_over_a_dish_need_not_be_a_seasoning() -> None:
+    """FOON-111 0050 sprinkles cheese into the pan: the cheese is what is sprinkled, and the pan's
+    contents are seasoned with it (no seasoning of the scene's is asked for)."""
+    from pathlib import Path
+
+    from kb.foon import read_foon
+    from reasoner.foon_plan import plan_foon
+    from reasoner.solve import SolveOptions
+
+    foon_111 = Path(__file__).resolve().parents[2] / "../shared/data/foon/FOON-111"
+    recipe = foon_111 / "0050-scrambled_eggs_with_bacon-cheese.txt"
+    if not recipe.exists():
+        pytest.skip("FOON-111 data not present")
+    plan = plan_foon(read_foon(recipe, strict=False), hands=2, options=SolveOptions(time_limit=2.0))
+    [season] = [u for u in plan.main_units if u.motion.motion == "Season"]
+    before = {n.name: n for n in season.inputs if not isinstance(n, HandNode)}
+    after = {n.name: n for n in season.outputs if not isinstance(n, HandNode)}
+    cheese = [name for name in after if "cheese" in name]
+    assert cheese, season.objects
+    assert [name for name in after if "seasoned" in after[name].state and "seasoned" not in before[name].state]
