@@ -205,3 +205,15 @@ def test_what_is_sprinkled_over_a_dish_need_not_be_a_seasoning() -> None:
     cheese = [name for name in after if "cheese" in name]
     assert cheese, season.objects
     assert [name for name in after if "seasoned" in after[name].state and "seasoned" not in before[name].state]
+
+
+def test_heating_the_pan_with_oil_heats_the_oil_in_the_pan() -> None:
+    """"Heat the frying pan with oil" names the vessel first: the oil is poured into the pan and
+    heated there (it was heated in its cup, which the planner put on the stove)."""
+    plan = plan_recipe("Heat the frying pan with oil.", "kitchen")
+    motions = [u.motion.motion for u in sorted(plan.main_units, key=lambda u: u.start)]
+    assert motions.index("Pour") < motions.index("Heat")
+    [heat] = [u for u in plan.main_units if u.motion.motion == "Heat"]
+    after = {n.name: n for n in heat.outputs if not isinstance(n, HandNode)}
+    assert after["oil"].place == "frying_pan" and "hot" in after["oil"].state
+    assert after["frying_pan"].place == "stove"
