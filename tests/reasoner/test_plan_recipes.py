@@ -167,6 +167,8 @@ def test_the_costs_are_grounded_for_every_step_just_before_an_optimising_solve(m
     ("Put the tomato in the bowl. Season the tomato with salt.", "salt"),      # the food first
     ("Put the tomato in the bowl. Sprinkle pepper over the tomato.", "pepper"),  # the seasoning first
     ("Put the tomato in the bowl. Season the tomato.", None),                  # a seasoning of the planner's
+    ("Put the tomato in the bowl. Season it with pepper.", "pepper"),           # the food referred to
+    ("Put the tomato in the bowl. Season it.", None),
 ])
 def test_the_food_named_is_what_gets_seasoned(text: str, seasoning: str | None) -> None:
     """"Season the tomato with salt" seasons the tomato with the salt from its shaker.  The food

@@ -5,14 +5,15 @@
 % when the text names the food first ("season the tomato with salt", "season the soup"): object
 % (the food), object2 (the seasoning, the planner's to choose when the text names none), source.
 % What is sprinkled need not be a seasoning ("sprinkle the cheese over the eggs").
-% Reads mention/3 and mention_isa/3 (what the text named in which role).
+% Reads mention/3, mention_isa/3 and same_object/4 (what the text named or referred to in which role).
 main_motion(season).
-% the object named is what gets seasoned when it is no seasoning and the text names no target for
-% it ("sprinkle cheese over the pan" sprinkles the cheese) or names a seasoning beside it
+% the object named (or referred to: "season it") is what gets seasoned when it is no seasoning and
+% the text names a seasoning beside it, or no target for it ("sprinkle cheese over the pan" sprinkles
+% the cheese)
+food_first(I) :- instruction(I,season), not mention_isa(I,object,seasoning), mention_isa(I,object2,seasoning).
 food_first(I) :- instruction(I,season), mention(I,object,_), not mention_isa(I,object,seasoning),
                  not mention(I,target,_).
-food_first(I) :- instruction(I,season), mention(I,object,_), not mention_isa(I,object,seasoning),
-                 mention_isa(I,object2,seasoning).
+food_first(I) :- instruction(I,season), same_object(I,object,_,_), not mention(I,target,_).
 seasoning_role(I,object) :- instruction(I,season), not food_first(I).
 seasoning_role(I,object2) :- food_first(I).
 seasoned_role(I,target) :- instruction(I,season), not food_first(I).
