@@ -185,6 +185,16 @@ def _approach_hits(
             p.resetJointState(twin, j, v, physicsClientId=world.plan)
 
 
+def _turned_box(footprint: tuple[float, float, float, float], yaw: float) -> tuple[float, float, float, float]:
+    """A footprint (xmin, xmax, ymin, ymax in the object frame) turned by ``yaw``, as the axis-aligned
+    box that holds it: its centre's offset from the object's origin and its half extents."""
+    x0, x1, y0, y1 = footprint
+    c, s = math.cos(yaw), math.sin(yaw)
+    hx = (x1 - x0) / 2 * abs(c) + (y1 - y0) / 2 * abs(s)
+    hy = (x1 - x0) / 2 * abs(s) + (y1 - y0) / 2 * abs(c)
+    return (x0 + x1) / 2 * c - (y0 + y1) / 2 * s, (x0 + x1) / 2 * s + (y0 + y1) / 2 * c, hx, hy
+
+
 @dataclass(frozen=True)
 class Spot:
     """Where a held object may be put down: its frame's pose, and on a place the box it then takes
@@ -494,10 +504,9 @@ class Skills:
         w = self.world
         hold = w.holds[hand]
         name = hold.name
-        candidates = list(spots)
         allow = {"table"} | ({onto} if onto else set()) | set(self._contents(onto))
         q_pre, spot, ee_goal = yield from self._until_free(
-            hand, unit, lambda: self.reach_spot(hand, candidates, allow, unit)
+            hand, unit, lambda: self.reach_spot(hand, spots, allow, unit)
         )
         if spot.footprint is not None:  # the spot is taken while the object goes there
             if not hasattr(w, "reserved"):
@@ -576,20 +585,14 @@ class Skills:
         come down with its grasp, a turn of the object often lets it."""
         w = self.world
         region = w.scene.places[place]
-        fx0, fx1, fy0, fy1 = w.bodies[name].spec.footprint()
+        footprint = w.bodies[name].spec.footprint()
         boxes = []
         for other, b in w.bodies.items():
             if other == name or w.holder_of(other) is not None:
                 continue
             (ox, oy, _), oorn = w.pose(other)
-            oyaw = p.getEulerFromQuaternion(oorn)[2]
-            a0, a1, b0, b1 = b.spec.footprint()
-            cc, ss = abs(math.cos(oyaw)), abs(math.sin(oyaw))
-            ohx = (a1 - a0) / 2 * cc + (b1 - b0) / 2 * ss
-            ohy = (a1 - a0) / 2 * ss + (b1 - b0) / 2 * cc
-            ocx = ox + (a0 + a1) / 2 * math.cos(oyaw) - (b0 + b1) / 2 * math.sin(oyaw)
-            ocy = oy + (a0 + a1) / 2 * math.sin(oyaw) + (b0 + b1) / 2 * math.cos(oyaw)
-            boxes.append((ocx, ocy, ohx, ohy))
+            dx, dy, ohx, ohy = _turned_box(b.spec.footprint(), p.getEulerFromQuaternion(oorn)[2])
+            boxes.append((ox + dx, oy + dy, ohx, ohy))
         boxes += [box for other, box in getattr(w, "reserved", {}).items() if other != name]
         (cx, cy), (sw, sd) = region.center, region.size
         side = -1.0 if w.holder_of(name) == "left" else 1.0
@@ -597,11 +600,7 @@ class Skills:
         found: list[tuple[int, int, Spot]] = []
         for order, (turn, later) in enumerate(((0.0, 0), (math.pi / 2, 1), (-math.pi / 2, 1), (math.pi, 2))):
             at_yaw = yaw + turn
-            c, s = abs(math.cos(at_yaw)), abs(math.sin(at_yaw))
-            hx = (fx1 - fx0) / 2 * c + (fy1 - fy0) / 2 * s
-            hy = (fx1 - fx0) / 2 * s + (fy1 - fy0) / 2 * c
-            off_x = (fx0 + fx1) / 2 * math.cos(at_yaw) - (fy0 + fy1) / 2 * math.sin(at_yaw)
-            off_y = (fx0 + fx1) / 2 * math.sin(at_yaw) + (fy0 + fy1) / 2 * math.cos(at_yaw)
+            off_x, off_y, hx, hy = _turned_box(footprint, at_yaw)
             free: list[tuple[float, float, float]] = []
             for i in range(-12, 13):
                 for j in range(-12, 13):
