@@ -509,9 +509,7 @@ class Skills:
             hand, unit, lambda: self.reach_spot(hand, spots, allow, unit)
         )
         if spot.footprint is not None:  # the spot is taken while the object goes there
-            if not hasattr(w, "reserved"):
-                w.reserved = {}  # type: ignore[attr-defined]
-            w.reserved[name] = spot.footprint  # type: ignore[attr-defined]
+            w.reserved[name] = spot.footprint
         yield from self.goto(hand, q_pre, unit)
         self.check_held(hand, name, unit)
         down = interpolate_poses(w.ee_pose(hand), offset(ee_goal, dz=0.008), 0.01)
@@ -593,7 +591,7 @@ class Skills:
             (ox, oy, _), oorn = w.pose(other)
             dx, dy, ohx, ohy = _turned_box(b.spec.footprint(), p.getEulerFromQuaternion(oorn)[2])
             boxes.append((ox + dx, oy + dy, ohx, ohy))
-        boxes += [box for other, box in getattr(w, "reserved", {}).items() if other != name]
+        boxes += [box for other, box in w.reserved.items() if other != name]
         (cx, cy), (sw, sd) = region.center, region.size
         side = -1.0 if w.holder_of(name) == "left" else 1.0
         prefer = (cx + side * sw / 4, cy)
@@ -633,7 +631,7 @@ class Skills:
             yield from self.pick(hand, name, unit)
         spot, onto = self.spot_on(name, target, unit)
         yield from self.place_at(hand, spot, unit, onto=onto)
-        getattr(self.world, "reserved", {}).pop(name, None)
+        self.world.reserved.pop(name, None)
         yield from self.go_home(hand, unit)
 
     def grasp(self, hand: str, name: str, unit: str) -> SkillGen:
@@ -650,7 +648,7 @@ class Skills:
         )
         spot, onto = self.spot_on(name, place, unit)
         yield from self.place_at(hand, spot, unit, onto=onto)
-        getattr(self.world, "reserved", {}).pop(name, None)
+        self.world.reserved.pop(name, None)
         yield from self.go_home(hand, unit)
 
     def cut(self, hand: str, food: str, unit: str) -> SkillGen:

@@ -182,7 +182,7 @@ class PyBulletRobot(Announcing):
             yield Fingers(hand, 0.08, 0.5 if held else 0.3)
             if held:
                 self.world.detach(hand)
-                getattr(self.world, "reserved", {}).pop(held, None)
+                self.world.reserved.pop(held, None)
                 yield Wait(0.3)
 
         if held:

@@ -121,6 +121,8 @@ class World:
         self.particles: dict[str, list[int]] = {}
         self.pieces: dict[str, list[str]] = {}
         self.holds: dict[str, Hold] = {}
+        # spots of places taken by objects on their way there (x, y, half extents; executor.grasping)
+        self.reserved: dict[str, tuple[float, float, float, float]] = {}
         self.state = WorldState()
         self.switch_link: dict[str, int] = {}
         self.fixed_poses: dict[str, Pose] = {}
