@@ -959,9 +959,12 @@ class _Reader:
         )
         # "Measure and add 2 tbsp flour": a bare verb coordinated with the next shares its arguments
         self.instructions.append(instruction)
-        self.share_arguments()
+        self.share_arguments(frozenset(("manner", manner) for manner in manners))
 
-    def share_arguments(self) -> None:
+    def share_arguments(self, lexical: frozenset[tuple[str, str]] = frozenset()) -> None:
+        """Give a bare verb the arguments of the verb coordinated after it, but for the parameters
+        that verb's own word carries (``lexical``: "dice" is cutting into dice, not peeling so in
+        "Peel and dice the onion")."""
         if len(self.instructions) < 2:
             return
         prev, last = self.instructions[-2], self.instructions[-1]
@@ -989,7 +992,7 @@ class _Reader:
                 objects,
                 last.tool,
                 last.target,
-                tuple(sorted(set(prev.params) | set(last.params))),
+                tuple(sorted(set(prev.params) | (set(last.params) - lexical))),
                 prev.sentence,
             )
 

@@ -220,6 +220,15 @@ def test_a_bare_verb_before_one_on_its_product_takes_the_earlier_product() -> No
     assert [m.text for m in peel.objects] == [m.text for m in dice.objects] == ["the onion"]
 
 
+def test_a_bare_verb_shares_the_next_verbs_phrases_not_what_its_word_means() -> None:
+    """ "Peel and dice the onion": dicing is cutting into dice, which the peeling is not; "over high
+    heat" and "into halves" are phrases of the text, shared by both verbs."""
+    peel, dice = read_recipe("Peel and dice the onion.").instructions
+    assert peel.params == () and dice.params == (("manner", "diced"),)
+    peel, cut = read_recipe("Peel and cut the potato into halves.").instructions
+    assert peel.params == cut.params == (("manner", "half"),)
+
+
 def test_require_plannable_accepts_a_clean_reading_and_rejects_empty_text() -> None:
     require_plannable(read_recipe("Cut a potato into half."))
     with pytest.raises(RecipeError, match="no cooking instruction"):
