@@ -131,6 +131,10 @@ class InstructionFacts:
     """(role, class): every class the object the text names in a role is of, its own and its
     ontology superclasses (``("object", "seasoning")`` for "salt"), so that a unit can tell what
     the text named where (mention_isa/3)."""
+    named: tuple[tuple[str, str], ...] = ()
+    """(role, name): the words the text names the object of a role by, as an object's name
+    ("the mixing bowl": ``mixing_bowl``), so that the object of the scene so named fills the role
+    (mention_object/3) rather than any object of its class."""
 
 
 def instruction_facts(instructions: Sequence[InstructionFacts]) -> list[str]:
@@ -142,6 +146,8 @@ def instruction_facts(instructions: Sequence[InstructionFacts]) -> list[str]:
             facts.append(_fact("mention", ins.index, role, snake(cls)))
         for role, cls in ins.kinds:
             facts.append(_fact("mention_isa", ins.index, role, snake(cls)))
+        for role, name in ins.named:
+            facts.append(_fact("mention_object", ins.index, role, name))
         for role, other, other_role in ins.same_as:
             facts.append(_fact("same_object", ins.index, role, other, other_role))
         for key, value in ins.params:

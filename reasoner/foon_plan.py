@@ -42,18 +42,19 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
     (:meth:`kb.foon.FoonMapping.object_class`, ``Grinder`` under ``Container``), so that it is not
     mistaken for another object of that class; a ``scene`` given for the graph types such objects
     with that class, as ``sous foon import`` reports it.  When the generated scene has no plan so,
-    the graph is planned with those objects of their parent classes, and ``plan.stats
+    the graph is planned with those objects of their parent classes (any object of that class may
+    then stand for one: its label names no particular object), and ``plan.stats
     ["coarse_classes"]`` lists their labels (the error is the first one when neither plans).
     """
     mapping = map_to_ontology(graph)
     units = (foon_unit_dir(), *units)
     vocabulary = mapping.extend(vocabulary_for(units))
 
-    def plan_as(mapping: FoonMapping) -> Plan:
+    def plan_as(mapping: FoonMapping, unnamed: frozenset[str] = frozenset()) -> Plan:
         translation = translate(graph, mapping)  # one translation: the instructions and their scene
         start = scene if scene is not None else scene_for(graph, mapping, translation)
         return plan_reading(foon_reading(graph, mapping, translation), start, robot, units=units,
-                            hands=hands, options=options, vocabulary=vocabulary)
+                            hands=hands, options=options, vocabulary=vocabulary, unnamed=unnamed)
 
     try:
         return _with_extension(plan_as(mapping), mapping)
@@ -64,7 +65,7 @@ def plan_foon(graph: FoonGraph, scene: Scene | str | None = None, robot: Robot |
         # FOON's label says too little of what the object is for (its "egg beater" is beaten with
         # the eggs): as its parent class, another object of that class may take its place
         try:
-            plan = plan_as(replace(mapping, own_classes=False))
+            plan = plan_as(replace(mapping, own_classes=False), frozenset(label.lower() for label in coarse))
         except PlanningError:
             raise precise from None
         plan.stats["coarse_classes"] = coarse

@@ -7,7 +7,8 @@ inserted; each unit goes to a hand; the two hands work at once wherever objects 
 from __future__ import annotations
 
 import difflib
-from collections.abc import Callable, Sequence
+import re
+from collections.abc import Callable, Collection, Sequence
 from pathlib import Path
 
 import clingo
@@ -70,10 +71,11 @@ def _unit_motion(cls: str, library: UnitLibrary, superclasses) -> str | None:
     return None
 
 
-def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
+def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *, unnamed: Collection[str] = (),
                               ) -> tuple[list[InstructionFacts], dict[int, TextSource]]:
     """The reader's instructions as planner input: the unit each motion is done by, the classes
-    the text names for each role, pronouns resolved, parameters; raise PlanningError naming the
+    the text names for each role and the objects it names by their name ("the mixing bowl"; but
+    for the words in ``unnamed``), pronouns resolved, parameters; raise PlanningError naming the
     word when a motion has no unit or an object is unknown."""
     vocabulary = vocabulary or vocabulary_for()
     superclasses = _superclasses_of(vocabulary)
@@ -96,6 +98,7 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
         roles: list[tuple[str, str]] = []
         kinds: list[tuple[str, str]] = []
         same_as: list[tuple[str, int, str]] = []
+        named: list[tuple[str, str]] = []
         slots = [(OBJECT_ROLES[k], m) for k, m in enumerate(_ingredients(ins)[: len(OBJECT_ROLES)])]
         slots += [(r, m) for r, m in (("tool", ins.tool), ("target", ins.target)) if m is not None]
         for role, mention in slots:
@@ -104,13 +107,16 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
             elif mention.cls is not None:
                 roles.append((role, mention.cls))
                 kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]
+                if (name := _object_name(mention)) is not None and mention.text.lower() not in unnamed:
+                    named.append((role, name))
             else:
                 near = vocabulary.nearest(mention.head, "object") if hasattr(vocabulary, "nearest") else []
                 raise PlanningError(
                     f"unknown object '{mention.text}' at {mention.span[0]}-{mention.span[1]} "
                     f"(in '{ins.verb}'); nearest known: {', '.join(near[:3]) or 'none'}. "
                     "Add it as a class with an rdfs:label to the ontology")
-        fact = InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params)), tuple(kinds))
+        fact = InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params)), tuple(kinds),
+                                tuple(named))
         facts.append(fact)
         by_index[ins.index] = fact
         # the unit's text runs from its verb to the next instruction's verb or the sentence's end
@@ -122,6 +128,25 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None,
         sources[ins.index] = TextSource(tuple(sorted(ins.params)),
                                         SourceSpan(ins.index, start, start + len(text), text))
     return facts, sources
+
+
+_INDEFINITE = frozenset(("a", "an", "some", "any", "another"))
+_DEFINITE = frozenset(("the", "this", "that", "these", "those", "my", "your", "our", "its", "their"))
+
+
+def _object_name(mention) -> str | None:
+    """The name a definite phrase gives its object, as the scene would write it ("the mixing bowl":
+    ``mixing_bowl``; FOON's "cutting board"); None for an indefinite one ("a bowl": any bowl will
+    do).  The planner takes the object of that name when the scene has one (mention_object/3)."""
+    words = re.findall(r"[a-z]+", mention.text.lower())
+    if not words or words[0] in _INDEFINITE:
+        return None
+    quantity = re.findall(r"[a-z]+", (mention.quantity or "").lower())
+    while words and words[0] in _DEFINITE:
+        words = words[1:]
+    if quantity and words[:len(quantity)] == quantity:
+        words = words[len(quantity):]
+    return "_".join(words) or None
 
 
 def _ingredients(ins) -> list:
@@ -226,8 +251,9 @@ def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, ro
 
 def plan_reading(reading, scene: Scene | str = "kitchen", robot: Robot | str | None = None, *,
                  units: Sequence[str | Path] = (), hands: int | None = None,
-                 options: SolveOptions | None = None, vocabulary=None) -> Plan:
-    """Plan what the recipe reader understood (a :class:`kb.recipe.Reading`)."""
+                 options: SolveOptions | None = None, vocabulary=None, unnamed: Collection[str] = ()) -> Plan:
+    """Plan what the recipe reader understood (a :class:`kb.recipe.Reading`); ``unnamed``: words that
+    name no particular object of the scene, only one of their class (see :func:`instructions_from_reading`)."""
     scene = load_scene(scene) if isinstance(scene, str | Path) else scene
     robot = robot or scene.robot
     robot = load_robot(robot) if isinstance(robot, str | Path) else robot
@@ -235,7 +261,7 @@ def plan_reading(reading, scene: Scene | str = "kitchen", robot: Robot | str | N
         robot = robot.with_hands(hands)
     library = load_library(tuple(units))
     vocabulary = vocabulary or vocabulary_for(units)
-    instructions, sources = instructions_from_reading(reading, library, vocabulary)
+    instructions, sources = instructions_from_reading(reading, library, vocabulary, unnamed=unnamed)
     return plan_instructions(instructions, scene, robot, library=library, sources=sources,
                              recipe=reading.text, options=options, vocabulary=vocabulary)
 

@@ -106,7 +106,7 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
 
     # what an instruction asks (its facts, its implied units' given/3) comes in with its stage
     static = [f for f in facts if not f.startswith(("init(", "text(", "instruction(", "mention(", "mention_isa(",
-                                                      "same_object(", "param(", "given("))]
+                                                      "mention_object(", "same_object(", "param(", "given("))]
     # larger stages are less greedy and cost more each: three instructions a stage when the
     # time limit leaves enough per instruction, else two
     window = 3 if options.time_limit >= _SECONDS_FOR_WIDER_STAGES * len(instructions) else 2

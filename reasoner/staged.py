@@ -175,7 +175,8 @@ def _implied_within(facts: Sequence[str], keep: set[clingo.Symbol], where: dict[
     return [f for f, term in parsed if term.arguments[0] in kept], sorted(kept, key=str)
 
 
-_NOT_OBJECTS = {"isa": (1,), "role": (1,), "given": (1,), "mention": (1, 2), "needs": (1, 2), "object_role": (0,)}
+_NOT_OBJECTS = {"isa": (1,), "role": (1,), "given": (1,), "mention": (1, 2), "mention_object": (1,), "needs": (1, 2),
+                "object_role": (0,)}
 """Argument positions that hold a class or a role name, never an object (a class may be named
 like an object: FOON's ``container`` beside a bowl that is a container)."""
 

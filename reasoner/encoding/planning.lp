@@ -15,6 +15,8 @@
 %   instruction(I,M), text(I)      instruction I of the text asks for main motion M
 %   mention(I,R,C)                 the text names an object of class C in role R of instruction I
 %   mention_isa(I,R,C)             ... and that class is C or a subclass of C (what a unit may test)
+%   mention_object(I,R,O)          ... by the name of object O ("the mixing bowl": mixing_bowl),
+%                                  if the scene has an object so named
 %   same_object(I,R,J,R2)          role R of I is the object of role R2 of J (a pronoun, "it")
 %   param(I,K,V)                   parameter K of instruction I is V ("manner","half")
 %   object_role(R)                 R is a role for an ingredient (object, object2, ...)
@@ -55,6 +57,9 @@ role_of(I,R) :- needs(I,R,_).
 role_of(I,R) :- same_object(I,R,_,_).
 bound_elsewhere(I,R) :- same_object(I,R,_,_).
 bound_elsewhere(I,R) :- given(I,R,_).
+% the text names the object itself ("put it in the mixing bowl", FOON's labels): that one, not any
+% object of its class, fills the role
+given(I,R,O) :- mention_object(I,R,O), text(I), object(O).
 cand(I,R,O) :- role_of(I,R), not bound_elsewhere(I,R), object(O), isa(O,C) : needs(I,R,C).
 ncand(I,R,N) :- role_of(I,R), not bound_elsewhere(I,R), N = #count{ O : cand(I,R,O) }.
 role(I,R,O) :- cand(I,R,O), ncand(I,R,1).

@@ -8,7 +8,7 @@ from collections import Counter
 import pytest
 
 from kb.model import HandNode, Plan
-from reasoner import plan_recipe
+from reasoner import SolveOptions, plan_recipe
 
 POTATO = "Cut a potato into half, and pour it into a bowl."
 FRY = "Heat oil in a frying pan over high heat, and fry pork."
@@ -194,7 +194,6 @@ def test_what_is_sprinkled_over_a_dish_need_not_be_a_seasoning() -> None:
 
     from kb.foon import read_foon
     from reasoner.foon_plan import plan_foon
-    from reasoner.solve import SolveOptions
 
     foon_111 = Path(__file__).resolve().parents[2] / "../shared/data/foon/FOON-111"
     recipe = foon_111 / "0050-scrambled_eggs_with_bacon-cheese.txt"
@@ -219,3 +218,29 @@ def test_heating_the_pan_with_oil_heats_the_oil_in_the_pan() -> None:
     after = {n.name: n for n in heat.outputs if not isinstance(n, HandNode)}
     assert after["oil"].place == "frying_pan" and "hot" in after["oil"].state
     assert after["frying_pan"].place == "stove"
+
+
+def _outputs(unit) -> dict:
+    return {n.name: n for n in unit.outputs if not isinstance(n, HandNode)}
+
+
+@pytest.mark.parametrize(("text", "bowl"), [
+    ("Put the egg into the mixing bowl.", "mixing_bowl"),  # the kitchen has a bowl and a mixing bowl
+    ("Put the egg into the bowl.", "bowl"),
+])
+def test_an_object_the_text_names_by_its_name_is_that_object(text: str, bowl: str) -> None:
+    """"The mixing bowl" is the scene's mixing bowl: the egg went into the other bowl, since both
+    are bowls and that one cost less."""
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [place] = plan.main_units
+    assert _outputs(place)["egg"].place == bowl
+
+
+def test_an_indefinite_object_is_any_object_of_its_class() -> None:
+    from kb.recipe import Mention
+    from reasoner.plan import _object_name
+
+    assert _object_name(Mention("the mixing bowl", (0, 15), "Bowl", "bowl")) == "mixing_bowl"
+    assert _object_name(Mention("cutting board", (0, 13), "CuttingBoard", "board")) == "cutting_board"
+    assert _object_name(Mention("2 cups flour", (0, 12), "Flour", "flour", quantity="2 cups")) == "flour"
+    assert _object_name(Mention("a bowl", (0, 6), "Bowl", "bowl", quantity="a")) is None

@@ -55,16 +55,27 @@ def test_the_paper_plans_stay_optimal_within_reach(text: str, scene_name: str) -
     assert _reach_violations(plan, load_scene(scene_name)) == []
 
 
+def _fetched(unit, homes: dict[str, str]) -> list[str]:
+    """The objects a unit takes from where the scene has them (its input node there, its output
+    node elsewhere)."""
+    before = {n.name: n.place for n in unit.inputs if isinstance(n, ObjectNode)}
+    after = {n.name: n.place for n in unit.outputs if isinstance(n, ObjectNode)}
+    return [o for o, place in before.items() if place == homes.get(o) and after.get(o, place) != place]
+
+
 def test_a_foon_plan_gives_no_hand_what_it_cannot_reach() -> None:
-    """FOON-111 0001: with the bowl in the right storage, the fastest plan once had the left hand
-    fetch it (1.04 m from the left arm's base; the arm reaches 0.85 m)."""
+    """FOON-111 0001: with a bowl in the right storage, the fastest plan once had the left hand
+    fetch it (1.04 m from the left arm's base; the arm reaches 0.85 m).  Whatever the plan takes
+    from beyond the left arm's reach, the right hand takes."""
     recipe = FOON_111 / "0001-whipped_cream.txt"
     if not recipe.exists():
         pytest.skip("FOON-111 data not present")
     graph = read_foon(recipe, strict=False)
     plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=2.0))
     scene = planned_scene(graph, plan)
-    assert ("left", "bowl_1") in out_of_reach(scene, load_robot(scene.robot))
+    far = out_of_reach(scene, load_robot(scene.robot))
+    assert ("left", "bowl_1") in far
     assert _reach_violations(plan, scene) == []
-    moved_bowl = [u for u in plan.units if u.motion.motion == "PickAndPlace" and u.objects[0] == "bowl_1"]
-    assert moved_bowl and all(u.hand == "right" for u in moved_bowl)
+    homes = {o.name: o.place for o in scene.objects}
+    from_far = [u for u in plan.units if any(("left", o) in far for o in _fetched(u, homes))]
+    assert from_far and all(u.hand == "right" for u in from_far)
