@@ -26,6 +26,8 @@
 %   hint(A,T) (optional)           a known plan runs unit A at step T (a search heuristic only)
 % Expects (from the unit library):
 %   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
+%   unfit(I,R,O) (optional)        object O of a class role R needs cannot fill it (the scene
+%                                  as it is at first says so: a cup that holds oil is no bowl to mix in),
 %   establishes(M,E)               a unit of motion M may be inserted wherever a unit needs E
 %   and, for sub-motions, action/1, motion/2, acting/2, support/2, pre/2, add/2, del/2, uses/2,
 %   duration/2 and prepares/2 (the unit only brings an object into position) directly.
@@ -60,7 +62,7 @@ bound_elsewhere(I,R) :- given(I,R,_).
 % the text names the object itself ("put it in the mixing bowl", FOON's labels): that one, not any
 % object of its class, fills the role
 given(I,R,O) :- mention_object(I,R,O), text(I), object(O).
-cand(I,R,O) :- role_of(I,R), not bound_elsewhere(I,R), object(O), isa(O,C) : needs(I,R,C).
+cand(I,R,O) :- role_of(I,R), not bound_elsewhere(I,R), object(O), isa(O,C) : needs(I,R,C); not unfit(I,R,O).
 ncand(I,R,N) :- role_of(I,R), not bound_elsewhere(I,R), N = #count{ O : cand(I,R,O) }.
 role(I,R,O) :- cand(I,R,O), ncand(I,R,1).
 { role(I,R,O) : cand(I,R,O) } 1 :- ncand(I,R,N), N > 1.

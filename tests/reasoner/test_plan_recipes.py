@@ -244,3 +244,20 @@ def test_an_indefinite_object_is_any_object_of_its_class() -> None:
     assert _object_name(Mention("cutting board", (0, 13), "CuttingBoard", "board")) == "cutting_board"
     assert _object_name(Mention("2 cups flour", (0, 12), "Flour", "flour", quantity="2 cups")) == "flour"
     assert _object_name(Mention("a bowl", (0, 6), "Bowl", "bowl", quantity="a")) is None
+
+
+@pytest.mark.parametrize("text", ["Whisk the egg.", "Mix the tomato with the cucumber."])
+def test_what_is_mixed_goes_into_an_empty_bowl_when_the_text_names_no_vessel(text: str) -> None:
+    """The egg was whisked in the cup of oil, and the tomato mixed in the jug of water: the vessel
+    was any container, and those cost least."""
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [mix] = [u for u in plan.main_units if u.motion.motion == "Mix"]
+    vessel = mix.objects[-1]
+    assert vessel in ("bowl", "mixing_bowl")
+    after = _outputs(mix)
+    assert {name for name, node in after.items() if node.place == vessel} <= {"egg", "tomato", "cucumber"}
+
+
+def test_a_mix_of_what_a_container_holds_may_stay_in_it() -> None:
+    plan = plan_recipe("Mix the oil.", "kitchen", options=SolveOptions(time_limit=5))
+    assert [u.objects[-1] for u in plan.main_units] == ["oil_cup"]
