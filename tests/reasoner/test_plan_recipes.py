@@ -261,3 +261,15 @@ def test_what_is_mixed_goes_into_an_empty_bowl_when_the_text_names_no_vessel(tex
 def test_a_mix_of_what_a_container_holds_may_stay_in_it() -> None:
     plan = plan_recipe("Mix the oil.", "kitchen", options=SolveOptions(time_limit=5))
     assert [u.objects[-1] for u in plan.main_units] == ["oil_cup"]
+
+
+def test_frying_in_oil_fries_in_the_pan_with_the_oil() -> None:
+    """"Fry the pork in oil": the oil is what the pork fries in, in the frying pan; the pork was put
+    into the oil as its vessel."""
+    plan = plan_recipe("Fry the pork in oil.", "kitchen", options=SolveOptions(time_limit=5))
+    motions = [u.motion.motion for u in sorted(plan.main_units, key=lambda u: u.start)]
+    assert motions.index("Pour") < motions.index("StirFry")
+    [fried] = [u for u in plan.main_units if u.motion.motion == "StirFry"]
+    after = _outputs(fried)
+    assert after["pork"].place == "frying_pan" and "fried" in after["pork"].state
+    assert after["oil"].place == "frying_pan" and "fried" not in after["oil"].state

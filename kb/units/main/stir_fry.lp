@@ -1,17 +1,24 @@
 % Main motion StirFry (seed 000, 3.1.2 and 4.2): one hand stirs with a spatula while the other
 % holds the pan on the stove; the food in the pan becomes fried.
-% Roles: object (the food), target (a frying pan), tool (a spatula), heater (a stove).
+% Roles: object (the food), target (a frying pan), tool (a spatula), heater (a stove); or, when
+% the text names something else as the target ("fry the pork in oil"), target (what the food fries
+% in, in the pan too) and pan (the frying pan).
 main_motion(stir_fry).
 stir_fries(I) :- instruction(I,stir_fry).
 stir_fries(I) :- instruction(I,fry).
+in_medium(I) :- stir_fries(I), mention(I,target,_), not mention_isa(I,target,container).
+pan_role(I,target) :- stir_fries(I), not in_medium(I).
+pan_role(I,pan) :- in_medium(I).
 default_needs(I,object,food) :- stir_fries(I).
 default_needs(I,target,frying_pan) :- stir_fries(I).
+default_needs(I,pan,frying_pan) :- in_medium(I).
 default_needs(I,tool,spatula) :- stir_fries(I).
 default_needs(I,heater,stove) :- stir_fries(I).
 support_hand(I) :- stir_fries(I).
 pre(I,held(tool)) :- stir_fries(I).
-pre(I,on(R,target)) :- stir_fries(I), ingredient_role(I,R).
-pre(I,at_type(target,stove)) :- stir_fries(I).
+pre(I,on(R,P)) :- pan_role(I,P), ingredient_role(I,R).
+pre(I,on(target,pan)) :- in_medium(I).
+pre(I,at_type(P,stove)) :- pan_role(I,P).
 pre(I,state(heater,on)) :- stir_fries(I).
 effect(I,state(R,fried)) :- stir_fries(I), ingredient_role(I,R).
 effect(I,unstate(R,raw)) :- stir_fries(I), ingredient_role(I,R).
