@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -245,8 +245,8 @@ class Executor:
                     f"{u.id}: PickAndPlace with no object changing place", unit=u.id
                 )
                 return _failing(raise_later)
-            obj = moved[0]
-            return skills.pick_and_place(hand, obj.name, obj.place, u.id)
+            # "put the tomato and the cucumber in the bowl": one after the other
+            return _in_turn(skills.pick_and_place(hand, obj.name, obj.place, u.id) for obj in moved)
         if m == "Grasp":
             held = [n.holding for n in u.outputs if isinstance(n, HandNode) and n.hand == hand and n.holding]
             return (
@@ -261,17 +261,10 @@ class Executor:
             target = next((n.place for n in outs if n.name == held[0]), None)
             return skills.release(hand, held[0], target, u.id)
         if m == "Cut" or m == "Peel":
-            food = next(
-                (
-                    n.name
-                    for n in ins
-                    if w.bodies.get(n.name) is not None and w.bodies[n.name].spec.kind == "food"
-                ),
-                None,
-            )
-            if food is None:
+            foods = [n.name for n in ins if w.bodies.get(n.name) is not None and w.bodies[n.name].spec.kind == "food"]
+            if not foods:
                 return _failing(UnsupportedMotion(f"{u.id}: nothing to cut", unit=u.id))
-            return skills.cut(hand, food, u.id)
+            return _in_turn(skills.cut(hand, food, u.id) for food in foods)
         if m == "Pour":
             content = next((n for n in outs if n.name in in_place and n.place != in_place[n.name]), None)
             if content is None:
@@ -327,6 +320,12 @@ class Executor:
             path, save_all=True, append_images=images[1:], duration=int(self.video_every * 1000), loop=0
         )
         return path
+
+
+def _in_turn(skills: Iterable[Any]) -> Any:
+    """One skill after the other, as one unit's skill (a unit that names two foods cuts both)."""
+    for skill in skills:
+        yield from skill
 
 
 def _failing(exc: ExecutionFailure) -> Any:

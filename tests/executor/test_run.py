@@ -506,3 +506,22 @@ def test_a_fixed_appliance_is_observed_where_it_stands_with_a_pan_on_it() -> Non
         assert seen["frying_pan"].place in ("stove", "stove_burner")
     finally:
         world.close()
+
+
+def test_a_unit_that_puts_two_foods_in_a_bowl_moves_both() -> None:
+    """"Put the potato and the tomato in the bowl" is one Place unit of two objects: the hand puts
+    one in, then the other, and the final state check finds both in the bowl."""
+    from dataclasses import replace
+
+    from kb.scene import SceneObject
+    from reasoner import plan_recipe
+
+    scene = load_scene("paper-potato")
+    scene = replace(scene, objects=(*scene.objects,
+                                    SceneObject("tomato", "Tomato", "left_storage", ("whole",), (-0.36, 0.44))))
+    plan = plan_recipe("Put the potato and the tomato in the bowl.", scene)
+    [place] = plan.main_units
+    assert place.motion.motion == "Place" and {"potato", "tomato"} <= set(place.objects)
+    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
+    assert report.success, report.failure
+    assert report.mismatches == []

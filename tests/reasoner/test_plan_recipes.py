@@ -273,3 +273,26 @@ def test_frying_in_oil_fries_in_the_pan_with_the_oil() -> None:
     after = _outputs(fried)
     assert after["pork"].place == "frying_pan" and "fried" in after["pork"].state
     assert after["oil"].place == "frying_pan" and "fried" not in after["oil"].state
+
+
+@pytest.mark.parametrize(("text", "motion", "state", "foods"), [
+    ("Dice the onion and the garlic.", "Cut", "diced", {"onion", "garlic"}),
+    ("Peel the carrot and the cucumber.", "Peel", "peeled", {"carrot", "cucumber"}),
+])
+def test_every_food_a_motion_names_is_worked_on(text: str, motion: str, state: str, foods: set[str]) -> None:
+    """"Dice the onion and the garlic" diced the onion only; both lie on the board and take their
+    own time now."""
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [unit] = plan.main_units
+    assert unit.motion.motion == motion
+    after = _outputs(unit)
+    assert {name for name, node in after.items() if state in node.state} == foods
+    assert all(after[name].place == "cutting_board" for name in foods)
+    assert unit.end - unit.start == 20
+
+
+def test_putting_two_things_in_a_bowl_puts_both_in() -> None:
+    plan = plan_recipe("Put the tomato and the cucumber in the bowl.", "kitchen", options=SolveOptions(time_limit=5))
+    [place] = plan.main_units
+    assert {name for name, node in _outputs(place).items() if node.place == "bowl"} == {"tomato", "cucumber"}
+    assert place.end - place.start == 8

@@ -1,13 +1,14 @@
 % Main motion Cut (seed 000, Fig. 3 "cut potato in half"): the food lies on a cutting board at the
 % work space and the acting hand holds a knife; the food's state becomes the cut it asked for.
-% Roles: object (the food), tool (a knife), target (the cutting board).
+% Roles: object, object2 ... (the foods: "dice the onion and the garlic"), tool (a knife), target
+% (the cutting board).
 % Parameters: manner = half | slices | chopped | diced | minced (default: pieces).
 main_motion(cut).
 default_needs(I,object,food) :- instruction(I,cut).
 default_needs(I,tool,knife) :- instruction(I,cut).
 default_needs(I,target,cutting_board) :- instruction(I,cut).
 pre(I,held(tool)) :- instruction(I,cut).
-pre(I,on(object,target)) :- instruction(I,cut).
+pre(I,on(R,target)) :- instruction(I,cut), ingredient_role(I,R).
 pre(I,at_type(target,work_space)) :- instruction(I,cut).
 
 cut_state(I,cut_half) :- instruction(I,cut), param(I,manner,half).
@@ -17,8 +18,10 @@ cut_state(I,chopped) :- instruction(I,cut), param(I,manner,chopped).
 cut_state(I,diced) :- instruction(I,cut), param(I,manner,diced).
 cut_state(I,chopped) :- instruction(I,cut), param(I,manner,minced).
 cut_state(I,chopped) :- instruction(I,cut), not param(I,manner,_).
-effect(I,state(object,S)) :- cut_state(I,S).
-effect(I,unstate(object,whole)) :- instruction(I,cut).
+effect(I,state(R,S)) :- cut_state(I,S), ingredient_role(I,R).
+effect(I,unstate(R,whole)) :- instruction(I,cut), ingredient_role(I,R).
 
-duration(I,6) :- instruction(I,cut), param(I,manner,half).
-duration(I,10) :- instruction(I,cut), not param(I,manner,half).
+% each food takes its own cuts
+foods(I,N) :- instruction(I,cut), N = #count{ R : ingredient_role(I,R) }.
+duration(I,6*N) :- foods(I,N), param(I,manner,half).
+duration(I,10*N) :- foods(I,N), not param(I,manner,half).
