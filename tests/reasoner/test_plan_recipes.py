@@ -296,3 +296,13 @@ def test_putting_two_things_in_a_bowl_puts_both_in() -> None:
     [place] = plan.main_units
     assert {name for name, node in _outputs(place).items() if node.place == "bowl"} == {"tomato", "cucumber"}
     assert place.end - place.start == 8
+
+
+def test_boiling_in_water_boils_in_the_pot_with_the_water() -> None:
+    """"Boil the egg in the water": the water is what the egg boils in, in the pot (no plan was
+    found: the egg would have had to lie in the water as its vessel)."""
+    plan = plan_recipe("Boil the egg in the water.", "kitchen", options=SolveOptions(time_limit=5))
+    [boil] = [u for u in plan.main_units if u.motion.motion == "Boil"]
+    after = _outputs(boil)
+    assert after["egg"].place == after["water"].place == "pot" and "boiled" in after["egg"].state
+    assert after["pot"].place == "stove"

@@ -6,19 +6,19 @@
 main_motion(stir_fry).
 stir_fries(I) :- instruction(I,stir_fry).
 stir_fries(I) :- instruction(I,fry).
-in_medium(I) :- stir_fries(I), mention(I,target,_), not mention_isa(I,target,container).
-pan_role(I,target) :- stir_fries(I), not in_medium(I).
-pan_role(I,pan) :- in_medium(I).
+fries_in(I) :- stir_fries(I), mention(I,target,_), not mention_isa(I,target,container).
+fry_pan(I,target) :- stir_fries(I), not fries_in(I).
+fry_pan(I,pan) :- fries_in(I).
 default_needs(I,object,food) :- stir_fries(I).
 default_needs(I,target,frying_pan) :- stir_fries(I).
-default_needs(I,pan,frying_pan) :- in_medium(I).
+default_needs(I,pan,frying_pan) :- fries_in(I).
 default_needs(I,tool,spatula) :- stir_fries(I).
 default_needs(I,heater,stove) :- stir_fries(I).
 support_hand(I) :- stir_fries(I).
 pre(I,held(tool)) :- stir_fries(I).
-pre(I,on(R,P)) :- pan_role(I,P), ingredient_role(I,R).
-pre(I,on(target,pan)) :- in_medium(I).
-pre(I,at_type(P,stove)) :- pan_role(I,P).
+pre(I,on(R,P)) :- fry_pan(I,P), ingredient_role(I,R).
+pre(I,on(target,pan)) :- fries_in(I).
+pre(I,at_type(P,stove)) :- fry_pan(I,P).
 pre(I,state(heater,on)) :- stir_fries(I).
 effect(I,state(R,fried)) :- stir_fries(I), ingredient_role(I,R).
 effect(I,unstate(R,raw)) :- stir_fries(I), ingredient_role(I,R).
