@@ -23,6 +23,10 @@ __all__ = ["UnitFile", "UnitLibrary", "UnitLibraryError", "head_name", "load_lib
 # Predicates the planning encoding owns; a unit file that defines them would change how planning
 # works rather than what a motion is, so it is refused.
 _RESERVED = {"occ", "holds", "busy", "used", "query", "shares", "keyed", "moved", "unset", "bounded"}
+# The predicates through which units speak to the planning encoding (planning.lp's "Expects"); every
+# other predicate a unit file defines is its own helper, and two files may not share one
+_INTERFACE = {"main_motion", "default_needs", "pre", "effect", "duration", "support_hand", "realised_as",
+              "establishes", "unfit", "action", "motion", "acting", "support", "add", "del", "uses", "prepares"}
 _MAIN_MOTION = re.compile(r"^\s*main_motion\(\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.", re.MULTILINE)
 
 
@@ -38,6 +42,8 @@ class UnitFile:
     kind: str
     text: str
     motions: tuple[str, ...]
+    helpers: tuple[tuple[str, int], ...] = ()
+    """(predicate, line): what the file defines beside the planning interface, where first."""
 
     @property
     def summary(self) -> str:
@@ -66,19 +72,24 @@ def head_name(rule: clingo.ast.AST) -> str | None:
     return getattr(symbol, "name", None)
 
 
-def _check_syntax(path: str, text: str) -> None:
+def _check_syntax(path: str, text: str) -> tuple[tuple[str, int], ...]:
+    """Raise UnitLibraryError for a file clingo cannot parse or that defines what the encoding owns;
+    return the helper predicates it defines, each with its first line."""
     messages: list[str] = []
 
     def logger(code: clingo.MessageCode, message: str) -> None:
         messages.append(message.strip())
 
     heads: list[tuple[str, int]] = []
+    helpers: dict[str, int] = {}
 
     def visit(stm: clingo.ast.AST) -> None:
         if stm.ast_type == clingo.ast.ASTType.Rule:
             name = head_name(stm)
             if name in _RESERVED:
                 heads.append((name, stm.location.begin.line))
+            elif name is not None and name not in _INTERFACE:
+                helpers.setdefault(name, stm.location.begin.line)
 
     try:
         clingo.ast.parse_string(text, visit, logger=logger)
@@ -94,6 +105,7 @@ def _check_syntax(path: str, text: str) -> None:
         raise UnitLibraryError(
             f"{path}:{line}: a unit may not define '{name}', which the planning encoding owns; "
             "write pre/2, effect/2, add/2 and del/2 instead")
+    return tuple(helpers.items())
 
 
 @functools.lru_cache(maxsize=512)
@@ -103,8 +115,23 @@ def _read_unit(path: str, kind: str, text: str) -> UnitFile:
         raise UnitLibraryError(
             f"{path}:1: a unit file starts with a comment block saying what motion it defines "
             "and documenting its roles and predicates")
-    _check_syntax(path, text)
-    return UnitFile(path, kind, text, tuple(_MAIN_MOTION.findall(text)))
+    helpers = _check_syntax(path, text)
+    return UnitFile(path, kind, text, tuple(_MAIN_MOTION.findall(text)), helpers)
+
+
+def _check_helpers(files: tuple[UnitFile, ...]) -> None:
+    """Two unit files that define the same helper predicate merge into one predicate: the rules of
+    one motion then apply to the other ("fries in oil" would make a boiling need a frying pan)."""
+    first: dict[str, tuple[str, int]] = {}
+    for unit in files:
+        for name, line in unit.helpers:
+            if name in first and first[name][0] != unit.path:
+                other, other_line = first[name]
+                raise UnitLibraryError(
+                    f"{unit.path}:{line}: '{name}' is defined here and in {other}:{other_line}; the rules of "
+                    "one unit would apply to the other's instructions. Name a unit's own predicates after "
+                    f"its motion (e.g. '{Path(unit.path).stem}_{name}')")
+            first.setdefault(name, (unit.path, line))
 
 
 def _shipped() -> dict[str, tuple[str, str, str]]:
@@ -138,4 +165,6 @@ def load_library(extra_dirs: tuple[str | Path, ...] | list[str | Path] = ()) -> 
                 units[path.name] = (str(path), kind, text)
         if not found:
             raise UnitLibraryError(f"{root}: no unit files (.lp) in it, nor in main/ or sub/")
-    return UnitLibrary(tuple(_read_unit(path, kind, text) for path, kind, text in units.values()))
+    files = tuple(_read_unit(path, kind, text) for path, kind, text in units.values())
+    _check_helpers(files)
+    return UnitLibrary(files)

@@ -130,6 +130,19 @@ def test_unreadable_scene_and_malformed_unit_file_name_file_and_line(capsys, tmp
     assert code == 2 and "grate.lp:1: a unit file starts with a comment block" in err
 
 
+def test_two_unit_files_may_not_share_a_helper_predicate(capsys, tmp_path: Path) -> None:
+    """A unit's own predicates are its own: had a new unit named its helper as stir_fry.lp names
+    fries_in/1, its rules would apply to every fry instruction too."""
+    units = tmp_path / "units" / "main"
+    units.mkdir(parents=True)
+    (units / "deep_fry.lp").write_text(
+        "% Main motion DeepFry.\nmain_motion(deep_fry).\nfries_in(I) :- instruction(I,deep_fry).\n"
+        "duration(I,20) :- fries_in(I).\n")
+    code, _, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
+    assert code == 2 and "Traceback" not in err
+    assert f"{units / 'deep_fry.lp'}:3: 'fries_in' is defined here and in kb/units/main/stir_fry.lp:" in err
+
+
 def test_scene_file_errors_name_the_key(capsys, tmp_path: Path) -> None:
     scene = tmp_path / "scene.yaml"
     scene.write_text(textwrap.dedent("""\
