@@ -34,6 +34,10 @@
 % Defines:
 %   after(I,J)                     text instruction J must follow I: they share an object
 %   role(I,R,O)                    the object that fills role R of instruction I
+%   names_class(I,R,C), ingredient_kind(I,O), holds_other(I,C), holds_ingredient(I,R,C)
+%                                  what the text names in a role (through pronouns), what may be
+%                                  an ingredient, a container still holding something else the
+%                                  scene put in it / holding an ingredient
 %   action(A), acting(A,H), support(A,H), motion(A,M), main_of(A,I)
 %   pre(A,F), add(A,F), del(A,F), uses(A,O), duration(A,D)
 %   occ(A,T)                       unit A is the unit of step T
@@ -73,6 +77,15 @@ role(I,R,O) :- given(I,R,O), isa(O,C) : needs(I,R,C).
 filled(I,R) :- role(I,R,_).
 % the ingredients of an instruction: its object roles (object, object2, ...) that are filled
 ingredient_role(I,R) :- role_of(I,R), object_role(R).
+% what the text says of them, for units to test: the class named in a role, through pronouns
+% ("mix it with the cucumber"); the objects of those classes; the containers that still hold what
+% the scene put in them and is none of them (the cup of oil, for whisking an egg); and those that
+% hold one of them
+names_class(I,R,C) :- mention(I,R,C).
+names_class(I,R,C) :- same_object(I,R,J,R2), names_class(J,R2,C).
+ingredient_kind(I,O) :- names_class(I,R,C), object_role(R), isa(O,C).
+holds_other(I,C) :- text(I), origin(O,C), init(at(O,C)), object(C), not ingredient_kind(I,O).
+holds_ingredient(I,R,C) :- names_class(I,R,K), object_role(R), init(at(O,C)), object(C), isa(O,K).
 % an unfilled role is refuted under the assumption check(filled(I,R)): the core explains it
 #external check(filled(I,R)) : role_of(I,R), text(I).
 :- role_of(I,R), text(I), not filled(I,R), check(filled(I,R)).

@@ -546,3 +546,17 @@ def test_a_long_recipe_past_its_time_limit_still_gets_a_whole_plan_built_stage_b
         overlapping = [v for v in plan.units if v is not unit and v.hand == unit.hand
                        and v.start < unit.end and unit.start < v.end]
         assert not overlapping, (unit.id, [v.id for v in overlapping])
+
+
+def test_a_fold_of_a_mixed_filling_is_done_in_the_pot_it_was_mixed_in() -> None:
+    """0070 folds the gyoza filling, named by a pronoun of the mix before it; no vessel is named.
+    A stage starts from the pot that holds everything mixed so far: that pot still fits (a vessel
+    the text does not name may not hold what the scene put in it and is none of the ingredients)."""
+    from reasoner.foon_plan import plan_foon
+
+    path = DATA / "0070-gyoza.txt"
+    if not path.exists():
+        pytest.skip(f"FOON-111 file not found: {path}")
+    plan = plan_foon(read_foon(path, strict=False), hands=2, options=SolveOptions(time_limit=1))
+    [fold] = [u for u in plan.main_units if u.source is not None and u.source.text.startswith("fold")]
+    assert "pot" in fold.objects

@@ -275,6 +275,22 @@ def test_frying_in_oil_fries_in_the_pan_with_the_oil() -> None:
     assert after["oil"].place == "frying_pan" and "fried" not in after["oil"].state
 
 
+def test_mixing_with_a_seasoning_takes_it_out_of_its_shaker_into_a_bowl() -> None:
+    """"Mix the egg with salt": the salt shaker holds one ingredient, not the egg; it is no bowl."""
+    plan = plan_recipe("Mix the egg with salt.", "kitchen", options=SolveOptions(time_limit=5))
+    [mix] = [u for u in plan.main_units if u.motion.motion == "Mix"]
+    assert mix.objects[-1] in ("bowl", "mixing_bowl")
+    assert {"egg", "salt"} <= {name for name, node in _outputs(mix).items() if node.place == mix.objects[-1]}
+
+
+def test_what_is_stirred_is_not_stirred_in_the_jug_of_water() -> None:
+    plan = plan_recipe("Stir the tomato with the ladle.", "kitchen", options=SolveOptions(time_limit=5))
+    [stir] = plan.main_units
+    vessel = stir.objects[-1]
+    assert vessel not in ("water_jug", "oil_cup", "salt_shaker", "pepper_shaker")
+    assert {name for name, node in _outputs(stir).items() if node.place == vessel} == {"tomato"}
+
+
 @pytest.mark.parametrize(("text", "motion", "state", "foods"), [
     ("Dice the onion and the garlic.", "Cut", "diced", {"onion", "garlic"}),
     ("Peel the carrot and the cucumber.", "Peel", "peeled", {"carrot", "cucumber"}),
