@@ -408,6 +408,7 @@ class _Args:
     tool: Mention | None = None
     target: Mention | None = None
     params: list[tuple[str, str]] = field(default_factory=list)
+    target_prep: str | None = None  # the preposition the target came with ("in" it)
 
 
 class _Reader:
@@ -953,7 +954,7 @@ class _Reader:
             span=verb.span,
             objects=tuple(objects),
             tool=args.tool,
-            target=args.target,
+            target=self.resolve_target(args, index),
             params=tuple(sorted(set(args.params))),
             sentence=sentence_span,
         )
@@ -1100,10 +1101,11 @@ class _Reader:
             return
         if prep in _DIRECTIONAL or prep in ("under", "through", "upon"):
             directional = prep in ("into", "onto", "to", "inside", "atop")
+            pronoun = mention.cls is None and mention.head in _PRONOUNS and prep in _DIRECTIONAL
             if args.target is None and (
-                kind in ("Container", "Appliance", "Location", "Tool", "Food", "Seasoning") or directional
+                kind in ("Container", "Appliance", "Location", "Tool", "Food", "Seasoning") or directional or pronoun
             ):
-                args.target = mention
+                args.target, args.target_prep = mention, prep
                 return
             args.params.append((prep, mention.text))
             return
@@ -1454,10 +1456,18 @@ class _Reader:
     # -- pronouns and implicit objects -----------------------------------------------------------------
 
     def product(self, before: int) -> list[tuple[int, Mention]]:
-        """The product of the latest instruction before ``before`` that acted on a food (seed 000, 3.2.2)."""
+        """The product of the latest instruction before ``before`` that acted on a food (seed 000, 3.2.2):
+        what it acted on -- of a seasoning, the food seasoned ("season the pork with pepper, then fry
+        it" fries the pork, not the pepper left in its shaker; "sprinkle pepper over the tomato, then
+        cut it" cuts the tomato)."""
         for j in range(before - 1, -1, -1):
             ins = self.instructions[j]
             foods = [m for m in ins.objects if self.kind(m.cls) not in ("Tool", "Appliance", "Location")]
+            if foods and ins.motion and self.vocab.is_a(ins.motion, "Season"):
+                seasoned = [m for m in foods if self.kind(m.cls) != "Seasoning"]
+                if not seasoned and ins.target is not None and self.kind(ins.target.cls) == "Food":
+                    seasoned = [ins.target]  # "sprinkle pepper over the tomato"
+                foods = seasoned or foods
             if foods:
                 return [(j, m) for m in foods]
         return []
@@ -1480,6 +1490,19 @@ class _Reader:
             for j, ante in self.product(index):
                 out.append(Mention("", (verb_end, verb_end), ante.cls, ante.head, None, j))
         return out
+
+    def resolve_target(self, args: _Args, index: int) -> Mention | None:
+        """A pronoun target ("fry the onion in it") is the product of the step before, its first
+        object; with no such step it is only words ("in it", a parameter)."""
+        target = args.target
+        if target is None or target.cls is not None or target.head not in _PRONOUNS or target.refers_to is not None:
+            return target
+        product = self.product(index)
+        if not product:
+            args.params.append((args.target_prep or "in", target.text))
+            return None
+        j, ante = product[0]
+        return Mention(target.text, target.span, ante.cls, ante.head, target.quantity, j)
 
     def report_unknown_object(self, mention: Mention) -> None:
         head = mention.head

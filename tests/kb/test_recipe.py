@@ -229,6 +229,26 @@ def test_a_bare_verb_shares_the_next_verbs_phrases_not_what_its_word_means() -> 
     assert peel.params == cut.params == (("manner", "half"),)
 
 
+def test_the_product_of_seasoning_is_the_food_seasoned() -> None:
+    """ "Season the pork with pepper, then fry it": it is the pork; the pepper stays in its shaker."""
+    _, fry = read_recipe("Season the pork with pepper, then fry it.").instructions
+    assert [(m.cls, m.refers_to) for m in fry.objects] == [("Pork", 0)]
+    _, cut = read_recipe("Sprinkle pepper over the tomato, then cut it.").instructions
+    assert [(m.cls, m.refers_to) for m in cut.objects] == [("Tomato", 0)]
+    # a mixture is all that was mixed
+    _, pour = read_recipe("Mix the egg with salt, then pour it into the frying pan.").instructions
+    assert [m.cls for m in pour.objects] == ["Egg", "Salt"]
+
+
+def test_a_pronoun_target_is_the_product_of_the_step_before() -> None:
+    """ "Heat the oil, then fry the onion in it": the frying is in the oil (it was a parameter)."""
+    _, fry = read_recipe("Heat the oil, then fry the onion in it.").instructions
+    assert fry.target is not None and (fry.target.cls, fry.target.refers_to) == ("Oil", 0)
+    assert fry.params == ()
+    (alone,) = read_recipe("Fry the onion in it.").instructions
+    assert alone.target is None and alone.params == (("in", "it"),)
+
+
 def test_require_plannable_accepts_a_clean_reading_and_rejects_empty_text() -> None:
     require_plannable(read_recipe("Cut a potato into half."))
     with pytest.raises(RecipeError, match="no cooking instruction"):
