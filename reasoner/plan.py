@@ -104,6 +104,8 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *,
         for role, mention in slots:
             if mention.refers_to is not None and mention.refers_to in by_index:
                 same_as.append((role, mention.refers_to, _product_role(by_index[mention.refers_to], mention)))
+                if mention.cls is not None:  # "fry the onion in it": the oil, what the pronoun stands for
+                    kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]
             elif mention.cls is not None:
                 roles.append((role, mention.cls))
                 kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]

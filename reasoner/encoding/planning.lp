@@ -14,7 +14,8 @@
 %   origin(O,X)                    object O stood at X in the scene, before any plan
 %   instruction(I,M), text(I)      instruction I of the text asks for main motion M
 %   mention(I,R,C)                 the text names an object of class C in role R of instruction I
-%   mention_isa(I,R,C)             ... and that class is C or a subclass of C (what a unit may test)
+%   mention_isa(I,R,C)             ... and that class is C or a subclass of C (what a unit may test;
+%                                  for a pronoun too, of what it stands for)
 %   mention_object(I,R,O)          ... by the name of object O ("the mixing bowl": mixing_bowl),
 %                                  if the scene has an object so named
 %   same_object(I,R,J,R2)          role R of I is the object of role R2 of J (a pronoun, "it")

@@ -322,3 +322,21 @@ def test_boiling_in_water_boils_in_the_pot_with_the_water() -> None:
     after = _outputs(boil)
     assert after["egg"].place == after["water"].place == "pot" and "boiled" in after["egg"].state
     assert after["pot"].place == "stove"
+
+
+def test_frying_in_the_oil_heated_before_fries_in_the_pan_it_was_poured_into() -> None:
+    """"Heat the oil, then fry the onion in it": "it" is the oil, so the onion fries in the pan with
+    the oil (the onion was put into the oil's cup on the stove)."""
+    plan = plan_recipe("Heat the oil, then fry the onion in it.", "kitchen", options=SolveOptions(time_limit=5))
+    [fried] = [u for u in plan.main_units if u.motion.motion == "StirFry"]
+    after = _outputs(fried)
+    assert after["onion"].place == after["oil"].place == "frying_pan" and "fried" in after["onion"].state
+    assert "hot" in after["oil"].state
+
+
+def test_frying_what_was_seasoned_leaves_the_seasoning_in_its_shaker() -> None:
+    plan = plan_recipe("Season the pork with pepper, then fry it.", "kitchen", options=SolveOptions(time_limit=5))
+    assert [u.motion.motion for u in plan.main_units if u.motion.motion == "Pour"] == []
+    [fried] = [u for u in plan.main_units if u.motion.motion == "StirFry"]
+    after = _outputs(fried)
+    assert "fried" in after["pork"].state and "pepper" not in fried.objects

@@ -3,7 +3,7 @@
 % something else as the target ("boil the egg in the water"), target (what it boils in, in the pot
 % too) and vessel (the pot).
 main_motion(boil).
-boils_in(I) :- instruction(I,boil), mention(I,target,_), not mention_isa(I,target,container).
+boils_in(I) :- instruction(I,boil), mention_isa(I,target,_), not mention_isa(I,target,container).
 boil_pot(I,target) :- instruction(I,boil), not boils_in(I).
 boil_pot(I,vessel) :- boils_in(I).
 default_needs(I,object,physical_object) :- instruction(I,boil).

@@ -6,7 +6,7 @@
 main_motion(stir_fry).
 stir_fries(I) :- instruction(I,stir_fry).
 stir_fries(I) :- instruction(I,fry).
-fries_in(I) :- stir_fries(I), mention(I,target,_), not mention_isa(I,target,container).
+fries_in(I) :- stir_fries(I), mention_isa(I,target,_), not mention_isa(I,target,container).
 fry_pan(I,target) :- stir_fries(I), not fries_in(I).
 fry_pan(I,pan) :- fries_in(I).
 default_needs(I,object,food) :- stir_fries(I).
