@@ -255,6 +255,8 @@ _CUT_SHAPES = frozenset(
     "square squares triangle triangles segment segments floret florets julienne batons baton "
     "shred shreds crescent crescents coin coins".split()
 )
+_PRODUCTS = frozenset("slice piece half chunk cube wedge strip ring round mixture batter".split())
+"""Nouns for what a step makes of its food: "the slices" are the sliced tomato (Reader.resolve)."""
 _PARTITIVES = frozenset(
     "rest remainder half top bottom side sides piece pieces bit slice slices part portion content "
     "contents juice zest end ends remaining half".split()
@@ -1473,9 +1475,12 @@ class _Reader:
         return []
 
     def resolve(self, objects: list[Mention], index: int, verb_end: int) -> list[Mention]:
+        """Pronouns, and definite names of what a step makes ("the slices", "the mixture"), stand for
+        the product of the step before (:meth:`product`); with no object at all, so does the verb's."""
         out: list[Mention] = []
         for mention in objects:
-            if mention.cls is None and mention.head in _PRONOUNS and mention.refers_to is None:
+            if mention.refers_to is None and (mention.cls is None and mention.head in _PRONOUNS
+                                              or self.names_a_product(mention, index)):
                 antecedents = self.product(index)
                 if antecedents:
                     for j, ante in antecedents:
@@ -1490,6 +1495,12 @@ class _Reader:
             for j, ante in self.product(index):
                 out.append(Mention("", (verb_end, verb_end), ante.cls, ante.head, None, j))
         return out
+
+    def names_a_product(self, mention: Mention, index: int) -> bool:
+        """ "the slices" after cutting, "the mixture" after mixing: what the step made, not a new object."""
+        words = mention.text.lower().split()
+        return (mention.head in _PRODUCTS and len(words) == 2 and words[0] in ("the", "these", "those")
+                and bool(self.product(index)))
 
     def resolve_target(self, args: _Args, index: int) -> Mention | None:
         """A pronoun target ("fry the onion in it") is the product of the step before, its first

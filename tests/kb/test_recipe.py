@@ -249,6 +249,17 @@ def test_a_pronoun_target_is_the_product_of_the_step_before() -> None:
     assert alone.target is None and alone.params == (("in", "it"),)
 
 
+def test_what_a_step_made_is_named_by_what_it_is() -> None:
+    """ "Put the slices on the plate" after slicing the tomato puts the tomato there; "the mixture"
+    after a mix is all that was mixed (they were unknown objects, or a Mixture the scene lacks)."""
+    *_, put = read_recipe("Cut the tomato into slices. Put the slices on the plate.").instructions
+    assert [(m.cls, m.refers_to) for m in put.objects] == [("Tomato", 0)]
+    *_, pour = read_recipe("Mix the egg with salt. Pour the mixture into the frying pan.").instructions
+    assert [(m.cls, m.refers_to) for m in pour.objects] == [("Egg", 0), ("Salt", 0)]
+    (alone,) = read_recipe("Pour the mixture into the frying pan.").instructions
+    assert [m.cls for m in alone.objects] == ["Mixture"]
+
+
 def test_require_plannable_accepts_a_clean_reading_and_rejects_empty_text() -> None:
     require_plannable(read_recipe("Cut a potato into half."))
     with pytest.raises(RecipeError, match="no cooking instruction"):
