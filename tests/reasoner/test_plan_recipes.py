@@ -340,3 +340,10 @@ def test_frying_what_was_seasoned_leaves_the_seasoning_in_its_shaker() -> None:
     [fried] = [u for u in plan.main_units if u.motion.motion == "StirFry"]
     after = _outputs(fried)
     assert "fried" in after["pork"].state and "pepper" not in fried.objects
+
+
+def test_pouring_the_mixture_pours_all_that_was_mixed() -> None:
+    plan = plan_recipe("Mix the egg with salt. Pour the mixture into the frying pan.", "kitchen",
+                       options=SolveOptions(time_limit=5))
+    [pour] = [u for u in plan.main_units if u.motion.motion == "Pour" and "frying_pan" in u.objects]
+    assert {name for name, node in _outputs(pour).items() if node.place == "frying_pan"} == {"egg", "salt"}
