@@ -347,3 +347,14 @@ def test_pouring_the_mixture_pours_all_that_was_mixed() -> None:
                        options=SolveOptions(time_limit=5))
     [pour] = [u for u in plan.main_units if u.motion.motion == "Pour" and "frying_pan" in u.objects]
     assert {name for name, node in _outputs(pour).items() if node.place == "frying_pan"} == {"egg", "salt"}
+
+
+@pytest.mark.parametrize(("text", "state"), [
+    ("Cut the potato into pieces.", "chopped"),  # no cut state of its own: it was cut into nothing
+    ("Cut the potato into half.", "cut_half"),
+    ("Cut the potato.", "chopped"),
+])
+def test_a_cut_always_changes_the_food(text: str, state: str) -> None:
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [cut] = plan.main_units
+    assert state in _outputs(cut)["potato"].state

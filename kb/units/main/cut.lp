@@ -2,7 +2,7 @@
 % work space and the acting hand holds a knife; the food's state becomes the cut it asked for.
 % Roles: object, object2 ... (the foods: "dice the onion and the garlic"), tool (a knife), target
 % (the cutting board).
-% Parameters: manner = half | slices | chopped | diced | minced (default: pieces).
+% Parameters: manner = half | slices | sliced | chopped | diced | minced (any other, or none: chopped).
 main_motion(cut).
 default_needs(I,object,food) :- instruction(I,cut).
 default_needs(I,tool,knife) :- instruction(I,cut).
@@ -17,7 +17,10 @@ cut_state(I,sliced) :- instruction(I,cut), param(I,manner,sliced).
 cut_state(I,chopped) :- instruction(I,cut), param(I,manner,chopped).
 cut_state(I,diced) :- instruction(I,cut), param(I,manner,diced).
 cut_state(I,chopped) :- instruction(I,cut), param(I,manner,minced).
-cut_state(I,chopped) :- instruction(I,cut), not param(I,manner,_).
+% any other cut ("into pieces", "into chunks", or none said) chops
+cut_word(half;slices;sliced;chopped;diced;minced).
+cut_named(I) :- instruction(I,cut), param(I,manner,M), cut_word(M).
+cut_state(I,chopped) :- instruction(I,cut), not cut_named(I).
 effect(I,state(R,S)) :- cut_state(I,S), ingredient_role(I,R).
 effect(I,unstate(R,whole)) :- instruction(I,cut), ingredient_role(I,R).
 
