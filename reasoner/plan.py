@@ -104,11 +104,8 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *,
         for role, mention in slots:
             if mention.refers_to is not None and mention.refers_to in by_index:
                 same_as.append((role, mention.refers_to, _product_role(by_index[mention.refers_to], mention)))
-                if mention.cls is not None:  # "fry the onion in it": the oil, what the pronoun stands for
-                    kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]
             elif mention.cls is not None:
                 roles.append((role, mention.cls))
-                kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]
                 if (name := _object_name(mention)) is not None and mention.text.lower() not in unnamed:
                     named.append((role, name))
             else:
@@ -117,6 +114,8 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *,
                     f"unknown object '{mention.text}' at {mention.span[0]}-{mention.span[1]} "
                     f"(in '{ins.verb}'); nearest known: {', '.join(near[:3]) or 'none'}. "
                     "Add it as a class with an rdfs:label to the ontology")
+            if mention.cls is not None:  # what the text names, or what a pronoun stands for ("in it": the oil)
+                kinds += [(role, cls) for cls in dict.fromkeys((mention.cls, *superclasses(mention.cls)))]
         fact = InstructionFacts(ins.index, motion, tuple(roles), tuple(same_as), tuple(sorted(params)), tuple(kinds),
                                 tuple(named))
         facts.append(fact)
