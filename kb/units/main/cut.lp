@@ -18,7 +18,7 @@ cut_state(I,chopped) :- instruction(I,cut), param(I,manner,chopped).
 cut_state(I,diced) :- instruction(I,cut), param(I,manner,diced).
 cut_state(I,chopped) :- instruction(I,cut), param(I,manner,minced).
 % any other cut ("into pieces", "into chunks", or none said) chops
-cut_word(half;slices;sliced;chopped;diced;minced).
+cut_word(half). cut_word(slices). cut_word(sliced). cut_word(chopped). cut_word(diced). cut_word(minced).
 cut_named(I) :- instruction(I,cut), param(I,manner,M), cut_word(M).
 cut_state(I,chopped) :- instruction(I,cut), not cut_named(I).
 effect(I,state(R,S)) :- cut_state(I,S), ingredient_role(I,R).
