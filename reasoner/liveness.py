@@ -30,8 +30,12 @@ _WITH_BODY = (ASTType.Rule, ASTType.External, ASTType.ShowTerm, ASTType.Minimize
 
 
 def _name(atom: clingo.ast.AST) -> str | None:
-    """The predicate name of a symbolic atom's term (None for classical negation, pools, ...)."""
+    """The predicate name of a symbolic atom's term (None for classical negation, a pool of several
+    predicates, ...); a pool of one predicate's atoms (``cut_word(half;slices)``) is that predicate."""
     term = atom.symbol
+    if term.ast_type == ASTType.Pool:
+        names = {t.name if t.ast_type == ASTType.Function else None for t in term.arguments}
+        return names.pop() if len(names) == 1 else None
     if term.ast_type == ASTType.Function:
         return term.name
     if term.ast_type == ASTType.SymbolicTerm and term.symbol.type == clingo.SymbolType.Function:

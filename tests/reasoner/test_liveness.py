@@ -30,6 +30,17 @@ def test_a_rule_whose_body_needs_an_undefined_predicate_is_dead_and_so_is_what_o
         "helper(X) :- hint(X).", "used(X) :- helper(X); object(X).", "seen(X) :- object(X)."]
 
 
+def test_a_pooled_fact_defines_its_one_predicate():
+    """cut.lp's ``cut_word(half;slices)``: a pool of one predicate's atoms defines that predicate
+    only; taking it for a head that could define anything kept every statement live."""
+    text = """
+        word(half;slices).
+        named(X) :- word(X), param(X).
+        other(X) :- hint(X).
+    """
+    assert _live(text, {"param"}) == ["word(half;slices).", "named(X) :- word(X); param(X)."]
+
+
 def test_negated_literals_conditions_and_aggregates_need_nothing_defined():
     text = """
         free(H) :- hand(H), not holding(H).
