@@ -956,7 +956,7 @@ class _Reader:
             span=verb.span,
             objects=tuple(objects),
             tool=args.tool,
-            target=self.resolve_target(args, index),
+            target=self.resolve_target(args, index, verb),
             params=tuple(sorted(set(args.params))),
             sentence=sentence_span,
         )
@@ -1496,16 +1496,28 @@ class _Reader:
                 out.append(Mention("", (verb_end, verb_end), ante.cls, ante.head, None, j))
         return out
 
+    def last_vessel(self, before: int, at: int) -> Mention | None:
+        """The container the latest step before ``before`` worked in or on, as an implicit mention."""
+        for j in range(before - 1, -1, -1):
+            ins = self.instructions[j]
+            for m in (ins.target, *ins.objects):
+                if m is not None and m.refers_to is None and self.kind(m.cls) == "Container":
+                    return Mention("", (at, at), m.cls, m.head, None, j)
+        return None
+
     def names_a_product(self, mention: Mention, index: int) -> bool:
         """ "the slices" after cutting, "the mixture" after mixing: what the step made, not a new object."""
         words = mention.text.lower().split()
         return (mention.head in _PRODUCTS and len(words) == 2 and words[0] in ("the", "these", "those")
                 and bool(self.product(index)))
 
-    def resolve_target(self, args: _Args, index: int) -> Mention | None:
+    def resolve_target(self, args: _Args, index: int, verb: _Verb) -> Mention | None:
         """A pronoun target ("fry the onion in it") is the product of the step before, its first
-        object; with no such step it is only words ("in it", a parameter)."""
+        object; with no such step it is only words ("in it", a parameter).  "Add" with no target adds
+        to the vessel of the step before ("Heat the frying pan. Add the oil.")."""
         target = args.target
+        if target is None and verb.lemma == "add":
+            return self.last_vessel(index, verb.span[1])
         if target is None or target.cls is not None or target.head not in _PRONOUNS or target.refers_to is not None:
             return target
         product = self.product(index)

@@ -260,6 +260,16 @@ def test_what_a_step_made_is_named_by_what_it_is() -> None:
     assert [m.cls for m in alone.objects] == ["Mixture"]
 
 
+def test_add_with_no_target_adds_to_the_vessel_of_the_step_before() -> None:
+    """ "Heat the frying pan. Add the oil." adds the oil to the pan (the planner put it into a bowl)."""
+    _, add = read_recipe("Heat the frying pan over medium heat. Add the oil and the onion.").instructions
+    assert add.target is not None and (add.target.cls, add.target.refers_to, add.target.text) == ("FryingPan", 0, "")
+    *_, add = read_recipe("Pour the water into the pot. Add the potato.").instructions
+    assert (add.target.cls, add.target.refers_to) == ("Pot", 0)
+    (alone,) = read_recipe("Add the potato.").instructions
+    assert alone.target is None
+
+
 def test_require_plannable_accepts_a_clean_reading_and_rejects_empty_text() -> None:
     require_plannable(read_recipe("Cut a potato into half."))
     with pytest.raises(RecipeError, match="no cooking instruction"):

@@ -358,3 +358,10 @@ def test_a_cut_always_changes_the_food(text: str, state: str) -> None:
     plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
     [cut] = plan.main_units
     assert state in _outputs(cut)["potato"].state
+
+
+def test_what_is_added_goes_into_the_pan_heated_before() -> None:
+    plan = plan_recipe("Heat the frying pan over medium heat. Add the onion.", "kitchen",
+                       options=SolveOptions(time_limit=5))
+    [place] = [u for u in plan.main_units if u.motion.motion == "Place"]
+    assert _outputs(place)["onion"].place == "frying_pan"
