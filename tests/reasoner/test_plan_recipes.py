@@ -365,3 +365,13 @@ def test_what_is_added_goes_into_the_pan_heated_before() -> None:
                        options=SolveOptions(time_limit=5))
     [place] = [u for u in plan.main_units if u.motion.motion == "Place"]
     assert _outputs(place)["onion"].place == "frying_pan"
+
+
+def test_turning_off_a_stove_that_is_off_does_not_turn_it_on_first() -> None:
+    plan = plan_recipe("Turn off the stove.", "kitchen", options=SolveOptions(time_limit=5))
+    assert [u.motion.motion for u in plan.units] == ["TurnOff"]
+    plan = plan_recipe("Heat the pot, then turn off the stove.", "kitchen", options=SolveOptions(time_limit=5))
+    order = [u.motion.motion for u in sorted(plan.main_units, key=lambda u: u.start)]
+    assert order.index("TurnOn") < order.index("Heat") < order.index("TurnOff")
+    [off] = [u for u in plan.main_units if u.motion.motion == "TurnOff"]
+    assert "off" in _outputs(off)["stove_burner"].state
