@@ -949,6 +949,7 @@ class _Reader:
         self.parse_region(sent, region, args)
         index = len(self.instructions)
         objects = self.resolve(args.objects, index, verb.span[1])
+        target = self.resolve_target(args, index, verb)  # before the parameters: it may leave one
         instruction = Instruction(
             index=index,
             motion=cls,
@@ -956,7 +957,7 @@ class _Reader:
             span=verb.span,
             objects=tuple(objects),
             tool=args.tool,
-            target=self.resolve_target(args, index, verb),
+            target=target,
             params=tuple(sorted(set(args.params))),
             sentence=sentence_span,
         )
@@ -1480,7 +1481,7 @@ class _Reader:
         out: list[Mention] = []
         for mention in objects:
             if mention.refers_to is None and (mention.cls is None and mention.head in _PRONOUNS
-                                              or self.names_a_product(mention, index)):
+                                              or self.names_a_product(mention)):
                 antecedents = self.product(index)
                 if antecedents:
                     for j, ante in antecedents:
@@ -1505,11 +1506,10 @@ class _Reader:
                     return Mention("", (at, at), m.cls, m.head, None, j)
         return None
 
-    def names_a_product(self, mention: Mention, index: int) -> bool:
+    def names_a_product(self, mention: Mention) -> bool:
         """ "the slices" after cutting, "the mixture" after mixing: what the step made, not a new object."""
         words = mention.text.lower().split()
-        return (mention.head in _PRODUCTS and len(words) == 2 and words[0] in ("the", "these", "those")
-                and bool(self.product(index)))
+        return mention.head in _PRODUCTS and len(words) == 2 and words[0] in ("the", "these", "those")
 
     def resolve_target(self, args: _Args, index: int, verb: _Verb) -> Mention | None:
         """A pronoun target ("fry the onion in it") is the product of the step before, its first
