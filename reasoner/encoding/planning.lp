@@ -35,6 +35,7 @@
 % Defines:
 %   after(I,J)                     text instruction J must follow I: they share an object
 %   role(I,R,O)                    the object that fills role R of instruction I
+%   ingredient_role(I,R), ingredient_count(I,N)   the ingredient roles of I, and how many
 %   names_class(I,R,C), ingredient_kind(I,O), holds_other(I,C), holds_ingredient(I,R,C)
 %                                  what the text names in a role (through pronouns), what may be
 %                                  an ingredient, a container still holding something else the
@@ -78,6 +79,8 @@ role(I,R,O) :- given(I,R,O), isa(O,C) : needs(I,R,C).
 filled(I,R) :- role(I,R,_).
 % the ingredients of an instruction: its object roles (object, object2, ...) that are filled
 ingredient_role(I,R) :- role_of(I,R), object_role(R).
+% how many there are (a unit that works on each in turn takes its time for each)
+ingredient_count(I,N) :- instruction(I,_), N = #count{ R : ingredient_role(I,R) }.
 % what the text says of them, for units to test: the class named in a role, through pronouns
 % ("mix it with the cucumber"); the objects of those classes; the containers that still hold what
 % the scene put in them and is none of them (the cup of oil, for whisking an egg); and those that

@@ -25,6 +25,5 @@ effect(I,state(R,S)) :- cut_state(I,S), ingredient_role(I,R).
 effect(I,unstate(R,whole)) :- instruction(I,cut), ingredient_role(I,R).
 
 % each food takes its own cuts
-foods(I,N) :- instruction(I,cut), N = #count{ R : ingredient_role(I,R) }.
-duration(I,6*N) :- foods(I,N), param(I,manner,half).
-duration(I,10*N) :- foods(I,N), not param(I,manner,half).
+duration(I,6*N) :- instruction(I,cut), ingredient_count(I,N), param(I,manner,half).
+duration(I,10*N) :- instruction(I,cut), ingredient_count(I,N), not param(I,manner,half).

@@ -8,4 +8,4 @@ pre(I,held(tool)) :- instruction(I,peel).
 pre(I,on(R,target)) :- instruction(I,peel), ingredient_role(I,R).
 pre(I,at_type(target,work_space)) :- instruction(I,peel).
 effect(I,state(R,peeled)) :- instruction(I,peel), ingredient_role(I,R).
-duration(I,10*N) :- instruction(I,peel), N = #count{ R : ingredient_role(I,R) }.
+duration(I,10*N) :- instruction(I,peel), ingredient_count(I,N).

@@ -8,4 +8,4 @@ pre(I,free_hand) :- instruction(I,place).
 pre(I,loose(R)) :- instruction(I,place), ingredient_role(I,R).
 pre(I,accessible(target)) :- instruction(I,place).
 effect(I,on(R,target)) :- instruction(I,place), ingredient_role(I,R).
-duration(I,4*N) :- instruction(I,place), N = #count{ R : ingredient_role(I,R) }.
+duration(I,4*N) :- instruction(I,place), ingredient_count(I,N).
