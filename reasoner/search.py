@@ -271,6 +271,8 @@ class Search:
         self._pending: list[tuple[str, list[clingo.Symbol]]] = []  # parts to ground with the next steps
         self.costed = 0  # the steps whose costs (weak constraints, planning.lp's cost(t)) are grounded
         self.trace = bool(os.environ.get("SOUS_TRACE_SOLVER"))
+        self.restricted = False
+        """Some units are left out (excluded/1): a refutation proves nothing of the whole problem."""
 
     def release(self) -> None:
         """Done with this search: its ground program is freed on the reaper's thread (:class:`_Reaper`)

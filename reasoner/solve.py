@@ -8,8 +8,9 @@ clingo ``Control`` with the clingo-dl theory (:class:`reasoner.search.Search`):
    which object).  Lower bounds are read off the grounding (:mod:`reasoner.bounds`).
 2. a first plan: the horizon grows step by step until a plan exists (the least number of
    units, when every shorter horizon was refuted); long recipes are built stage by stage
-   instead (:mod:`reasoner.staged`, Fig. 9's loop over the main motions) and loaded into the full
-   search as a hint.
+   instead (:mod:`reasoner.staged`, Fig. 9's loop over the main motions) and improved by a
+   search over the stages' own units (either hand, any order; the rest of the program is left
+   out, so a long plan grounds in a fraction of the time), window by window.
 3. makespan: a bound ``makespan <= b`` is tightened until unsatisfiable; more steps are added
    while extra units could still pay off, so the optimum is proven over every plan -- or at
    once, when the makespan meets the lower bound.
@@ -27,7 +28,7 @@ import clingo
 from kb.model import PlanningError
 from reasoner.bounds import Landmarks, resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
-from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule
+from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
 
@@ -61,9 +62,10 @@ class Solution:
 
 
 _IMPROVE_UP_TO = 80
-"""The longest stage-by-stage plan (in units) that the full search is asked to improve."""
-_IMPROVE_AFTER = 2.0
-"""The least time (s) left after the stages for the full search to be asked to improve on them."""
+"""The longest stage-by-stage plan (in units) that a search is asked to improve."""
+_IMPROVE_AFTER = 1.0
+"""The least time (s) left after the stages for a search to be asked to improve on them (grounding
+a plan of 40 units over its own units takes about half a second)."""
 
 
 def _first_plan(search: Search, max_steps: int, budget: float, fewest_possible: int,
@@ -115,16 +117,42 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
 
 
 
-def _improve_stages(library: UnitLibrary, facts: list[str], stages, key: dict[str, int], options: SolveOptions,
-                    time_limit: float) -> Search | None:
-    """Load a stage-by-stage plan into the full search, which it guides (hint/2 with the domain
-    heuristic), so that the search can improve on it; None when it does not fit in the time."""
+def _shape(action: clingo.Symbol, hands: frozenset[clingo.Symbol]) -> tuple:
+    """A unit with its hands left open: ``pick_and_place(tomato,cutting_board,_)``.  The units
+    of one shape do the same thing to the same objects, with either hand."""
+    if action.name == "main":  # which hand, and which supports it, are the search's to choose
+        return ("main", action.arguments[0])
+    return (action.name, *(None if x in hands else x for x in action.arguments))
+
+
+def _neighbourhood_of(stages, actions: list[clingo.Symbol], hands: frozenset[clingo.Symbol]) -> list[clingo.Symbol]:
+    """The units the improvement leaves out (excluded/1 of planning.lp): all but those of the
+    shapes of the stages' units (:func:`_shape`) and the hand-overs of what a hand holds in
+    them.  The improvement re-orders the stages' units and moves them between the hands; a
+    unit the stages did not need is rarely what a shorter plan needs, and leaving the others
+    out grounds the long plan in a fraction of the time the whole program takes."""
+    kept = {_shape(a, hands) for a in stages.sequence}
+    held = {a.arguments[0] for a in stages.sequence if a.name == "grasp"}
+    return [a for a in actions
+            if _shape(a, hands) not in kept and not (a.name == "hand_over" and a.arguments[0] in held)]
+
+
+def _improve_stages(library: UnitLibrary, facts: list[str], stages, actions: list[clingo.Symbol],
+                    options: SolveOptions, time_limit: float) -> Search | None:
+    """Load a stage-by-stage plan into a search over its own units (:func:`_neighbourhood_of`),
+    which it guides (hint/2 with the domain heuristic), so that the search can improve on it;
+    None when it does not fit in the time.  The search is ``restricted``: that it finds no
+    shorter plan proves nothing of the whole problem."""
     from reasoner.staged import canonical_order
 
-    sequence = canonical_order(stages, key)
+    hands = frozenset(clingo.parse_term(f.rstrip(". ")).arguments[0] for f in facts if f.startswith("hand("))
+    left_out = [f"excluded({a})." for a in _neighbourhood_of(stages, actions, hands)]
+    # the search's keys order its units as the whole program's do (both sort them by name)
+    sequence = canonical_order(stages, {str(a): k for k, a in enumerate(actions)})
     hints = [f"hint({a},{t})." for t, a in enumerate(sequence, start=1)]
-    search = Search(library, facts + hints, time_limit=time_limit,
+    search = Search(library, facts + left_out + hints, time_limit=time_limit,
                     hands_free_at_end=options.hands_free_at_end, heuristic=True)
+    search.restricted = bool(left_out)
     search.ground_base()
     search.settle("filled")
     search.add_step(len(sequence))  # one ground call: steps ground much faster together than one by one
@@ -144,6 +172,24 @@ _WINDOW = 8
 """Steps a neighbourhood of the large-neighbourhood search re-plans at once."""
 
 
+def _in_time_order(search: Search, plan: list[clingo.Symbol]) -> list[clingo.Symbol]:
+    """The same plan with its steps in the order its units start (then as symmetry breaking
+    wants them, :func:`reasoner.staged.canonical_order`): a plan built stage by stage lists a
+    stage's units together, however far apart in time the schedule put them, and a window of
+    consecutive steps is then no neighbourhood in time."""
+    from reasoner.staged import Stages, canonical_order
+
+    steps, times = schedule(plan)
+    used = used_by_step(plan)
+    ordered = sorted(times, key=lambda t: (times[t][0], t))
+    stages = Stages([steps[t - 1] for t in ordered], [used.get(t, frozenset()) for t in ordered], 0, [])
+    sequence = canonical_order(stages, {str(a): k for k, a in enumerate(search.actions)})
+    fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(sequence, start=1)]
+    search.set_bound(None)
+    _, atoms, _ = search.solve(fixed, budget=min(search.remaining(), 0.5))
+    return atoms if atoms is not None and makespan_of(atoms) <= makespan_of(plan) else plan
+
+
 def _neighbourhoods(search: Search, best: list[clingo.Symbol], lower_bound: int) -> list[clingo.Symbol]:
     """Large-neighbourhood search over a plan built stage by stage: every unit outside a window
     of consecutive steps stays as it is, the window is re-planned (other units, order, hands)
@@ -153,9 +199,9 @@ def _neighbourhoods(search: Search, best: list[clingo.Symbol], lower_bound: int)
     revised a few at a time)."""
     horizon = search.horizon
     window = min(_WINDOW, horizon)
-    improved = True
-    while improved and search.remaining() > 0:
+    while search.remaining() > 0:
         improved = False
+        best = _in_time_order(search, best)
         for first in range(1, horizon - window + 2, max(1, window // 2)):
             span = makespan_of(best)
             if span <= lower_bound or search.remaining() <= 0:
@@ -167,6 +213,10 @@ def _neighbourhoods(search: Search, best: list[clingo.Symbol], lower_bound: int)
             _, atoms, _ = search.solve(fixed, budget=min(search.remaining(), 0.5))
             if atoms is not None and makespan_of(atoms) < span:
                 best, improved = atoms, True
+        if not improved:
+            if window >= horizon:
+                break
+            window = min(horizon, window * 3 // 2)  # a local optimum of these windows: wider ones
     return best
 
 
@@ -238,14 +288,14 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
         stages = _from_stages(library, facts, implied, instructions, options, explain, budget=max(budget, 0.0),
                               full=ground)
         units_proven, strategy = False, "stages"
-        key = {str(a): k for k, a in enumerate(search.actions)}
+        known = set(search.actions)
         # reading the plan back out of the full program takes time too: keep some for it
         left = options.time_limit - (time.monotonic() - started) - reserve
         improved = None
         # grounding the full program for a long plan costs more than the search can win back
         if (left > _IMPROVE_AFTER and len(stages.sequence) <= _IMPROVE_UP_TO
-                and all(str(a) in key for a in stages.sequence)):
-            improved = _improve_stages(library, facts, stages, key, options, left)
+                and all(a in known for a in stages.sequence)):
+            improved = _improve_stages(library, facts, stages, search.actions, options, left)
             if improved is not None:
                 searches.append(improved)
         def staged_solution() -> Solution:
@@ -283,6 +333,8 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
             best, best_span, best_horizon = atoms, makespan_of(atoms), search.horizon
             proven = best_span <= relaxed_bound
             continue
+        if search.restricted:
+            break  # none better of the stages' units: that says nothing of the others
         refuted_up_to = search.horizon  # no plan of <= horizon units beats best_span
         if work_bound(search.horizon + 1) >= best_span or search.horizon >= max_steps:
             proven = work_bound(search.horizon + 1) >= best_span
@@ -310,7 +362,7 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
         if atoms is not None and makespan_of(atoms) <= best_span and units(atoms) <= units(best):
             best = atoms
             best_horizon = search.horizon
-        fewest = fewest or status == "optimal"
+        fewest = fewest or (status == "optimal" and not search.restricted)
     optimal = proven and fewest
     if strategy == "stages+search" and not optimal and makespan_of(best) > stages.makespan:
         return staged_solution()  # the full search did not get back to the stages' schedule in time

@@ -25,6 +25,8 @@
 %   out_of_reach(H,X)              hand H cannot reach object X where the scene has it, or place X,
 %                                  and another hand can (kb.scene.out_of_reach)
 %   hint(A,T) (optional)           a known plan runs unit A at step T (a search heuristic only)
+%   excluded(A) (optional)         unit A is left out of the search (the driver's improvement of a
+%                                  known plan searches over that plan's units only)
 % Expects (from the unit library):
 %   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
 %   unfit(I,R,O) (optional)        object O of a class role R needs cannot fill it (the scene
@@ -220,7 +222,7 @@ least_sub_units(N) :- N = #count{ O : lm_must_move(O), not lm_moved_with(O) }.
 
 #program step(t).
 % guess: at most one unit a step; once a step is empty, so are all later ones
-{ occ(A,t) : action(A), not unreachable(A) } 1.
+{ occ(A,t) : action(A), not unreachable(A), not excluded(A) } 1.
 busy(t) :- occ(_,t).
 % a plan found before (hint/2, from the stage-by-stage construction) guides the search when the
 % solver runs with --heuristic=Domain
