@@ -37,6 +37,11 @@ def _unit_motion(cls: str, library) -> str:
     raise AssertionError(f"no unit for {cls}")
 
 
+_REALISED_AS = {"fry": {"stir_fry"}, "place": {"pour", "season"}}
+"""The motions a unit's instruction may be carried out as (realised_as/2 of fry.lp and place.lp:
+frying in a pan is stir-frying; a liquid put into a container is poured, a seasoning sprinkled)."""
+
+
 @pytest.fixture(scope="module", params=FILES)
 def planned(request):
     from reasoner.foon_plan import plan_foon
@@ -55,8 +60,8 @@ def test_main_units_are_the_foon_units(planned) -> None:
         unit = by_instruction[ins.index]
         # the FOON unit it came from has this motion label, and the plan runs the unit of its class
         assert lines[translation.unit_of[ins.index]].motion.label.rstrip("*").strip() == ins.verb
-        realised = "stir_fry" if _unit_motion(ins.motion, library) == "fry" else _unit_motion(ins.motion, library)
-        assert snake(unit.motion.motion) in (realised, snake(ins.motion))
+        own = _unit_motion(ins.motion, library)
+        assert snake(unit.motion.motion) in {own, snake(ins.motion), *_REALISED_AS.get(own, ())}
     # every FOON unit is an instruction or dropped with a reason
     covered = set(translation.unit_of) | {d.line for d in translation.dropped}
     assert covered == set(lines)

@@ -1,11 +1,28 @@
 % Main motion Place ("put the onion in the pan", "add the carrots to the pot"): a free hand takes
 % the object and puts it into the target container, which stands out of storage.
 % Roles: object, object2 ... (what is put in, one after the other), target.
+% What is poured or sprinkled is not picked up by itself: "add the oil to the pan" pours it from
+% its cup (pour.lp), "add salt to the tomato" shakes it from its shaker (season.lp) -- when every
+% ingredient the text names is a liquid, or a seasoning that is none -- unless the instruction says
+% how it is put there: a Place of FOON's (param foon; kb.foon has chosen it over a pour where the
+% source is no container: the mustard on a spoon) or of a variant of its own stays a Place.
 main_motion(place).
-default_needs(I,object,physical_object) :- instruction(I,place).
-default_needs(I,target,container) :- instruction(I,place).
-pre(I,free_hand) :- instruction(I,place).
-pre(I,loose(R)) :- instruction(I,place), ingredient_role(I,R).
-pre(I,accessible(target)) :- instruction(I,place).
-effect(I,on(R,target)) :- instruction(I,place), ingredient_role(I,R).
-duration(I,4*N) :- instruction(I,place), ingredient_count(I,N).
+placed_as_said(I) :- instruction(I,place), param(I,variant,_).
+placed_as_said(I) :- instruction(I,place), param(I,foon,_).
+solid_named(I) :- instruction(I,place), object_role(R), mention_isa(I,R,physical_object),
+                  not mention_isa(I,R,liquid).
+dry_named(I) :- instruction(I,place), object_role(R), mention_isa(I,R,physical_object),
+                not mention_isa(I,R,seasoning).
+dry_named(I) :- instruction(I,place), object_role(R), mention_isa(I,R,liquid).
+realised_as(I,pour) :- instruction(I,place), mention_isa(I,object,liquid), not solid_named(I),
+                       not placed_as_said(I).
+realised_as(I,season) :- instruction(I,place), mention_isa(I,object,seasoning), not dry_named(I),
+                         not placed_as_said(I).
+places(I) :- instruction(I,place), not realised_as(I,pour), not realised_as(I,season).
+default_needs(I,object,physical_object) :- places(I).
+default_needs(I,target,container) :- places(I).
+pre(I,free_hand) :- places(I).
+pre(I,loose(R)) :- places(I), ingredient_role(I,R).
+pre(I,accessible(target)) :- places(I).
+effect(I,on(R,target)) :- places(I), ingredient_role(I,R).
+duration(I,4*N) :- places(I), ingredient_count(I,N).

@@ -3,14 +3,17 @@
 % The target must stand out of storage (on the work space or the stove).
 % Roles: object, object2 ... (what is poured: "pour the mixture" pours all that was mixed), source
 % (the container they are in), target (where they go).
-% Inserted wherever a unit needs an ingredient in a container ("heat oil in a pan", seed 000, 4.2).
+% Inserted wherever a unit needs an ingredient in a container ("heat oil in a pan", seed 000, 4.2),
+% and what "add the oil to the pan" asks (place.lp: a liquid is poured, not picked up).
 main_motion(pour).
+pours(I) :- instruction(I,pour).
+pours(I) :- realised_as(I,pour).
 establishes(pour,on(object,target)).
-default_needs(I,object,physical_object) :- instruction(I,pour).
-default_needs(I,source,container) :- instruction(I,pour).
-default_needs(I,target,container) :- instruction(I,pour).
-pre(I,free_hand) :- instruction(I,pour).
-pre(I,on(R,source)) :- instruction(I,pour), ingredient_role(I,R).
-pre(I,accessible(target)) :- instruction(I,pour).
-effect(I,on(R,target)) :- instruction(I,pour), ingredient_role(I,R).
-duration(I,5) :- instruction(I,pour).
+default_needs(I,object,physical_object) :- pours(I).
+default_needs(I,source,container) :- pours(I).
+default_needs(I,target,container) :- pours(I).
+pre(I,free_hand) :- pours(I).
+pre(I,on(R,source)) :- pours(I), ingredient_role(I,R).
+pre(I,accessible(target)) :- pours(I).
+effect(I,on(R,target)) :- pours(I), ingredient_role(I,R).
+duration(I,5) :- pours(I).

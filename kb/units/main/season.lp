@@ -7,22 +7,24 @@
 % What is sprinkled need not be a seasoning ("sprinkle the cheese over the eggs").
 % Reads mention/3, mention_isa/3 and same_object/4 (what the text named or referred to in which role).
 main_motion(season).
+seasons(I) :- instruction(I,season).
+seasons(I) :- realised_as(I,season).  % "add salt to the tomato" (place.lp)
 % the object named (or referred to: "season it") is what gets seasoned when it is no seasoning and
 % the text names a seasoning beside it, or no target for it ("sprinkle cheese over the pan" sprinkles
 % the cheese)
-food_first(I) :- instruction(I,season), not mention_isa(I,object,seasoning), mention_isa(I,object2,seasoning).
-food_first(I) :- instruction(I,season), mention(I,object,_), not mention_isa(I,object,seasoning),
+food_first(I) :- seasons(I), not mention_isa(I,object,seasoning), mention_isa(I,object2,seasoning).
+food_first(I) :- seasons(I), mention(I,object,_), not mention_isa(I,object,seasoning),
                  not mention(I,target,_).
-food_first(I) :- instruction(I,season), same_object(I,object,_,_), not mention(I,target,_).
-seasoning_role(I,object) :- instruction(I,season), not food_first(I).
+food_first(I) :- seasons(I), same_object(I,object,_,_), not mention(I,target,_).
+seasoning_role(I,object) :- seasons(I), not food_first(I).
 seasoning_role(I,object2) :- food_first(I).
-seasoned_role(I,target) :- instruction(I,season), not food_first(I).
+seasoned_role(I,target) :- seasons(I), not food_first(I).
 seasoned_role(I,object) :- food_first(I).
 default_needs(I,R,seasoning) :- seasoning_role(I,R).
-default_needs(I,source,container) :- instruction(I,season).
+default_needs(I,source,container) :- seasons(I).
 default_needs(I,R,physical_object) :- seasoned_role(I,R).
-pre(I,free_hand) :- instruction(I,season).
+pre(I,free_hand) :- seasons(I).
 pre(I,on(R,source)) :- seasoning_role(I,R).
 pre(I,accessible(R)) :- seasoned_role(I,R).
 effect(I,state(R,seasoned)) :- seasoned_role(I,R).
-duration(I,3) :- instruction(I,season).
+duration(I,3) :- seasons(I).

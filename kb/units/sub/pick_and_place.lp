@@ -1,13 +1,15 @@
 % Sub-motion PickAndPlace (seed 000, Table 2, Fig. 6): a free hand picks an object up where it is
 % and puts it down at a place of the table or on/in a container.
 %   pick_and_place(O,X,H)   hand H moves object O to X (a place, or an object to put it on/in)
-% Defines: movable(O) -- foods, tools and containers are moved by hand, and so are seasonings that
-% stand loose on the table (a bunch of parsley); liquids, and what starts in a shaker or a jug, are poured.
+% Defines: movable(O) -- foods, tools and containers are moved by hand, and so is what stands loose
+% on the table: a seasoning (a bunch of parsley), or a liquid whose vessel the scene does not name
+% (FOON's water from the faucet).  A liquid in a container, and what starts in a shaker, are poured.
 % Generated only where some unit needs O at X (wanted/1 from the planning encoding).
-movable(O) :- isa(O,food).
+movable(O) :- isa(O,food), not isa(O,liquid).
 movable(O) :- isa(O,tool).
 movable(O) :- isa(O,container).
-movable(O) :- isa(O,seasoning), not isa(O,liquid), origin(O,P), place(P).
+movable(O) :- isa(O,seasoning), origin(O,P), place(P).
+movable(O) :- isa(O,liquid), origin(O,P), place(P).
 
 pp_target(O,X) :- wanted(at(O,X)), object(X), movable(O), O != X.
 pp_target(O,P) :- wanted(at_type(O,PT)), place_type(P,PT), movable(O).
