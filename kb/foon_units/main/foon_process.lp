@@ -1,14 +1,13 @@
 % FOON main motions that change a food (or a vessel) where it is, with a tool or the hand (seed 000,
-% 3.1: FOON's state-changing units): open (uncover, unwrap), cover (close, wrap), flip, grind, crack,
+% 3.1: FOON's state-changing units): open (uncover, unwrap), cover (close, wrap), flip, grind,
 % grate, squeeze, shape, roll, press, knead, mash, tear, pierce (poke), clean (wash, rinse, wipe),
-% divide (portion a dish with a knife).
+% divide (portion a dish with a knife).  Crack is the shipped library's (kb/units/main/crack.lp).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
 main_motion(cover).
 main_motion(flip).
 main_motion(grind).
-main_motion(crack).
 main_motion(grate).
 main_motion(squeeze).
 main_motion(shape).
@@ -24,7 +23,6 @@ foon_process_motion(open).
 foon_process_motion(cover).
 foon_process_motion(flip).
 foon_process_motion(grind).
-foon_process_motion(crack).
 foon_process_motion(grate).
 foon_process_motion(squeeze).
 foon_process_motion(shape).
