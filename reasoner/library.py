@@ -134,6 +134,23 @@ def _check_helpers(files: tuple[UnitFile, ...]) -> None:
             first.setdefault(name, (unit.path, line))
 
 
+def _check_motions(files: tuple[UnitFile, ...]) -> None:
+    """One unit per main motion: two files that give the same motion a unit both apply to its
+    instructions, and their durations and effects contradict each other (the plan then fails for
+    no reason the text shows).  A file of the same name as a shipped one replaces it instead."""
+    first: dict[str, str] = {}
+    for unit in files:
+        for motion in unit.motions:
+            if motion in first and first[motion] != unit.path:
+                line = next(k for k, text in enumerate(unit.text.splitlines(), start=1)
+                            if re.match(rf"\s*main_motion\(\s*{motion}\s*\)", text))
+                raise UnitLibraryError(
+                    f"{unit.path}:{line}: main motion '{motion}' already has a unit in {first[motion]}; "
+                    f"name the file {Path(first[motion]).name} to replace that unit, or give the motion "
+                    "one file")
+            first.setdefault(motion, unit.path)
+
+
 def _shipped() -> dict[str, tuple[str, str, str]]:
     units: dict[str, tuple[str, str, str]] = {}
     root = resources.files("kb") / "units"
@@ -166,5 +183,6 @@ def load_library(extra_dirs: tuple[str | Path, ...] | list[str | Path] = ()) -> 
         if not found:
             raise UnitLibraryError(f"{root}: no unit files (.lp) in it, nor in main/ or sub/")
     files = tuple(_read_unit(path, kind, text) for path, kind, text in units.values())
+    _check_motions(files)
     _check_helpers(files)
     return UnitLibrary(files)

@@ -143,6 +143,21 @@ def test_two_unit_files_may_not_share_a_helper_predicate(capsys, tmp_path: Path)
     assert f"{units / 'deep_fry.lp'}:3: 'fries_in' is defined here and in kb/units/main/stir_fry.lp:" in err
 
 
+def test_two_unit_files_may_not_give_one_motion_a_unit(capsys, tmp_path: Path) -> None:
+    """Both would apply to every cut, with durations that contradict: a file of the shipped one's
+    name replaces it, another file for the same motion is refused."""
+    units = tmp_path / "units" / "main"
+    units.mkdir(parents=True)
+    (units / "slice.lp").write_text(
+        "% Main motion Cut, slower.\n\nmain_motion(cut).\nduration(I,30) :- instruction(I,cut).\n")
+    code, _, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
+    assert code == 2 and "Traceback" not in err
+    assert f"{units / 'slice.lp'}:3: main motion 'cut' already has a unit in kb/units/main/cut.lp" in err
+    (units / "slice.lp").rename(units / "cut.lp")  # the shipped unit replaced: no clash
+    code, out, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
+    assert code == 0, err
+
+
 def test_scene_file_errors_name_the_key(capsys, tmp_path: Path) -> None:
     scene = tmp_path / "scene.yaml"
     scene.write_text(textwrap.dedent("""\

@@ -324,6 +324,20 @@ def test_boiling_in_water_boils_in_the_pot_with_the_water() -> None:
     assert after["pot"].place == "stove"
 
 
+@pytest.mark.parametrize(("text", "boiled"), [
+    ("Boil the egg.", "egg"),  # the water it boils in is poured into the pot first
+    ("Boil the potato in the pot.", "potato"),
+    ("Boil the water.", "water"),  # a liquid boils by itself
+])
+def test_what_boils_boils_in_water(text: str, boiled: str) -> None:
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [boil] = [u for u in plan.main_units if u.motion.motion == "Boil"]
+    after = _outputs(boil)
+    assert after["water"].place == after[boiled].place == "pot" and "boiled" in after[boiled].state
+    [pour] = [u for u in plan.units if u.motion.motion == "Pour"]
+    assert pour.objects[:2] == ("water", "water_jug") and pour.end <= boil.start
+
+
 def test_frying_in_the_oil_heated_before_fries_in_the_pan_it_was_poured_into() -> None:
     """"Heat the oil, then fry the onion in it": "it" is the oil, so the onion fries in the pan with
     the oil (the onion was put into the oil's cup on the stove)."""
@@ -375,3 +389,39 @@ def test_turning_off_a_stove_that_is_off_does_not_turn_it_on_first() -> None:
     assert order.index("TurnOn") < order.index("Heat") < order.index("TurnOff")
     [off] = [u for u in plan.main_units if u.motion.motion == "TurnOff"]
     assert "off" in _outputs(off)["stove_burner"].state
+
+
+@pytest.mark.parametrize(("text", "motion", "vessel"), [
+    ("Add the oil to the frying pan.", "Pour", "oil_cup"),  # a liquid is poured from its cup
+    ("Put the water in the pot.", "Pour", "water_jug"),
+    ("Add salt to the tomato.", "Season", "salt_shaker"),  # a seasoning is shaken from its shaker
+    ("Put the onion in the pot.", "Place", None),  # a solid food is picked up
+    ("Put the salt shaker in the bowl.", "Place", None),  # the shaker itself is no seasoning
+])
+def test_what_is_put_in_is_poured_sprinkled_or_placed_by_what_it_is(text: str, motion: str, vessel) -> None:
+    """"Add the oil to the pan" does not take the oil out of its cup by hand (place.lp: a liquid is
+    poured, a seasoning sprinkled)."""
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [main] = plan.main_units
+    assert main.motion.motion == motion
+    if vessel is not None:
+        assert vessel in main.objects
+    outputs = _outputs(main)
+    if motion == "Pour":
+        liquid = "oil" if "oil" in text else "water"
+        assert outputs[liquid].place == ("frying_pan" if liquid == "oil" else "pot")
+    elif motion == "Season":
+        assert "seasoned" in outputs["tomato"].state
+        assert all(node.place == "salt_shaker" for name, node in outputs.items() if name == "salt")
+
+
+@pytest.mark.parametrize(("text", "vessel"), [
+    ("Crack the egg into the frying pan.", "frying_pan"),
+    ("Crack the egg.", "bowl"),  # into a bowl when the text names no container
+])
+def test_a_cracked_egg_ends_in_the_vessel_cracked(text: str, vessel: str) -> None:
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=5))
+    [crack] = plan.main_units
+    egg = _outputs(crack)["egg"]
+    assert crack.motion.motion == "Crack"
+    assert egg.place == vessel and "cracked" in egg.state and "whole" not in egg.state
