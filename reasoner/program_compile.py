@@ -31,7 +31,6 @@ from collections import Counter
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from importlib import resources
-from itertools import chain
 from pathlib import Path
 from typing import Any
 
@@ -1083,6 +1082,30 @@ def _parsed_rules(rule_files: dict[str, Path], logger: Callable[[Any, str], None
     return _PARSED[key]
 
 
+_SHOWN_NAMES: dict[int, tuple[Sequence[Any], frozenset[str] | None]] = {}
+
+
+def _shown_names(statements: Sequence[Any]) -> frozenset[str] | None:
+    """The names of the predicates the rule program shows, when every shown atom is one of a
+    ``#show p/n`` with n > 0 (what :func:`_shown_rows` cuts at), else None; read once a program."""
+    from clingo.ast import ASTType
+
+    got = _SHOWN_NAMES.get(id(statements))
+    if got is not None and got[0] is statements:
+        return got[1]
+    names: set[str] | None = set()
+    for stmt in statements:
+        kind = stmt.ast_type
+        if kind == ASTType.ShowSignature and names is not None and stmt.arity > 0 and stmt.positive:
+            names.add(stmt.name)
+        elif kind in (ASTType.ShowSignature, ASTType.ShowTerm):
+            names = None
+    if len(_SHOWN_NAMES) > 32:
+        _SHOWN_NAMES.clear()
+    _SHOWN_NAMES[id(statements)] = (statements, None if names is None else frozenset(names))
+    return _SHOWN_NAMES[id(statements)][1]
+
+
 def _load_rules(ctl: Any, statements: Sequence[Any]) -> None:
     """Add the parsed engine and rule files to a control."""
     from clingo import ast
@@ -1169,90 +1192,96 @@ def _split_masked(body: str) -> list[str]:
     return args
 
 
-_NEST3 = r"\([^()\n]*\)"
-_NEST2 = rf"\([^()\n]*(?:{_NEST3}[^()\n]*)*\)"
-_NEST1 = rf"\([^()\n]*(?:{_NEST2}[^()\n]*)*\)"
-_MASKED_ARG = rf"([^(),\n]*(?:{_NEST1}[^(),\n]*)*)"  # an argument without quotes, nested up to 3 deep
-_ROWS: dict[int, re.Pattern[str]] = {}
-# a shown atom of the printed tuple (quoted strings masked): its name and arguments, and the comma after it
-_ATOM = re.compile(rf"([A-Za-z_]\w*)\(([^()\n]*(?:{_NEST1}[^()\n]*)*)\)(?:,|$)")
-
-
 def _split_bodies(bodies: list[str]) -> list[list[str]]:
-    """:func:`_split_masked` of each body: of all at once (one regular expression over the lines)
-    when they have the same number of arguments, nested at most 3 deep."""
+    """:func:`_split_masked` of each body: split at every comma, and split again with the nesting
+    counted where a body has more pieces than the first body has arguments (a nested term with a
+    comma, such as ``safe_arm(p3,right)``; rare)."""
     n = len(_split_masked(bodies[0]))
-    if n > 1 and any("(" in b for b in bodies):
-        pattern = _ROWS.get(n)
-        if pattern is None:
-            pattern = _ROWS[n] = re.compile("^" + ",".join([_MASKED_ARG] * n) + "$", re.M)
-        rows = pattern.findall("\n".join(bodies))
-        if len(rows) == len(bodies):
-            return [list(r) for r in rows]
-    elif n == 1 and all("," not in b for b in bodies):
-        return [[b] for b in bodies]
-    elif n > 1:
-        rows = [b.split(",") for b in bodies]
-        if all(len(r) == n for r in rows):
-            return rows
-    return [_split_masked(b) for b in bodies]
+    rows = [b.split(",") for b in bodies]
+    for k, row in enumerate(rows):
+        if len(row) != n:
+            rows[k] = _split_masked(bodies[k])
+    return rows
 
 
-def _shown_rows(symbols: Sequence[Any]) -> dict[str, list[list[str]]]:
+_BOUNDARIES: dict[frozenset[str], re.Pattern[str]] = {}
+
+
+def _boundary(names: frozenset[str]) -> re.Pattern[str]:
+    """Where one printed atom of the shown tuple ends and the next begins: ``),`` before one of ``names``
+    and its parenthesis."""
+    got = _BOUNDARIES.get(names)
+    if got is None:
+        if len(_BOUNDARIES) > 32:
+            _BOUNDARIES.clear()
+        alternatives = "|".join(sorted(map(re.escape, names), key=lambda n: (-len(n), n)))
+        got = _BOUNDARIES[names] = re.compile(rf"\),(?=(?:{alternatives})\()")
+    return got
+
+
+def _shown_rows(symbols: Sequence[Any], names: frozenset[str] | None = None) -> dict[str, list[list[str]]]:
     """The shown atoms' printed arguments by predicate name, each predicate's rows sorted.
 
-    The atoms are printed at once, as one tuple (one call into clingo instead of one per atom), and
-    cut into atoms by a regular expression (the quoted strings masked first); the cut is checked
-    (the atoms found cover the text, as many as there are symbols), else each atom is printed on
-    its own.  The arguments are those :func:`_term_args` gives.
+    The atoms are printed at once, as one tuple (one call into clingo instead of one per atom), the
+    quoted strings masked where one holds a comma, a parenthesis or an escaped quote, and the text
+    cut before every ``name(`` of a shown predicate that follows ``),``.  ``names``: the names of
+    every shown atom, each with arguments (the program's ``#show p/n`` with n > 0); default: read
+    from the symbols.  Every atom boundary is such a cut, so the cut is right when it gives as many
+    atoms as there are symbols (a nested term named like a shown predicate cuts one more); else
+    each atom is printed on its own.  The arguments are those :func:`_term_args` gives.
     """
     import clingo
 
     by: dict[str, list[list[str]]] = {}
     if not symbols:
         return by
-    text = str(clingo.Function("", symbols if isinstance(symbols, list) else list(symbols)))[1:-1]
-    if len(symbols) == 1:
-        text = text.removesuffix(",")
+    if names is None:
+        named = {s.name for s in symbols if s.type == clingo.SymbolType.Function and s.name and s.positive
+                 and s.arguments}
+        names = frozenset(named) if all(s.type == clingo.SymbolType.Function and s.name in named
+                                        and s.positive and s.arguments for s in symbols) else frozenset()
+    pieces: list[str] = []
     strings: list[str] = []
-    if '"' in text and 2 * len(_PLAIN.findall(text)) != text.count('"'):  # a string with , ( ) or \\"
-        strings = _QUOTED.findall(text)
-        text = _QUOTED.sub('"', text)
-    found = _ATOM.findall(text)
-    # the atoms cover the text (no character skipped): as many as there are symbols, each whole
-    if len(found) != len(symbols) or sum(map(len, chain.from_iterable(found))) + 3 * len(found) - 1 != len(text):
-        for sym in symbols:  # not cut cleanly (an atom without arguments, deep nesting): one at a time
+    if names:
+        text = str(clingo.Function("", symbols if isinstance(symbols, list) else list(symbols)))[1:-1]
+        if len(symbols) == 1:
+            text = text.removesuffix(",")
+        if '"' in text and 2 * len(_PLAIN.findall(text)) != text.count('"'):  # a string with , ( ) or \\"
+            strings = _QUOTED.findall(text)
+            text = _QUOTED.sub('"', text)
+        pieces = _boundary(names).split(text)
+    if len(pieces) != len(symbols) or not pieces[-1].endswith(")"):
+        for sym in symbols:  # not cut cleanly (an atom without arguments, a nested shown name): one at a time
             name, args = _term_args(str(sym))
             by.setdefault(name, []).append(args)
     else:
+        pieces[-1] = pieces[-1][:-1]
         bodies: dict[str, list[str]] = {}
         firsts: dict[str, list[int]] = {}
         k = 0
-        for name, body in found:
-            if strings and '"' in body:
-                first = k
-                k += body.count('"')
-            else:
-                first = -1
+        for piece in pieces:
+            name, _, body = piece.partition("(")
             got = bodies.get(name)
             if got is None:
-                bodies[name] = [body]
-                firsts[name] = [first]
-            else:
-                got.append(body)
-                firsts[name].append(first)
+                got = bodies[name] = []
+                firsts[name] = []
+            got.append(body)
+            if strings:
+                firsts[name].append(k if '"' in body else -1)
+                k += body.count('"')
         for name, items in bodies.items():
             rows = _split_bodies(items)
-            for args, k in zip(rows, firsts[name], strict=True):
-                if k >= 0:  # put the quoted strings back
-                    for j, a in enumerate(args):
-                        if '"' in a:
-                            parts = a.split('"')
-                            a = parts[0]
-                            for rest in parts[1:]:
-                                a += strings[k] + rest
-                                k += 1
-                            args[j] = a
+            if strings:  # put the quoted strings back
+                for args, k in zip(rows, firsts[name], strict=True):
+                    if k >= 0:
+                        for j, a in enumerate(args):
+                            if '"' in a:
+                                parts = a.split('"')
+                                a = parts[0]
+                                for rest in parts[1:]:
+                                    a += strings[k] + rest
+                                    k += 1
+                                args[j] = a
             by[name] = rows
     for rows in by.values():
         rows.sort()
@@ -1321,7 +1350,7 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
         shown = models[0] if models else []
     t5 = time.perf_counter()
     phases["rules_solve"] = t5 - t4
-    by = _shown_rows(shown)
+    by = _shown_rows(shown, _shown_names(statements))
     t6 = time.perf_counter()
     phases["rules_read"] = t6 - t5
     del ctl  # the ground program is not needed any more: free it here, timed

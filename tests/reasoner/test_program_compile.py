@@ -230,6 +230,8 @@ def test_shown_atoms_read_at_once_match_the_atom_by_atom_reading():
         "insert(r, open_hand(p12), before, p10, 20). insert(r, safe_arm(p3, \"franka\"), before, p3, 30). "
         "mobile. new_kind(handler(p1), handler).",
         'insert(r, handler(p1), under, p1, 1).',
+        # a nested term named like a shown predicate: one cut too many, read one at a time
+        'new_guard(handler(new_kind(p1)), new_kind(p1)). new_kind(p1, say). insert(r, insert(p2), before, p2, 1).',
     ]
     for text in programs:
         ctl = clingo.Control(["--warn=none"])
@@ -242,6 +244,8 @@ def test_shown_atoms_read_at_once_match_the_atom_by_atom_reading():
             name, args = _term_args(str(sym))
             expected.setdefault(name, []).append(args)
         assert _shown_rows(symbols) == {k: sorted(v) for k, v in expected.items()}, text
+        if "mobile" not in text:  # the names the rule program shows (#show p/n, n > 0), as apply_rules passes them
+            assert _shown_rows(symbols, frozenset(expected)) == {k: sorted(v) for k, v in expected.items()}, text
     assert _shown_rows([]) == {}
 
 
