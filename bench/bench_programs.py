@@ -48,7 +48,7 @@ PHASES = (
     ("rules_ground", "IV.C clingo grounds (the answer set; no solver)"),
     ("rules_solve", "IV.C clingo solve (if grounding cannot decide)"),
     ("rules_read", "IV.C shown atoms read (printed at once, split)"),
-    ("rules_free", "IV.C control freed"),
+    ("rules_free", "IV.C control handed to the reaper (freed on the other core)"),
     ("rules_assemble", "IV.C insertions/removals made in the tree"),
     ("rules", "IV.C in all (the rules_ rows, checks, report)"),
     ("parallelisation", "IV.D parallelisation"),

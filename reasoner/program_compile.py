@@ -46,6 +46,7 @@ from kb.program import (
     operator_tree,
 )
 from kb.targets import Manipulator, MappingEntry, Target, load_target
+from reasoner.search import free_on_reaper
 
 __all__ = [
     "CompileError",
@@ -1353,7 +1354,8 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     by = _shown_rows(shown, _shown_names(statements))
     t6 = time.perf_counter()
     phases["rules_read"] = t6 - t5
-    del ctl  # the ground program is not needed any more: free it here, timed
+    free_on_reaper(ctl)  # the ground program is not needed any more: freed on the other core meanwhile
+    del ctl
     phases["rules_free"] = time.perf_counter() - t6
     classes = {a[0]: a[1] for a in by.get("rule", [])}
     deps = tuple(sorted((a[0], a[1]) for a in by.get("depends_on", [])))

@@ -26,7 +26,8 @@ from clingodl import ClingoDLTheory
 from reasoner.library import UnitLibrary, head_name
 from reasoner.liveness import Reach, defined_names, fact_names
 
-__all__ = ["GroundAtoms", "Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied"]
+__all__ = ["GroundAtoms", "Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied",
+           "free_on_reaper"]
 
 
 @functools.cache
@@ -242,6 +243,12 @@ class _Reaper:
 
 
 _REAPER = _Reaper()
+
+
+def free_on_reaper(*held: object) -> None:
+    """Drop the last references to ``held`` (a Control, ...) on the reaper's thread, so that clingo frees
+    the ground program on the other core while the caller goes on (:class:`_Reaper`)."""
+    _REAPER.free(*held)
 
 
 class Search:
