@@ -672,13 +672,25 @@ _PARAM_KEY = re.compile(r"\bt?param\(\s*[A-Z_][A-Za-z0-9_]*\s*,\s*([a-z][A-Za-z0
 
 
 def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> str:
-    """The preliminary program as facts; ``param/3`` only for ``keys``.
+    """The preliminary program as facts (program text); ``param/3`` only for ``keys``.
 
     One compact fact a node (``i/4`` for an inner node, ``l/4`` for a leaf, of a leaf type ``lt/6``
     written once with each component it uses), from which ``reasoner/encoding/tree_rules.lp`` derives the
     facts it lists (node, parent, kind, leaf, ...):
     clingo parses a fifth of the text (seed 002, VI.A: the mapping time).
     """
+    text, node_facts = _split_facts(root, target, keys)
+    return "\n".join([text, *(f"{fact}." for facts in node_facts.values() for fact in facts)])
+
+
+# the node facts :func:`_split_facts` hands over as terms, with their arities
+_NODE_FACTS = {"i": 4, "l": 4, "iu": 2, "has_pre": 1, "param": 3}
+
+
+def _split_facts(root: _Node, target: Target, keys: frozenset[str] | None = None
+                 ) -> tuple[str, dict[str, list[str]]]:
+    """:func:`_facts` in two parts: the program text of the root, the leaf types and the target, and
+    the facts about each node (``_NODE_FACTS``) by predicate, each without its period."""
     quoted: dict[str, str] = {}
     kinds: dict[str, str] = {}
     types: dict[tuple[Any, ...], str] = {}  # leaf types (lt/6): kind, command, manipulator, length, components
@@ -693,6 +705,8 @@ def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> s
     mo_root = root.seats[0][0]
     out: list[str] = [f"root({root.id}).node({root.id}).inner({root.id}).mo_root({mo_root.id})."]
     add = out.append
+    node_facts: dict[str, list[str]] = {name: [] for name in _NODE_FACTS}
+    inner, leaf, inner_uses, has_pre, param = (node_facts[name].append for name in _NODE_FACTS)
     stack = [root]
     pop, push = stack.pop, stack.append
     while stack:
@@ -716,17 +730,17 @@ def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> s
                         head = f"lt({t},{kind},{command},{q(c.manipulator) if c.manipulator else '0'},{mm},"
                         for r in c.resources or ("",):
                             add(f"{head}{q(r) if r else '0'}).")
-                    add(f"l({i},{pid},{t},{mo}).")
+                    leaf(f"l({i},{pid},{t},{mo})")
                 else:
-                    add(f"i({i},{pid},{kind},{mo}).")
+                    inner(f"i({i},{pid},{kind},{mo})")
                     for r in c.resources:
-                        add(f"iu({i},{q(r)}).")
+                        inner_uses(f"iu({i},{q(r)})")
                 if c.pre.conditions:
-                    add(f"has_pre({i}).")
+                    has_pre(f"has_pre({i})")
                 if c.params:
                     for k, v in c.params.items():
                         if (keys is None or k in keys) and ident(k):
-                            add(f"param({i},{k},{q(v)}).")
+                            param(f"param({i},{k},{q(v)})")
     for m in target.manipulators.values():
         add(f"manipulator({q(m.name)},{q(m.arm)},{q(m.hand)}).")
     for r in sorted(target.exclusive):
@@ -739,7 +753,32 @@ def _facts(root: _Node, target: Target, keys: frozenset[str] | None = None) -> s
             add(f"setting({key},{_term(v)}).")
     if target.mobile:
         add("mobile.")
-    return "\n".join(out)
+    return "\n".join(out), node_facts
+
+
+class _NodeFacts:
+    """The context of the rule engine's ground call: ``@node_facts(l)`` gives the ``l/4`` facts as clingo
+    symbols, each predicate's read as one term (``clingo.parse_term``), which is several times faster
+    than clingo parsing them as facts (seed 002, VI.A: the mapping time); :func:`_handover` writes the
+    rules that take them."""
+
+    def __init__(self, node_facts: dict[str, list[str]]) -> None:
+        import clingo
+
+        self.symbols = {name: clingo.parse_term(f"({','.join(facts)},)").arguments
+                        for name, facts in node_facts.items() if facts}
+
+    def node_facts(self, name: Any) -> list[Any]:
+        return self.symbols[name.name]
+
+
+def _handover(facts: _NodeFacts) -> str:
+    """The rules that make the handed-over terms facts: ``l(X1,X2,X3,X4) :- l(X1,X2,X3,X4) = @node_facts(l).``"""
+    rules = []
+    for name in facts.symbols:
+        args = ",".join(f"X{k}" for k in range(1, _NODE_FACTS[name] + 1))
+        rules.append(f"{name}({args}) :- {name}({args}) = @node_facts({name}).")
+    return "\n".join(rules)
 
 
 _LOCATION = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$", re.S)
@@ -1305,7 +1344,8 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
     (:func:`_engine_prune`), anonymous variables are not projected
     (:func:`_without_projection`), and when grounding alone decides the answer set
     (:func:`_decided_by_grounding`) the shown atoms are taken from the ground program by an observer
-    that replaces the solver; they are read all at once (:func:`_shown_rows`).
+    that replaces the solver; they are read all at once (:func:`_shown_rows`).  The facts about the
+    nodes reach clingo as terms, not as text to parse (:class:`_NodeFacts`).
     """
     import clingo
 
@@ -1326,19 +1366,21 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
         _load_rules(ctl, statements)
         t1 = time.perf_counter()
         phases["rules_load"] = t1 - t0
-        facts = _facts(root, target, keys)
+        text, node_facts = _split_facts(root, target, keys)
         t2 = time.perf_counter()
         phases["rules_facts"] = t2 - t1
-        ctl.add("base", [], facts)
+        facts = _NodeFacts(node_facts)
+        handover = _handover(facts)
+        ctl.add("base", [], f"{text}\n{handover}")
         t3 = time.perf_counter()
         phases["rules_parse"] = t3 - t2
-        ctl.ground([("base", [])])
+        ctl.ground([("base", [])], context=facts)
         if observer is not None and observer.undecided:  # a shown atom is not a fact: solve after all
             observer = None
             ctl = clingo.Control(["--warn=none"], logger=logger, message_limit=20)
             _load_rules(ctl, statements)
-            ctl.add("base", [], facts)
-            ctl.ground([("base", [])])
+            ctl.add("base", [], f"{text}\n{handover}")
+            ctl.ground([("base", [])], context=facts)
     except RuntimeError as exc:
         raise RuleError(_clingo_message(messages, exc)) from None
     t4 = time.perf_counter()

@@ -45,7 +45,8 @@
 %   beside_ingress(W), inside_ingress(W): the insert positions W in the ingress's seat / in the ingress.
 
 % --- the preliminary program from its compact facts ---------------------------------------------
-% reasoner/program_compile.py writes one fact a node (clingo parses a fifth of the text):
+% reasoner/program_compile.py writes one fact a node (i/4, l/4, iu/2, has_pre/1 and param/3 are handed
+% over as clingo terms, not parsed as text: see _NodeFacts):
 %   i(N, P, K, O)               inner node N, a candidate of a seat of P, of kind K (0: none); O is 1
 %                               when N was mapped from the macro operator, else 0
 %   l(N, P, T, O)               leaf N under P, of leaf type T, O as for i/4

@@ -302,10 +302,13 @@ def test_engine_rules_nothing_reads_are_left_out_and_the_shown_atoms_stay():
     from reasoner.program_compile import (
         _engine_path,
         _facts,
+        _handover,
         _load_rules,
         _map_structure,
+        _NodeFacts,
         _parsed_rules,
         _shown_rows,
+        _split_facts,
         map_elementary,
     )
 
@@ -340,6 +343,15 @@ def test_engine_rules_nothing_reads_are_left_out_and_the_shown_atoms_stay():
             with ctl.solve(yield_=True) as handle:
                 shown.append(_shown_rows(next(iter(handle)).symbols(shown=True)))
         assert shown[0] == shown[1] and len(shown[0]["insert"]) > 20
+        # the node facts handed over as terms (@node_facts) ground to the same answer set as their text
+        text, node_facts = _split_facts(root, target, keys)
+        handed = _NodeFacts(node_facts)
+        ctl = clingo.Control(["--warn=none"])
+        _load_rules(ctl, statements)
+        ctl.add("base", [], f"{text}\n{_handover(handed)}")
+        ctl.ground([("base", [])], context=handed)
+        with ctl.solve(yield_=True) as handle:
+            assert _shown_rows(next(iter(handle)).symbols(shown=True)) == shown[0]
 
 
 def test_a_removed_node_is_not_in_the_tree_other_rules_match(tmp_path):
