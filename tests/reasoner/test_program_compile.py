@@ -230,6 +230,8 @@ def test_shown_atoms_read_at_once_match_the_atom_by_atom_reading():
         "insert(r, open_hand(p12), before, p10, 20). insert(r, safe_arm(p3, \"franka\"), before, p3, 30). "
         "mobile. new_kind(handler(p1), handler).",
         'insert(r, handler(p1), under, p1, 1).',
+        # a nested term named like a shown predicate: one cut too many, read one at a time
+        'new_guard(handler(new_kind(p1)), new_kind(p1)). new_kind(p1, say). insert(r, insert(p2), before, p2, 1).',
     ]
     for text in programs:
         ctl = clingo.Control(["--warn=none"])
@@ -242,6 +244,8 @@ def test_shown_atoms_read_at_once_match_the_atom_by_atom_reading():
             name, args = _term_args(str(sym))
             expected.setdefault(name, []).append(args)
         assert _shown_rows(symbols) == {k: sorted(v) for k, v in expected.items()}, text
+        if "mobile" not in text:  # the names the rule program shows (#show p/n, n > 0), as apply_rules passes them
+            assert _shown_rows(symbols, frozenset(expected)) == {k: sorted(v) for k, v in expected.items()}, text
     assert _shown_rows([]) == {}
 
 
@@ -298,10 +302,13 @@ def test_engine_rules_nothing_reads_are_left_out_and_the_shown_atoms_stay():
     from reasoner.program_compile import (
         _engine_path,
         _facts,
+        _handover,
         _load_rules,
         _map_structure,
+        _NodeFacts,
         _parsed_rules,
         _shown_rows,
+        _split_facts,
         map_elementary,
     )
 
@@ -336,6 +343,15 @@ def test_engine_rules_nothing_reads_are_left_out_and_the_shown_atoms_stay():
             with ctl.solve(yield_=True) as handle:
                 shown.append(_shown_rows(next(iter(handle)).symbols(shown=True)))
         assert shown[0] == shown[1] and len(shown[0]["insert"]) > 20
+        # the node facts handed over as terms (@node_facts) ground to the same answer set as their text
+        text, node_facts = _split_facts(root, target, keys)
+        handed = _NodeFacts(node_facts)
+        ctl = clingo.Control(["--warn=none"])
+        _load_rules(ctl, statements)
+        ctl.add("base", [], f"{text}\n{_handover(handed)}")
+        ctl.ground([("base", [])], context=handed)
+        with ctl.solve(yield_=True) as handle:
+            assert _shown_rows(next(iter(handle)).symbols(shown=True)) == shown[0]
 
 
 def test_a_removed_node_is_not_in_the_tree_other_rules_match(tmp_path):
