@@ -185,6 +185,8 @@ def _in_time_order(search: Search, plan: list[clingo.Symbol]) -> list[clingo.Sym
     stages = Stages([steps[t - 1] for t in ordered], [used.get(t, frozenset()) for t in ordered], 0, [])
     sequence = canonical_order(stages, {str(a): k for k, a in enumerate(search.actions)})
     fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(sequence, start=1)]
+    fixed += [(clingo.Function("busy", [clingo.Number(t)]), False)  # a window may have left the last empty
+              for t in range(len(sequence) + 1, search.horizon + 1)]
     search.set_bound(None)
     _, atoms, _ = search.solve(fixed, budget=min(search.remaining(), 0.5))
     return atoms if atoms is not None and makespan_of(atoms) <= makespan_of(plan) else plan
@@ -292,7 +294,7 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
         # reading the plan back out of the full program takes time too: keep some for it
         left = options.time_limit - (time.monotonic() - started) - reserve
         improved = None
-        # grounding the full program for a long plan costs more than the search can win back
+        # a very long plan grounds, even over its own units, in more time than the search can win back
         if (left > _IMPROVE_AFTER and len(stages.sequence) <= _IMPROVE_UP_TO
                 and all(a in known for a in stages.sequence)):
             improved = _improve_stages(library, facts, stages, search.actions, options, left)

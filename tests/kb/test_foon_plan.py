@@ -398,6 +398,19 @@ def test_food_put_on_another_food_and_poured_from_a_spoon() -> None:
     assert _final(plan)["pizza_sauce"].place == "pizza_pan"
 
 
+def test_foon_cracks_an_egg_where_it_is_when_it_names_no_container() -> None:
+    """FOON's crack with no container (ACT-0010's brownie: a pour follows) is FOON's unit, which
+    replaces the shipped one (that cracks into a bowl, and the scene's one bowl is full)."""
+    _, translation, plan = _plan(_foon(
+        """O egg | uncracked
+        M crack
+        O egg | cracked"""))
+    [crack] = translation.instructions
+    assert crack.motion == "Crack" and crack.target is None
+    assert [u.motion.motion for u in plan.main_units] == ["Crack"]
+    assert "cracked" in _final(plan)["egg"].state
+
+
 def test_shaking_a_spice_out_of_its_shaker_pours_it() -> None:
     """FOON's shake moves the paprika out of its shaker into the mortar: a transfer (Pour), not a
     mix in place (the ontology's Shake is a kind of Mix)."""

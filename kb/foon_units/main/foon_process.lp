@@ -1,7 +1,8 @@
 % FOON main motions that change a food (or a vessel) where it is, with a tool or the hand (seed 000,
-% 3.1: FOON's state-changing units): open (uncover, unwrap), cover (close, wrap), flip, grind,
+% 3.1: FOON's state-changing units): open (uncover, unwrap), cover (close, wrap), flip, grind, crack,
 % grate, squeeze, shape, roll, press, knead, mash, tear, pierce (poke), clean (wash, rinse, wipe),
-% divide (portion a dish with a knife).  Crack is the shipped library's (kb/units/main/crack.lp).
+% divide (portion a dish with a knife).  Crack's main_motion/1 is in crack.lp, which replaces the shipped
+% library's crack.lp for FOON graphs (FOON cracks the egg where it is, or into the target it names).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
@@ -23,6 +24,7 @@ foon_process_motion(open).
 foon_process_motion(cover).
 foon_process_motion(flip).
 foon_process_motion(grind).
+foon_process_motion(crack).
 foon_process_motion(grate).
 foon_process_motion(squeeze).
 foon_process_motion(shape).
