@@ -10,7 +10,8 @@ clingo ``Control`` with the clingo-dl theory (:class:`reasoner.search.Search`):
    units, when every shorter horizon was refuted); long recipes are built stage by stage
    instead (:mod:`reasoner.staged`, Fig. 9's loop over the main motions) and improved by a
    search over the stages' own units (either hand, any order; the rest of the program is left
-   out, so a long plan grounds in a fraction of the time), window by window.
+   out, so a long plan grounds in a fraction of the time): units moved one at a time, earlier or
+   to the other hand (:mod:`reasoner.reorder`), then window by window.
 3. makespan: a bound ``makespan <= b`` is tightened until unsatisfiable; more steps are added
    while extra units could still pay off, so the optimum is proven over every plan -- or at
    once, when the makespan meets the lower bound.
@@ -28,6 +29,7 @@ import clingo
 from kb.model import PlanningError
 from reasoner.bounds import Landmarks, resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
+from reasoner.reorder import improve_by_moves
 from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
@@ -117,6 +119,11 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
 
 
 
+def _hands(facts: list[str]) -> frozenset[clingo.Symbol]:
+    """The robot's hands (hand/1 of the facts)."""
+    return frozenset(clingo.parse_term(f.rstrip(". ")).arguments[0] for f in facts if f.startswith("hand("))
+
+
 def _shape(action: clingo.Symbol, hands: frozenset[clingo.Symbol]) -> tuple:
     """A unit with its hands left open: ``pick_and_place(tomato,cutting_board,_)``.  The units
     of one shape do the same thing to the same objects, with either hand."""
@@ -145,7 +152,7 @@ def _improve_stages(library: UnitLibrary, facts: list[str], stages, actions: lis
     shorter plan proves nothing of the whole problem."""
     from reasoner.staged import canonical_order
 
-    hands = frozenset(clingo.parse_term(f.rstrip(". ")).arguments[0] for f in facts if f.startswith("hand("))
+    hands = _hands(facts)
     left_out = [f"excluded({a})." for a in _neighbourhood_of(stages, actions, hands)]
     # the search's keys order its units as the whole program's do (both sort them by name)
     sequence = canonical_order(stages, {str(a): k for k, a in enumerate(actions)})
@@ -311,7 +318,9 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
 
         if improved is None:
             return staged_solution()
-        search, best = improved, _neighbourhoods(improved, improved.incumbent, relaxed_bound)
+        pair = tuple(sorted(_hands(facts), key=str))
+        best = improve_by_moves(improved, improved.incumbent, relaxed_bound, pair if len(pair) == 2 else None)
+        search, best = improved, _neighbourhoods(improved, best, relaxed_bound)
         strategy = "stages+search"
     else:
         search.settle("done")
