@@ -92,15 +92,14 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
     makespan and the search has time; the plan is returned as the search's model of it."""
     known = set(search.actions)
     key = {str(a): k for k, a in enumerate(search.actions)}
+    hand_names = {str(h) for h in hands} if hands else set()
     span = makespan_of(plan)
     while span > lower_bound and search.remaining() > 0:
-        steps, times = schedule(plan)
+        order, times = schedule(plan)
         used_at = used_by_step(plan)
-        order = [steps[k] for k in range(len(steps))]
-        seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), steps, strict=True)}
-        used = {a: used_at.get(t, frozenset()) for t, a in zip(sorted(times), steps, strict=True)}
+        seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), order, strict=True)}
+        used = {a: used_at.get(t, frozenset()) for t, a in zip(sorted(times), order, strict=True)}
         candidates: list[tuple[int, list[clingo.Symbol]]] = []
-        hand_names = {str(h) for h in hands} if hands else set()
         for p, unit in enumerate(order):
             rest = order[:p] + order[p + 1:]
             objects = used[unit] - hand_names
@@ -117,10 +116,8 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
                     candidates.append((estimate, moved))
             other = _other_hand(unit, hands) if hands else None
             if other is not None and other in known and other not in used:
-                hand, new_hand = (set(str(h) for h in unit.arguments if h in hands),
-                                  set(str(h) for h in other.arguments if h in hands))
                 seconds[other] = seconds[unit]
-                used[other] = frozenset((used[unit] - hand) | new_hand)
+                used[other] = frozenset((used[unit] - hand_names) | {str(h) for h in other.arguments if h in hands})
                 swapped = order[:p] + [other] + order[p + 1:]
                 estimate = _estimate([(seconds[a], used[a]) for a in swapped])
                 if estimate < span:
