@@ -16,27 +16,18 @@ from collections.abc import Sequence
 
 import clingo
 
-from reasoner.search import Search, makespan_of, schedule, used_by_step
+from reasoner.search import Search, earliest_times, makespan_of, schedule, used_by_step
 from reasoner.staged import Stages, canonical_order
 
-__all__ = ["improve_by_moves"]
+__all__ = ["improve_by_moves", "plan_in_order"]
 
 _CHECKED_PER_ROUND = 12
 """Candidates (best estimate first) the planning program checks before a round gives up."""
 
 
 def _estimate(sequence: Sequence[tuple[int, frozenset[str]]]) -> int:
-    """The makespan of units run in this order, each as soon as what it touches is free (the
-    schedule of :func:`reasoner.search.schedule`, from each unit's seconds and resources)."""
-    free: dict[str, int] = {}
-    end = 0
-    for seconds, used in sequence:
-        start = max((free.get(r, 0) for r in used), default=0)
-        finish = start + seconds
-        for r in used:
-            free[r] = finish
-        end = max(end, finish)
-    return end
+    """The makespan of units run in this order, given as (seconds, what each touches)."""
+    return max((end for _, end in earliest_times(sequence)), default=0)
 
 
 _NEEDS_FREE_HAND = frozenset({"pick_and_place", "grasp"})
@@ -71,11 +62,13 @@ def _other_hand(action: clingo.Symbol, hands: tuple[clingo.Symbol, clingo.Symbol
     return clingo.Function(action.name, [swap.get(x, x) for x in action.arguments])
 
 
-def _checked(search: Search, order: list[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]],
-             key: dict[str, int], budget: float) -> list[clingo.Symbol] | None:
-    """The plan with its units in this order, if the planning program accepts it (put in the order
-    the symmetry breaking of timing.lp wants first)."""
-    steps = canonical_order(Stages(order, [used[a] for a in order], 0, []), key)
+def plan_in_order(search: Search, order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]],
+                  budget: float) -> list[clingo.Symbol] | None:
+    """The plan of these units in this order (put in the order the symmetry breaking of timing.lp
+    wants first, with what each touches in ``used``), if the planning program accepts it; the
+    search's steps after the last unit stay empty."""
+    key = {str(a): k for k, a in enumerate(search.actions)}
+    steps = canonical_order(Stages(list(order), [used[a] for a in order], 0, []), key)
     fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(steps, start=1)]
     atoms = search.ctl.symbolic_atoms
     if any(atoms[occ] is None for occ, _ in fixed):  # a unit the search left out, or none at that step
@@ -91,7 +84,6 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
     """Move one unit at a time, earlier in the plan or to the other hand, while a move shortens the
     makespan and the search has time; the plan is returned as the search's model of it."""
     known = set(search.actions)
-    key = {str(a): k for k, a in enumerate(search.actions)}
     hand_names = {str(h) for h in hands} if hands else set()
     span = makespan_of(plan)
     while span > lower_bound and search.remaining() > 0:
@@ -127,7 +119,7 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
         for _, moved in candidates[:_CHECKED_PER_ROUND]:
             if search.remaining() <= 0:
                 break
-            atoms = _checked(search, moved, used, key, min(search.remaining(), 0.3))
+            atoms = plan_in_order(search, moved, used, min(search.remaining(), 0.3))
             if atoms is not None and makespan_of(atoms) < span:
                 better = atoms
                 break

@@ -16,7 +16,7 @@ import queue
 import re
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from importlib import resources
 
 import clingo
@@ -26,8 +26,8 @@ from clingodl import ClingoDLTheory
 from reasoner.library import UnitLibrary, head_name
 from reasoner.liveness import Reach, defined_names, fact_names
 
-__all__ = ["GroundAtoms", "Search", "schedule", "makespan_of", "used_by_step", "implied_instructions", "all_implied",
-           "free_on_reaper"]
+__all__ = ["GroundAtoms", "Search", "schedule", "earliest_times", "makespan_of", "used_by_step",
+           "implied_instructions", "all_implied", "free_on_reaper"]
 
 
 @functools.cache
@@ -513,16 +513,24 @@ def schedule(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None,
     object or a hand with it has ended (the difference constraints of timing.lp, solved exactly),
     and not before a resource's ``ready`` time."""
     occ, used, durations = _read_steps(atoms)
+    spans = earliest_times([(durations[t], used.get(t, ())) for t, _ in occ], ready)
+    return [a for _, a in occ], {t: span for (t, _), span in zip(occ, spans, strict=True)}
+
+
+def earliest_times(units: Sequence[tuple[int, Collection[str]]], ready: dict[str, int] | None = None,
+                   ) -> list[tuple[int, int]]:
+    """Start and end of units run in this order, given as (seconds, what each touches): each starts
+    when every earlier one it shares an object or a hand with has ended, and not before a
+    resource's ``ready`` time."""
     last_end: dict[str, int] = dict(ready or {})
-    times: dict[int, tuple[int, int]] = {}
-    for t, _action in occ:
-        resources_ = used.get(t, set())
+    times: list[tuple[int, int]] = []
+    for seconds, resources_ in units:
         start = max((last_end.get(r, 0) for r in resources_), default=0)
-        end = start + durations[t]
+        end = start + seconds
         for r in resources_:
             last_end[r] = end
-        times[t] = (start, end)
-    return [a for _, a in occ], times
+        times.append((start, end))
+    return times
 
 
 def makespan_of(atoms: list[clingo.Symbol], ready: dict[str, int] | None = None) -> int:

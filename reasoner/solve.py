@@ -29,7 +29,7 @@ import clingo
 from kb.model import PlanningError
 from reasoner.bounds import Landmarks, resource_lower_bound, temporal_lower_bound, unit_lower_bound
 from reasoner.library import UnitLibrary
-from reasoner.reorder import improve_by_moves
+from reasoner.reorder import improve_by_moves, plan_in_order
 from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
 
 __all__ = ["SolveOptions", "Solution", "solve_plan"]
@@ -180,22 +180,14 @@ _WINDOW = 8
 
 
 def _in_time_order(search: Search, plan: list[clingo.Symbol]) -> list[clingo.Symbol]:
-    """The same plan with its steps in the order its units start (then as symmetry breaking
-    wants them, :func:`reasoner.staged.canonical_order`): a plan built stage by stage lists a
-    stage's units together, however far apart in time the schedule put them, and a window of
-    consecutive steps is then no neighbourhood in time."""
-    from reasoner.staged import Stages, canonical_order
-
+    """The same plan with its steps in the order its units start: a plan built stage by stage
+    lists a stage's units together, however far apart in time the schedule put them, and a window
+    of consecutive steps is then no neighbourhood in time."""
     steps, times = schedule(plan)
-    used = used_by_step(plan)
-    ordered = sorted(times, key=lambda t: (times[t][0], t))
-    stages = Stages([steps[t - 1] for t in ordered], [used.get(t, frozenset()) for t in ordered], 0, [])
-    sequence = canonical_order(stages, {str(a): k for k, a in enumerate(search.actions)})
-    fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(sequence, start=1)]
-    fixed += [(clingo.Function("busy", [clingo.Number(t)]), False)  # a window may have left the last empty
-              for t in range(len(sequence) + 1, search.horizon + 1)]
-    search.set_bound(None)
-    _, atoms, _ = search.solve(fixed, budget=min(search.remaining(), 0.5))
+    at = used_by_step(plan)
+    used = {unit: at.get(t, frozenset()) for t, unit in zip(sorted(times), steps, strict=True)}
+    order = [unit for _, unit in sorted(zip(sorted(times), steps, strict=True), key=lambda p: (times[p[0]][0], p[0]))]
+    atoms = plan_in_order(search, order, used, min(search.remaining(), 0.5))
     return atoms if atoms is not None and makespan_of(atoms) <= makespan_of(plan) else plan
 
 

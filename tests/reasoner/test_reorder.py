@@ -10,7 +10,7 @@ from kb.scene import load_robot, load_scene
 from reasoner.facts import instruction_facts, scene_facts
 from reasoner.library import load_library
 from reasoner.plan import _superclasses_of, instructions_from_reading, vocabulary_for
-from reasoner.reorder import _checked, improve_by_moves
+from reasoner.reorder import improve_by_moves, plan_in_order
 from reasoner.search import Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
 
 
@@ -49,8 +49,7 @@ def test_a_container_brought_out_late_is_brought_out_while_its_hand_waits() -> N
     # the bowl brought out after the tomato by the same hand: valid, but the knife waits for it
     late = [a for a in steps if a != bowl]
     late.insert(late.index(tomato) + 1, bowl)
-    key = {str(a): k for k, a in enumerate(search.actions)}
-    slow = _checked(search, late, used, key, 5.0)
+    slow = plan_in_order(search, late, used, 5.0)
     assert slow is not None and makespan_of(slow) > makespan_of(plan)
     hands = tuple(sorted({clingo.Function("left"), clingo.Function("right")}, key=str))
     better = improve_by_moves(search, slow, 0, hands)
