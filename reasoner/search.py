@@ -443,7 +443,8 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.
     by the text instruction that needs it.
 
     Found in a first grounding of the text's own units, so that the planning program gets them
-    as facts (implied units answer only the text's needs; they do not chain).
+    as facts (implied units answer only the text's needs; they do not chain), each with
+    ``implied_for(K, J)``: J is the first text instruction that needs K.
     """
     ctl = clingo.Control(["--warn=none"])
     with clingo.ast.ProgramBuilder(ctl) as builder:
@@ -459,19 +460,26 @@ def implied_instructions(library: UnitLibrary, facts: list[str]) -> dict[clingo.
     _REAPER.free(ctl)  # read out: freed on the other core (see _Reaper)
     del ctl
     implied: dict[clingo.Symbol, set[str]] = {}
+    first_for: dict[clingo.Symbol, clingo.Symbol] = {}  # each implied unit: the first instruction needing it
+
+    def need(index: clingo.Symbol, ins: clingo.Symbol, facts: list[str]) -> None:
+        implied.setdefault(index, set()).update(facts)
+        if ins not in first_for or index < first_for[ins]:
+            first_for[ins] = index
+
     for motion, effect in establishes:
         for index, fluent in wanted:
             if effect.name == "state" and fluent.name == "state" and effect.arguments[1] == fluent.arguments[1]:
                 obj = fluent.arguments[0]
                 ins = clingo.Function("implied", [motion, obj])
-                implied.setdefault(index, set()).update(
-                    [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{obj})."])
+                need(index, ins, [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{obj})."])
             elif effect.name == "on" and fluent.name == "at" and fluent.arguments[1] in objects:
                 first, second = fluent.arguments
                 ins = clingo.Function("implied", [motion, first, second])
-                implied.setdefault(index, set()).update(
-                    [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{first}).",
-                     f"given({ins},{effect.arguments[1]},{second})."])
+                need(index, ins, [f"instruction({ins},{motion}).", f"given({ins},{effect.arguments[0]},{first}).",
+                                  f"given({ins},{effect.arguments[1]},{second})."])
+    for index, found in implied.items():  # each implied unit is part of the first instruction that needs it
+        found.update(f"implied_for({ins},{index})." for ins, first in first_for.items() if first == index)
     return {index: sorted(found) for index, found in implied.items()}
 
 

@@ -13,6 +13,7 @@
 %   init(F)                        fluent F holds before the first step
 %   origin(O,X)                    object O stood at X in the scene, before any plan
 %   instruction(I,M), text(I)      instruction I of the text asks for main motion M
+%   implied_for(K,J)               implied instruction K (implied(M,...)) is part of text instruction J
 %   mention(I,R,C)                 the text names an object of class C in role R of instruction I
 %   mention_isa(I,R,C)             ... and that class is C or a subclass of C (what a unit may test;
 %                                  for a pronoun too, of what it stands for)
@@ -35,7 +36,8 @@
 %   and, for sub-motions, action/1, motion/2, acting/2, support/2, pre/2, add/2, del/2, uses/2,
 %   duration/2 and prepares/2 (the unit only brings an object into position) directly.
 % Defines:
-%   after(I,J)                     text instruction J must follow I: they share an object
+%   after(I,J)                     instruction J (of the text, or implied by a later one) must
+%                                  follow text instruction I: they share an object
 %   role(I,R,O)                    the object that fills role R of instruction I
 %   ingredient_role(I,R), ingredient_count(I,N)   the ingredient roles of I, and how many
 %   names_class(I,R,C), ingredient_kind(I,O), holds_other(I,C), holds_ingredient(I,R,C)
@@ -138,8 +140,11 @@ wanted(F) :- pre(A,F), action(A).
 % a text instruction that cannot be done is refuted under the assumption check(done(I))
 #external check(done(I)) : text(I).
 
-% the order of the text binds only between instructions that share an object (DESIGN.md)
+% the order of the text binds only between instructions that share an object (DESIGN.md); a unit
+% implied by instruction J is part of J ("heat the pan, then put the onion and the oil in it" pours
+% the oil after the heat)
 after(I,J) :- text(I), text(J), I < J, role(I,_,O), role(J,_,O).
+after(I,K) :- implied_for(K,J), text(I), I < J, role(I,_,O), role(K,_,O).
 
 % --- reach: a hand does not put an object where its arm cannot reach (seed 000, Fig. 13) ---
 % back at its home: the object's own position in the scene; elsewhere on a place: its centre

@@ -224,6 +224,10 @@ def _outputs(unit) -> dict:
     return {n.name: n for n in unit.outputs if not isinstance(n, HandNode)}
 
 
+def _inputs(unit) -> dict:
+    return {n.name: n for n in unit.inputs if not isinstance(n, HandNode)}
+
+
 @pytest.mark.parametrize(("text", "bowl"), [
     ("Put the egg into the mixing bowl.", "mixing_bowl"),  # the kitchen has a bowl and a mixing bowl
     ("Put the egg into the bowl.", "bowl"),
@@ -413,6 +417,23 @@ def test_what_is_put_in_is_poured_sprinkled_or_placed_by_what_it_is(text: str, m
     elif motion == "Season":
         assert "seasoned" in outputs["tomato"].state
         assert all(node.place == "salt_shaker" for name, node in outputs.items() if name == "salt")
+
+
+def test_a_liquid_put_in_beside_a_solid_is_poured_after_what_came_before() -> None:
+    """"Put the onion and the oil in the pan": the hand puts the onion in, the oil is poured from its
+    cup (place.lp's poured_in/2, an implied pour), and that pour is part of the second instruction,
+    so it follows the heat of the pan (planning.lp: implied_for/2)."""
+    plan = plan_recipe("Heat the frying pan. Put the onion and the oil in the pan.", "kitchen",
+                       options=SolveOptions(time_limit=5))
+    by_motion = {u.motion.motion: u for u in plan.main_units}
+    assert set(by_motion) == {"Heat", "Pour", "Place", "TurnOn"}
+    place, pour, heat = by_motion["Place"], by_motion["Pour"], by_motion["Heat"]
+    placed = {name for name, node in _outputs(place).items() if node.place == "frying_pan"}
+    assert placed == {"onion", "oil"}
+    assert _inputs(place)["oil"].place == "frying_pan"  # already in: the place moved only the onion
+    assert place.end - place.start == 4
+    assert _inputs(pour)["oil"].place == "oil_cup" and _outputs(pour)["oil"].place == "frying_pan"
+    assert heat.end <= pour.start <= place.start
 
 
 @pytest.mark.parametrize(("text", "vessel"), [
