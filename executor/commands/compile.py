@@ -5,7 +5,7 @@ macro operator first) or a built-in example: ``fig3`` (the partially ordered MO 
 ``approach`` (the five-node approach of Fig. 4), ``table-setting`` (a two-hand demonstration of
 laying the table), ``table-setting-graph`` (the precedence graph of three one-hand demonstrations),
 or a Table I kind with a node count (``pick-and-place:38``, ``lay-table:228``).  Prints the program
-tree (``--json``: the program), writes ``<name>-<robot>.json`` (for ``sous run-program``) and the
+tree (``--json``: the program), writes ``<name>-<robot>.json`` (for ``sous run``) and the
 tree's image ``<name>-<robot>.png`` to ``--out``.  ``--rules DIR`` takes rule files from DIR first.
 """
 

@@ -1,4 +1,13 @@
-"""``sous run PLAN.json``: execute a plan in simulation and report (seed 000, 3.4 and 4.2)."""
+"""``sous run FILE``: execute a plan in simulation and report (seed 000, 3.4 and 4.2), or run a
+compiled Flexible Program there (seed 002, VI.B).
+
+FILE is a plan (``sous plan --json``, schema ``sous.plan/1``) or a program (``sous compile``, schema
+``sous.program/1``).  A program runs on its target's arms in a PyBullet world of ``--scene``
+(default ``table-setting``), depth first, left to right, its parallel groups at the same time, and
+its effect is checked against what geometry and contact say; ``--symbolic`` runs it on the
+target's symbolic robot instead (as ``sous run-program``).  Exit 0 when the run completed with the
+expected final state, 1 otherwise.
+"""
 
 from __future__ import annotations
 
@@ -12,20 +21,31 @@ from executor.commands.plan import SCENE_FILE
 __all__ = ["register", "load_plan_file", "execute_and_print", "scene_beside"]
 
 
-def load_plan_file(path: Path) -> Any:
-    """A plan from a JSON file (as ``Plan.to_json`` writes it); bad files raise ValueError."""
-    from kb.model import Plan
+PROGRAM_SCENE = "table-setting"
+"""The scene a program runs in when ``--scene`` names none (the scene of the table-setting demonstrations)."""
 
+
+def _read_json(path: Path) -> Any:
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
-        raise ValueError(f"{path}: cannot read the plan file ({exc.strerror or exc})") from None
+        raise ValueError(f"{path}: cannot read the file ({exc.strerror or exc})") from None
     try:
-        data = json.loads(text)
+        return json.loads(text)
     except json.JSONDecodeError as exc:
         raise ValueError(
-            f"{path}:{exc.lineno}: not valid JSON ({exc.msg}); give a plan written by `sous plan --json`"
+            f"{path}:{exc.lineno}: not valid JSON ({exc.msg}); give a plan written by `sous plan --json` "
+            "or a program written by `sous compile`"
         ) from None
+
+
+def load_plan_file(path: Path, data: Any = None) -> Any:
+    """A plan from a JSON file (as ``Plan.to_json`` writes it; ``data``: the file already read);
+    bad files raise ValueError."""
+    from kb.model import Plan
+
+    if data is None:
+        data = _read_json(path)
     try:
         return Plan.from_json(data)
     except ValueError as exc:
@@ -64,22 +84,65 @@ def scene_beside(path: Path, plan: Any) -> Path | None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from kb.program import PROGRAM_SCHEMA
+
     path = Path(args.plan)
-    plan = load_plan_file(path)
+    data = _read_json(path)
+    if isinstance(data, dict) and data.get("schema") == PROGRAM_SCHEMA:
+        return run_program_file(path, data, args)
+    if args.symbolic:
+        raise ValueError(f"{path}: --symbolic runs a program (from `sous compile`), and this is a plan")
+    plan = load_plan_file(path, data)
     if args.scene is None and (beside := scene_beside(path, plan)) is not None:
         args.scene = str(beside)
     return execute_and_print(plan, args)
 
 
+def run_program_file(path: Path, data: dict[str, Any], args: argparse.Namespace) -> int:
+    """Run a compiled program (seed 002, VI.B) in the simulation, or on the symbolic robot with
+    ``--symbolic``; print its leaves as they ran, where the objects ended and the check."""
+    from executor.program_run import SymbolicRobot, run_program
+    from kb.program import Program, ProgramError
+
+    try:
+        program = Program.from_json(data)
+    except (ProgramError, KeyError, TypeError, ValueError) as exc:
+        raise ValueError(f"{path}: not a sous program ({exc}); expected the JSON `sous compile` writes") from None
+    if args.robot is not None and args.robot != program.robot:
+        raise ValueError(f"{path}: the program was compiled for {program.robot}, not {args.robot}; "
+                         f"compile it again with --robot {args.robot}")
+    if args.video:
+        raise ValueError("--video records plans; a program's run is printed leaf by leaf")
+    places: dict[str, str] = {}
+    if args.symbolic:
+        run = run_program(program, SymbolicRobot(program.robot, program.pre))
+    else:
+        from executor.program_sim import run_in_simulation
+
+        run, places, _ = run_in_simulation(program, args.scene or PROGRAM_SCENE, seed=args.seed)
+    if args.json:
+        print(json.dumps({**run.to_json(), "places": places}, indent=1))
+    else:
+        for step in run.steps:
+            print(f"{step.start:7.2f}-{step.end:7.2f}  {step.command:<10} {step.name}")
+        if places:
+            print("objects: " + ", ".join(f"{o} at {p}" for o, p in sorted(places.items())))
+        print(run.summary())
+    return 0 if run.success else 1
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "run",
-        help="execute a plan in the PyBullet simulation and check it",
+        help="execute a plan or a compiled program in the PyBullet simulation and check it",
         description="Ground a plan (JSON from `sous plan --json`) in simulation: "
-        "ArUco perception, grasp poses by priority, IK, RRT-Connect.",
+        "ArUco perception, grasp poses by priority, IK, RRT-Connect; or run a Flexible Program "
+        "(JSON from `sous compile`) on its robot there.",
     )
-    parser.add_argument("plan", help="plan JSON file")
-    add_execution_options(parser, scene_default="the plan's scene")
+    parser.add_argument("plan", metavar="FILE", help="plan JSON file, or program JSON file (from sous compile)")
+    add_execution_options(parser, scene_default=f"the plan's scene; {PROGRAM_SCENE} for a program")
+    parser.add_argument("--symbolic", action="store_true",
+                        help="run a program on its target's symbolic robot, not in the simulation")
     parser.set_defaults(func=_run)
 
 

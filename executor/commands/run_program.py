@@ -4,7 +4,7 @@ PROGRAM is a program JSON file that ``sous compile`` wrote.  It runs on the symb
 target (depth first, left to right, candidates by preconditions then rating, parallel groups at
 the same time) and the final state is checked against the program's effect.  ``--hide OBJ`` keeps
 an object out of the camera's view, to see the exception handling.  Exit 0 when the run completed
-with the expected final state, 1 otherwise.  (``sous run`` runs recipe plans.)
+with the expected final state, 1 otherwise.  (``sous run PROGRAM`` runs it in the PyBullet simulation.)
 """
 
 from __future__ import annotations

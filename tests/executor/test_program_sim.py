@@ -31,3 +31,27 @@ def test_table_setting_runs_in_pybullet_on_two_arms_and_one_arm(table_setting):
         assert run.success and run.mismatches == ()
         runs[robot] = run
     assert runs["dual-panda"].time < runs["panda"].time
+
+
+def test_cli_runs_a_compiled_program_in_the_simulation(tmp_path, capsys):
+    """``sous run PROGRAM`` (issue 7): a program file from ``sous compile`` runs on its robot's arms in
+    PyBullet and its effect is checked against geometry; ``--symbolic`` runs it on the symbolic robot."""
+    import json
+
+    from executor.cli import main
+
+    assert main(["compile", "table-setting", "--robot", "dual-panda", "--out", str(tmp_path), "--no-image"]) == 0
+    capsys.readouterr()
+    path = tmp_path / "table-setting-dual-panda.json"
+    assert main(["run", str(path), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["status"] == "completed" and report["mismatches"] == []
+    assert report["places"]["plate"] == report["places"]["saucer"] == "setting"
+    assert report["places"]["cup"] == "saucer"
+    assert main(["run", str(path), "--symbolic"]) == 0
+    assert "final state as the program's effect says" in capsys.readouterr().out
+    assert main(["run", str(path), "--robot", "panda"]) == 2
+    assert "compiled for dual-panda, not panda" in capsys.readouterr().err
+    path.write_text('{"schema": "sous.program/1", "robot": "dual-panda"}', encoding="utf-8")
+    assert main(["run", str(path)]) == 2
+    assert "not a sous program" in capsys.readouterr().err
