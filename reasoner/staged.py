@@ -44,19 +44,28 @@ _CARRIED = {"at", "state", "at_type", "accessible", "loose", "prepared"}
 _STATIC = {"action", "motion", "acting", "support", "uses", "pre", "add", "del", "main_of", "role", "duration"}
 
 
-def _shifted(atoms: list[clingo.Symbol], offset: int, last: int, first_stage: bool) -> list[clingo.Symbol]:
-    """A stage's atoms as part of the whole plan: steps 1..last become offset+1..offset+last."""
-    out = []
+def _read_stage(atoms: list[clingo.Symbol], offset: int, last: int, first_stage: bool,
+                indices: set[clingo.Symbol]) -> tuple[list[clingo.Symbol], list[clingo.Symbol], list[str]]:
+    """A stage's atoms as part of the whole plan (steps 1..last become offset+1..offset+last), the
+    fluents that hold at its end (step ``last``), and the roles it chose for the instructions
+    ``indices`` (as facts for the later stages) -- in one pass: every atom read crosses into clingo."""
+    shifted: list[clingo.Symbol] = []
+    final: list[clingo.Symbol] = []
+    roles: list[str] = []
     for s in atoms:
         name = s.name
         if name in _STATIC:
-            out.append(s)
+            shifted.append(s)
+            if name == "role" and s.arguments[0] in indices:
+                roles.append(f"{s}.")
         elif name in _STEPPED:
             x, t = s.arguments
             t = t.number
             if t <= last and (t > 0 or first_stage):
-                out.append(clingo.Function(name, [x, clingo.Number(t + offset)]))
-    return out
+                shifted.append(clingo.Function(name, [x, clingo.Number(t + offset)]))
+            if t == last and name == "holds":
+                final.append(x)
+    return shifted, final, roles
 
 
 def _stage_end(atoms: list[clingo.Symbol], ready: dict[str, int]) -> int:
@@ -432,23 +441,16 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         horizon = max(times, default=0)
         full = search.full_atoms(atoms)
         search.release()  # freed on the other core while the next stage grounds
-        whole.update(_shifted(full, offset, horizon, position == 0))
+        indices = {clingo.Number(ins.index) for ins in group}
+        shifted, final, chosen = _read_stage(full, offset, horizon, position == 0, indices)
+        whole.update(shifted)
+        roles += chosen
         # the objects the stage did not know about stay where and as they were: the plan records
         # an object's fluents at the steps of the stages that know it (and every object's at the
         # start), and between them it is as it was (extract._World)
         if position == 0:
             whole.update(clingo.Function("holds", [f, clingo.Number(0)])
                          for obj, found in fluents.items() if obj not in keep for f in found)
-        indices = {clingo.Number(ins.index) for ins in group}
-        final: list[clingo.Symbol] = []
-        for s in full:
-            name = s.name
-            if name == "holds":
-                fluent, t = s.arguments
-                if t.number == horizon:
-                    final.append(fluent)
-            elif name == "role" and s.arguments[0] in indices:
-                roles.append(f"{s}.")
         if horizon:
             for obj in keep:
                 fluents[obj] = set()
