@@ -114,9 +114,41 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
     # larger stages are less greedy and cost more each: three instructions a stage when the
     # time limit leaves enough per instruction, else two
     window = 3 if options.time_limit >= _SECONDS_FOR_WIDER_STAGES * len(instructions) else 2
-    return plan_by_stages(library, static, instructions, implied, Relevance.of(full), time_limit=budget,
-                          hands_free_at_end=options.hands_free_at_end, explain=explain, window=window)
+    return plan_by_stages(library, static, stage_order(instructions, full), implied, Relevance.of(full),
+                          time_limit=budget, hands_free_at_end=options.hands_free_at_end, explain=explain,
+                          window=window)
 
+
+def stage_order(instructions, full: GroundAtoms) -> list:
+    """The order the stages take the instructions in: the text's, except that of the instructions
+    that may come next, one whose instruments (the knife, the peeler, the board: planning.lp's
+    instrument/2) are most like the last one's comes first -- a tool change less, as a cook peels
+    everything before chopping.  The text order binds only through objects (DESIGN.md): every order
+    the planning program requires whatever the roles (the ``after/2`` facts of the full problem,
+    ``full``) is kept.  One that only some choice of roles would require is not (a season whose
+    shaker could be any container, the board too): a stage orders only its own instructions."""
+    by_index = {clingo.Number(ins.index): ins for ins in instructions}
+    before: dict[clingo.Symbol, set[clingo.Symbol]] = {i: set() for i in by_index}
+    for (first, later), fact in full("after", 2):
+        if fact and later in before and first in by_index:
+            before[later].add(first)
+    instrumental = {(i, r) for (i, r), fact in full("instrument", 2) if fact}
+    means: dict[clingo.Symbol, set[clingo.Symbol]] = {i: set() for i in by_index}
+    for (i, r, o), fact in full("role", 3):
+        if fact and (i, r) in instrumental and i in means:
+            means[i].add(o)
+    order: list = []
+    placed: set[clingo.Symbol] = set()
+    left = [clingo.Number(ins.index) for ins in instructions]
+    last: set[clingo.Symbol] = set()  # the instruments of the last instruction that had any
+    while left:
+        ready = [i for i in left if before[i] <= placed]
+        pick = max(ready, key=lambda i: len(means[i] & last))  # the first of those sharing the most
+        last = means[pick] or last
+        order.append(by_index[pick])
+        placed.add(pick)
+        left.remove(pick)
+    return order
 
 
 def _hands(facts: list[str]) -> frozenset[clingo.Symbol]:

@@ -33,6 +33,8 @@
 %   unfit(I,R,O) (optional)        object O of a class role R needs cannot fill it (the scene
 %                                  as it is at first says so: a cup that holds oil is no bowl to mix in),
 %   establishes(M,E)               a unit of motion M may be inserted wherever a unit needs E
+%   instrument(I,R) (optional)     role R of I is only a means (a tool, the board): sharing its
+%                                  object does not keep two instructions in the text's order
 %   and, for sub-motions, action/1, motion/2, acting/2, support/2, pre/2, add/2, del/2, uses/2,
 %   duration/2 and prepares/2 (the unit only brings an object into position) directly.
 % Defines:
@@ -140,11 +142,14 @@ wanted(F) :- pre(A,F), action(A).
 % a text instruction that cannot be done is refuted under the assumption check(done(I))
 #external check(done(I)) : text(I).
 
-% the order of the text binds only between instructions that share an object (DESIGN.md); a unit
-% implied by instruction J is part of J ("heat the pan, then put the onion and the oil in it" pours
-% the oil after the heat)
-after(I,J) :- text(I), text(J), I < J, role(I,_,O), role(J,_,O).
-after(I,K) :- implied_for(K,J), text(I), I < J, role(I,_,O), role(K,_,O).
+% the order of the text binds only between instructions that share an object (DESIGN.md), unless
+% the object is only a means to both: the knife of two cuts, the board two foods are peeled on
+% (instrument/2, declared by the units); a unit implied by instruction J is part of J ("heat the pan,
+% then put the onion and the oil in it" pours the oil after the heat)
+after(I,J) :- text(I), text(J), I < J, role(I,R,O), role(J,_,O), not instrument(I,R).
+after(I,J) :- text(I), text(J), I < J, role(I,_,O), role(J,R,O), not instrument(J,R).
+after(I,K) :- implied_for(K,J), text(I), I < J, role(I,R,O), role(K,_,O), not instrument(I,R).
+after(I,K) :- implied_for(K,J), text(I), I < J, role(I,_,O), role(K,R,O), not instrument(K,R).
 
 % --- reach: a hand does not put an object where its arm cannot reach (seed 000, Fig. 13) ---
 % back at its home: the object's own position in the scene; elsewhere on a place: its centre

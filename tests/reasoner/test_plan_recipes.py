@@ -419,6 +419,31 @@ def test_what_is_put_in_is_poured_sprinkled_or_placed_by_what_it_is(text: str, m
         assert all(node.place == "salt_shaker" for name, node in outputs.items() if name == "salt")
 
 
+def test_instructions_that_share_only_instruments_are_not_kept_in_the_text_order() -> None:
+    """"Chop the tomato. Peel the carrot. Dice the carrot.": the chop and the peel share only the board
+    (and no tool), so the one hand may peel first and then chop and dice with one grasp of the knife
+    (planning.lp: instrument/2 of cut.lp and peel.lp); the dice still follows the peel (the carrot)."""
+    plan = plan_recipe("Chop the tomato. Peel the carrot. Dice the carrot.", "kitchen", hands=1,
+                       options=SolveOptions(time_limit=20))
+    assert plan.optimal
+    grasped = Counter(u.objects[0] for u in plan.sub_units if u.motion.motion == "Grasp")
+    assert grasped == Counter({"peeler": 1, "knife": 1})
+    start = {(u.motion.motion, u.objects[0]): u.start for u in plan.main_units}
+    assert start[("Peel", "carrot")] < start[("Cut", "tomato")] and start[("Peel", "carrot")] < start[("Cut", "carrot")]
+
+
+def test_stages_take_the_instructions_of_one_tool_together() -> None:
+    """Nine instructions that alternate between the peeler and the knife are planned stage by stage;
+    the stages take the peels together (solve.stage_order), so the tools change hands or are fetched
+    at most four times, not at every instruction."""
+    text = ("Peel the garlic. Chop the tomato. Peel the carrot. Chop the onion. Peel the potato. "
+            "Slice the cucumber. Peel the zucchini. Chop the pork. Peel the egg.")
+    plan = plan_recipe(text, "kitchen", options=SolveOptions(time_limit=4))
+    assert plan.stats["strategy"].startswith("stages")
+    assert Counter(u.motion.motion for u in plan.main_units) == Counter({"Peel": 5, "Cut": 4})
+    assert sum(1 for u in plan.sub_units if u.motion.motion in ("Grasp", "HandOver")) <= 4
+
+
 def test_a_liquid_put_in_beside_a_solid_is_poured_after_what_came_before() -> None:
     """"Put the onion and the oil in the pan": the hand puts the onion in, the oil is poured from its
     cup (place.lp's poured_in/2, an implied pour), and that pour is part of the second instruction,

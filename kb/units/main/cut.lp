@@ -27,3 +27,6 @@ effect(I,unstate(R,whole)) :- instruction(I,cut), ingredient_role(I,R).
 % each food takes its own cuts
 duration(I,6*N) :- instruction(I,cut), ingredient_count(I,N), param(I,manner,half).
 duration(I,10*N) :- instruction(I,cut), ingredient_count(I,N), not param(I,manner,half).
+% the knife and the board: only its means (another instruction that shares no more keeps no order with it)
+instrument(I,tool) :- instruction(I,cut).
+instrument(I,target) :- instruction(I,cut).

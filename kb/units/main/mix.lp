@@ -17,3 +17,5 @@ pre(I,on(R,target)) :- instruction(I,mix), ingredient_role(I,R).
 pre(I,accessible(target)) :- instruction(I,mix).
 effect(I,state(R,mixed)) :- instruction(I,mix), ingredient_role(I,R).
 duration(I,8) :- instruction(I,mix).
+% the whisk: only its means (another instruction that shares no more keeps no order with it)
+instrument(I,tool) :- instruction(I,mix).

@@ -9,3 +9,6 @@ pre(I,on(R,target)) :- instruction(I,peel), ingredient_role(I,R).
 pre(I,at_type(target,work_space)) :- instruction(I,peel).
 effect(I,state(R,peeled)) :- instruction(I,peel), ingredient_role(I,R).
 duration(I,10*N) :- instruction(I,peel), ingredient_count(I,N).
+% the peeler and the board: only its means (another instruction that shares no more keeps no order with it)
+instrument(I,tool) :- instruction(I,peel).
+instrument(I,target) :- instruction(I,peel).

@@ -10,3 +10,5 @@ pre(I,on(R,target)) :- instruction(I,stir), ingredient_role(I,R).
 pre(I,accessible(target)) :- instruction(I,stir).
 effect(I,state(R,stirred)) :- instruction(I,stir), ingredient_role(I,R).
 duration(I,6) :- instruction(I,stir).
+% the spoon: only its means (another instruction that shares no more keeps no order with it)
+instrument(I,tool) :- instruction(I,stir).

@@ -23,3 +23,5 @@ pre(I,state(heater,on)) :- stir_fries(I).
 effect(I,state(R,fried)) :- stir_fries(I), ingredient_role(I,R).
 effect(I,unstate(R,raw)) :- stir_fries(I), ingredient_role(I,R).
 duration(I,10) :- stir_fries(I).
+% the spatula: only its means (another instruction that shares no more keeps no order with it)
+instrument(I,tool) :- stir_fries(I).
