@@ -124,13 +124,13 @@ def stage_order(instructions, full: GroundAtoms) -> list:
     that may come next, one whose instruments (the knife, the peeler, the board: planning.lp's
     instrument/2) are most like the last one's comes first -- a tool change less, as a cook peels
     everything before chopping.  The text order binds only through objects (DESIGN.md): every order
-    the planning program requires whatever the roles (the ``after/2`` facts of the full problem,
-    ``full``) is kept.  One that only some choice of roles would require is not (a season whose
-    shaker could be any container, the board too): a stage orders only its own instructions."""
+    the planning program may require (the ``after/2`` atoms of the full problem, ``full``, also
+    those that only some choice of roles makes true) is kept: a stage orders only its own
+    instructions, and one taken too early could leave what a later one needs elsewhere."""
     by_index = {clingo.Number(ins.index): ins for ins in instructions}
     before: dict[clingo.Symbol, set[clingo.Symbol]] = {i: set() for i in by_index}
-    for (first, later), fact in full("after", 2):
-        if fact and later in before and first in by_index:
+    for (first, later), _ in full("after", 2):
+        if later in before and first in by_index:
             before[later].add(first)
     instrumental = {(i, r) for (i, r), fact in full("instrument", 2) if fact}
     means: dict[clingo.Symbol, set[clingo.Symbol]] = {i: set() for i in by_index}

@@ -432,6 +432,17 @@ def test_instructions_that_share_only_instruments_are_not_kept_in_the_text_order
     assert start[("Peel", "carrot")] < start[("Cut", "tomato")] and start[("Peel", "carrot")] < start[("Cut", "carrot")]
 
 
+def test_a_food_in_storage_is_never_poured_by_a_unit_the_text_does_not_ask_for() -> None:
+    """The tomato the left hand cannot reach is not put on a plate by the right hand to be poured
+    onto the board by the left (pour.lp: an implied pour pours only what the scene keeps in a
+    container); a hand puts it there."""
+    plan = plan_recipe("Chop the tomato. Peel the carrot. Dice the carrot.", "kitchen",
+                       options=SolveOptions(time_limit=10))
+    assert "Pour" not in {u.motion.motion for u in plan.units}
+    [on_board] = [u for u in plan.sub_units if u.motion.motion == "PickAndPlace" and u.objects[0] == "tomato"]
+    assert _outputs(on_board)["tomato"].place == "cutting_board"
+
+
 def test_stages_take_the_instructions_of_one_tool_together() -> None:
     """Nine instructions that alternate between the peeler and the knife are planned stage by stage;
     the stages take the peels together (solve.stage_order), so the tools change hands or are fetched

@@ -17,7 +17,8 @@ pre(I,on(R,source)) :- pours(I), ingredient_role(I,R).
 pre(I,accessible(target)) :- pours(I).
 effect(I,on(R,target)) :- pours(I), ingredient_role(I,R).
 duration(I,5) :- pours(I).
-% a pour the text does not ask for (an implied unit) pours the object from where the scene keeps it:
-% the oil from its cup, not a tomato first put on a plate to be poured from there onto the board
-unfit(I,source,C) :- instruction(I,pour), not text(I), given(I,object,X), origin(X,_), not origin(X,C),
+% a pour the text does not ask for (an implied unit) pours only what the scene keeps in a container
+% (the oil from its cup), not a food that lies in storage: that is put where it goes by hand, not
+% first onto a plate to be poured from there onto the board
+unfit(I,source,C) :- instruction(I,pour), not text(I), given(I,object,X), origin(X,P), place(P),
                      isa(C,container).
