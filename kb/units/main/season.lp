@@ -28,3 +28,5 @@ pre(I,on(R,source)) :- seasoning_role(I,R).
 pre(I,accessible(R)) :- seasoned_role(I,R).
 effect(I,state(R,seasoned)) :- seasoned_role(I,R).
 duration(I,3) :- seasons(I).
+% the shaker it is shaken from: only its means (another instruction that shares no more keeps no order with it)
+instrument(I,source) :- seasons(I).
