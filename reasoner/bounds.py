@@ -15,8 +15,8 @@ from collections import defaultdict
 
 import clingo
 
-from reasoner.facts import Converted
 from reasoner.search import GroundAtoms
+from reasoner.symbols import Converted, read, text
 
 __all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
 
@@ -24,6 +24,11 @@ _INF = float("inf")
 
 Key = tuple[str, ...]
 """A fluent as plain strings: its name and its arguments (``("at", "knife", "right")``)."""
+
+
+def _fluent_key(fluent: clingo.Symbol) -> tuple[str, Key]:
+    parts = read(fluent)
+    return text(fluent), (parts.name, *map(text, parts.arguments))
 
 
 class _Problem:
@@ -36,8 +41,7 @@ class _Problem:
     def __init__(self, ground: GroundAtoms) -> None:
         # weakly: the cache below maps each ground to its problem, which must not keep it alive
         self._ground_ref = weakref.ref(ground)
-        self._texts = Converted(str)
-        self._fluents: dict[clingo.Symbol, tuple[str, Key]] = {}
+        self._fluents = Converted(_fluent_key)
 
     @property
     def _ground(self) -> GroundAtoms:
@@ -48,15 +52,11 @@ class _Problem:
 
     def text(self, symbol: clingo.Symbol) -> str:
         """``str(symbol)``, once per symbol."""
-        return self._texts[symbol]
+        return text(symbol)
 
     def fluent(self, fluent: clingo.Symbol) -> tuple[str, Key]:
         """A fluent's text and key, once per fluent."""
-        found = self._fluents.get(fluent)
-        if found is None:
-            found = self._fluents[fluent] = (str(fluent),
-                                             (fluent.name, *(self.text(x) for x in fluent.arguments)))
-        return found
+        return self._fluents[fluent]
 
     @functools.cached_property
     def relaxed(self):

@@ -23,9 +23,10 @@ from kb.model import (
     Plan,
     SourceSpan,
 )
-from reasoner.facts import Converted, camel, name_of
+from reasoner.facts import camel, name_of
 from reasoner.search import schedule
 from reasoner.solve import Solution
+from reasoner.symbols import Converted, parse, read, text
 
 __all__ = ["TextSource", "build_plan"]
 
@@ -47,16 +48,15 @@ _ARITY = {**_READ, **dict(_TIMING)}
 
 def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list]:
     """The atoms a plan is built from and scheduled by, by signature, each atom read once (every
-    read of a symbol crosses into clingo).  A ``holds(F,T)`` atom -- most of a model -- is read as
-    text, to (F's text, T); the others stay symbols."""
+    read of a symbol crosses into clingo: :mod:`reasoner.symbols`).  A ``holds(F,T)`` atom -- most
+    of a model -- is read to (F's text, T); the others stay symbols."""
     by: dict[tuple[str, int], list] = defaultdict(list)
     holds = by[("holds", 2)]
     for s in atoms:
-        text = str(s)
-        name = text.partition("(")[0]
+        name, arguments = read(s)[1:3]
         if name == "holds":
-            fluent, _, step = text[len("holds("):-1].rpartition(",")
-            holds.append((fluent, int(step)))
+            fluent, step = arguments
+            holds.append((text(fluent), read(step).number))
         elif name in _ARITY:
             by[(name, _ARITY[name])].append(s)
     return by
@@ -68,7 +68,7 @@ class _Names:
 
     def __init__(self) -> None:
         self.name = Converted(name_of).__getitem__
-        self.label = Converted(str).__getitem__
+        self.label = text
 
 
 class _World:
@@ -86,15 +86,15 @@ class _World:
         self.holds: set[tuple[str, int]] = set()  # (fluent's text, step)
         self._about: dict[str, str | None] = {}  # the object a fluent is about (its first argument)
         # a fluent holds at many steps, and a step has many fluents: each is read once
-        read: dict[str, tuple[str, str, str] | None] = {}
+        seen: dict[str, tuple[str, str, str] | None] = {}
         for fluent, t in by[("holds", 2)]:
             self.holds.add((fluent, t))
-            found = read.get(fluent, False)
+            found = seen.get(fluent, False)
             if found is False:
-                symbol = clingo.parse_term(fluent)
-                args = [self.names.name(a) for a in symbol.arguments]
+                name, arguments = read(parse(fluent))[1:3]
+                args = [self.names.name(a) for a in arguments]
                 self._about[fluent] = args[0] if args else None
-                found = read[fluent] = (symbol.name, *args) if symbol.name in ("at", "state") else None
+                found = seen[fluent] = (name, *args) if name in ("at", "state") else None
             if found is None:
                 continue
             if found[0] == "at":

@@ -9,13 +9,14 @@ and become strings otherwise.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
 
 from kb.names import camel, snake
 from kb.scene import Robot, Scene, hand_costs, out_of_reach
+from reasoner.symbols import read, text
 
 __all__ = [
     "snake",
@@ -42,24 +43,12 @@ def term(name: str) -> clingo.Symbol:
 
 def name_of(symbol: clingo.Symbol) -> str:
     """The name a term stands for (the inverse of :func:`term`)."""
-    if symbol.type == clingo.SymbolType.String:
-        return symbol.string
-    if symbol.type == clingo.SymbolType.Number:
-        return str(symbol.number)
-    return str(symbol)
-
-
-class Converted(dict):
-    """Each clingo symbol converted once (``str``, :func:`name_of`): every conversion crosses into
-    clingo, and a grounding or a plan names the same symbols in many atoms."""
-
-    def __init__(self, convert: Callable[[clingo.Symbol], str]) -> None:
-        super().__init__()
-        self._convert = convert
-
-    def __missing__(self, symbol: clingo.Symbol) -> str:
-        value = self[symbol] = self._convert(symbol)
-        return value
+    parts = read(symbol)
+    if parts.type == clingo.SymbolType.String:
+        return parts.string
+    if parts.type == clingo.SymbolType.Number:
+        return str(parts.number)
+    return text(symbol)
 
 
 def _term_text(name: str) -> str:

@@ -25,6 +25,7 @@ from clingodl import ClingoDLTheory
 
 from reasoner.library import UnitLibrary, head_name
 from reasoner.liveness import Reach, defined_names, fact_names
+from reasoner.symbols import arguments, read, text
 
 __all__ = ["GroundAtoms", "Search", "schedule", "earliest_times", "makespan_of", "used_by_step",
            "implied_instructions", "all_implied", "free_on_reaper"]
@@ -59,8 +60,8 @@ def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, _Guard | None],
     each statement with the main motions that guard it (see :func:`_guard`)."""
     statements: list[clingo.ast.AST] = []
     clingo.ast.parse_string(_encoding("planning.lp"), statements.append)
-    for _, text in library.program():
-        clingo.ast.parse_string(text, statements.append)
+    for _, unit_text in library.program():
+        clingo.ast.parse_string(unit_text, statements.append)
     statements = [stm for stm in statements if stm.ast_type != clingo.ast.ASTType.Comment]
     # a guard is only sound while no rule derives instructions: then the facts name them all
     if any(head_name(stm) == "instruction" for stm in statements if stm.ast_type == clingo.ast.ASTType.Rule):
@@ -183,7 +184,7 @@ class GroundAtoms:
         """(arguments, is_fact) of every atom of ``name/arity``."""
         key = (name, arity)
         if key not in self._read:
-            self._read[key] = [(tuple(a.symbol.arguments), a.is_fact)
+            self._read[key] = [(arguments(a.symbol), a.is_fact)
                                for a in self._ctl.symbolic_atoms.by_signature(name, arity)]
         return self._read[key]
 
@@ -496,22 +497,22 @@ def _read_steps(atoms: list[clingo.Symbol]) -> tuple[list[tuple[int, clingo.Symb
     shown: dict[int, int] = {}
     of_action: dict[str, int] = {}
     for s in atoms:
-        name = s.name
+        name, arguments = read(s)[1:3]
         if name == "occ":
-            a, t = s.arguments
-            occ.append((t.number, a))
+            a, t = arguments
+            occ.append((read(t).number, a))
         elif name == "used":
-            r, t = s.arguments
-            used.setdefault(t.number, set()).add(str(r))
+            r, t = arguments
+            used.setdefault(read(t).number, set()).add(text(r))
         elif name == "step_duration":
-            t, d = s.arguments
-            shown[t.number] = d.number
+            t, d = arguments
+            shown[read(t).number] = read(d).number
         elif name == "duration":
-            a, d = s.arguments
-            if d.type == clingo.SymbolType.Number:
-                of_action[str(a)] = d.number
+            a, d = arguments
+            if (seconds := read(d).number) is not None:
+                of_action[text(a)] = seconds
     occ.sort(key=lambda p: p[0])
-    durations = shown or {t: of_action[str(a)] for t, a in occ}
+    durations = shown or {t: of_action[text(a)] for t, a in occ}
     return occ, used, durations
 
 

@@ -19,6 +19,7 @@ from kb.model import PlanningError
 from reasoner.facts import InstructionFacts, instruction_facts
 from reasoner.library import UnitLibrary
 from reasoner.search import GroundAtoms, Search, schedule, used_by_step
+from reasoner.symbols import function, number, parse, read, text
 
 __all__ = ["Relevance", "Stages", "plan_by_stages", "canonical_order"]
 
@@ -48,21 +49,22 @@ def _read_stage(atoms: list[clingo.Symbol], offset: int, last: int, first_stage:
                 indices: set[clingo.Symbol]) -> tuple[list[clingo.Symbol], list[clingo.Symbol], list[str]]:
     """A stage's atoms as part of the whole plan (steps 1..last become offset+1..offset+last), the
     fluents that hold at its end (step ``last``), and the roles it chose for the instructions
-    ``indices`` (as facts for the later stages) -- in one pass: every atom read crosses into clingo."""
+    ``indices`` (as facts for the later stages) -- each atom read once (:mod:`reasoner.symbols`:
+    the later stages' models hold the same atoms again)."""
     shifted: list[clingo.Symbol] = []
     final: list[clingo.Symbol] = []
     roles: list[str] = []
     for s in atoms:
-        name = s.name
+        name, arguments = read(s)[1:3]
         if name in _STATIC:
             shifted.append(s)
-            if name == "role" and s.arguments[0] in indices:
-                roles.append(f"{s}.")
+            if name == "role" and arguments[0] in indices:
+                roles.append(f"{text(s)}.")
         elif name in _STEPPED:
-            x, t = s.arguments
-            t = t.number
+            x, t = arguments
+            t = read(t).number
             if t <= last and (t > 0 or first_stage):
-                shifted.append(clingo.Function(name, [x, clingo.Number(t + offset)]))
+                shifted.append(function(name, (x, number(t + offset))))
             if t == last and name == "holds":
                 final.append(x)
     return shifted, final, roles
@@ -79,13 +81,15 @@ def _stage_floor(ctl: clingo.Control, group: Sequence[InstructionFacts], ready: 
     indices = {clingo.Number(ins.index) for ins in group}
     objects: dict[clingo.Symbol, set[str]] = {}
     for a in ctl.symbolic_atoms.by_signature("role", 3):
-        if a.is_fact and a.symbol.arguments[0] in indices:
-            objects.setdefault(a.symbol.arguments[0], set()).add(str(a.symbol.arguments[2]))
+        if a.is_fact:
+            index, _, obj = read(a.symbol).arguments
+            if index in indices:
+                objects.setdefault(index, set()).add(text(obj))
     durations: dict[clingo.Symbol, int] = {}
     for a in ctl.symbolic_atoms.by_signature("duration", 2):
-        index, seconds = a.symbol.arguments
-        if index in indices and seconds.type == clingo.SymbolType.Number:
-            durations[index] = seconds.number
+        index, seconds = read(a.symbol).arguments
+        if index in indices and (value := read(seconds).number) is not None:
+            durations[index] = value
     return max((max((ready.get(o, 0) for o in objects.get(i, ())), default=0) + durations.get(i, 0)
                 for i in indices), default=0)
 
@@ -119,8 +123,9 @@ class Relevance:
             candidates.setdefault((index, role), set()).add(obj)
         held_in: dict[tuple[clingo.Symbol, clingo.Symbol], set[clingo.Symbol]] = {}
         for (index, fluent), _ in ground("pre", 2):
-            if fluent.name == "on" and len(fluent.arguments) == 2:
-                held_in.setdefault((index, fluent.arguments[1]), set()).add(fluent.arguments[0])
+            name, arguments = read(fluent)[1:3]
+            if name == "on" and len(arguments) == 2:
+                held_in.setdefault((index, arguments[1]), set()).add(arguments[0])
         # the objects an instruction's roles are bound to whatever the plan: no container can be one
         bound: dict[clingo.Symbol, set[clingo.Symbol]] = {}
         for (index, _), found in candidates.items():
@@ -133,13 +138,14 @@ class Relevance:
             if contents and len(found) > 1:
                 containers.setdefault(index, []).append(
                     (frozenset(found - bound.get(index, set())),
-                     tuple(frozenset(candidates.get((index, r), ())) for r in sorted(contents, key=str))))
+                     tuple(frozenset(candidates.get((index, r), ())) for r in sorted(contents, key=text))))
             else:
                 of_instruction.setdefault(index, set()).update(found)
         initial: dict[clingo.Symbol, set[clingo.Symbol]] = {}
         for fluent, t in ground.facts("holds", 2):
-            if t.number == 0 and fluent.name in _CARRIED and fluent.arguments and fluent.arguments[0] in objects:
-                initial.setdefault(fluent.arguments[0], set()).add(fluent)
+            name, arguments = read(fluent)[1:3]
+            if read(t).number == 0 and name in _CARRIED and arguments and arguments[0] in objects:
+                initial.setdefault(arguments[0], set()).add(fluent)
         homes = {obj: home for (obj, home), _ in ground("origin", 2)}
         return Relevance(objects, {k: frozenset(v) for k, v in of_instruction.items()},
                          {k: frozenset(v) for k, v in initial.items()},
@@ -175,13 +181,16 @@ def _implied_within(facts: Sequence[str], keep: set[clingo.Symbol], where: dict[
     it knows, except a unit that would put an object where it already is (``implied(pour,O,X)``
     with O in X; ``where`` is empty when an earlier instruction of the stage may move O)."""
     given: dict[clingo.Symbol, set[clingo.Symbol]] = {}
-    parsed = [(f, clingo.parse_term(f.rstrip().rstrip("."))) for f in facts]
+    parsed = [(f, read(parse(f))) for f in facts]
     for _, term in parsed:
         if term.name == "given":
             given.setdefault(term.arguments[0], set()).add(term.arguments[2])
-    kept = {ins for ins, objects in given.items()
-            if objects <= keep and not (len(ins.arguments) == 3 and where.get(ins.arguments[1]) == ins.arguments[2])}
-    return [f for f, term in parsed if term.arguments[0] in kept], sorted(kept, key=str)
+    kept = set()
+    for ins, objects in given.items():
+        arguments = read(ins).arguments
+        if objects <= keep and not (len(arguments) == 3 and where.get(arguments[1]) == arguments[2]):
+            kept.add(ins)
+    return [f for f, term in parsed if term.arguments[0] in kept], sorted(kept, key=text)
 
 
 _NOT_OBJECTS = {"isa": (1,), "role": (1,), "given": (1,), "mention": (1, 2), "mention_object": (1,), "needs": (1, 2),
@@ -193,12 +202,13 @@ like an object: FOON's ``container`` beside a bowl that is a container)."""
 def _mentions(symbol: clingo.Symbol) -> set[clingo.Symbol]:
     """The constants and strings a fact is made of where an object can stand (the object names
     among them)."""
-    if symbol.type == clingo.SymbolType.Function:
-        if not symbol.arguments:
+    kind, name, arguments = read(symbol)[:3]
+    if kind == clingo.SymbolType.Function:
+        if not arguments:
             return {symbol}
-        skip = _NOT_OBJECTS.get(symbol.name, ())
-        return set().union(*(_mentions(a) for k, a in enumerate(symbol.arguments) if k not in skip))
-    return {symbol} if symbol.type == clingo.SymbolType.String else set()
+        skip = _NOT_OBJECTS.get(name, ())
+        return set().union(*(_mentions(a) for k, a in enumerate(arguments) if k not in skip))
+    return {symbol} if kind == clingo.SymbolType.String else set()
 
 
 class _Facts:
@@ -213,7 +223,7 @@ class _Facts:
         for f in facts:
             found = named.get(f)
             if found is None:
-                found = named[f] = frozenset(_mentions(clingo.parse_term(f.rstrip().rstrip("."))) & objects)
+                found = named[f] = frozenset(_mentions(parse(f)) & objects)
             self.items.append((f, found))
 
     def about(self, keep: set[clingo.Symbol]) -> list[str]:
@@ -229,8 +239,9 @@ def _closure(seed: set[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.S
     on: dict[clingo.Symbol, clingo.Symbol] = {}
     for obj, found in fluents.items():
         for f in found:
-            if f.name == "at" and len(f.arguments) == 2:
-                on[obj] = f.arguments[1]
+            name, arguments = read(f)[1:3]
+            if name == "at" and len(arguments) == 2:
+                on[obj] = arguments[1]
     keep = set(seed) | {o for o, x in on.items() if x in hands}
     changed = True
     while changed:
@@ -305,7 +316,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
     Raises PlanningError (with the program's explanation) when a stage has no plan.
     """
     started = time.monotonic()
-    hands = {clingo.parse_term(f.rstrip(". ")).arguments[0] for f in static if f.startswith("hand(")}
+    hands = {read(parse(f)).arguments[0] for f in static if f.startswith("hand(")}
     named: dict[str, frozenset[clingo.Symbol]] = {}
     static_facts = _Facts(static, relevance.objects, named)
     fluents: dict[clingo.Symbol, set[clingo.Symbol]] = {o: set(f) for o, f in relevance.initial.items()}
@@ -338,7 +349,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
             if objects & touched:
                 open_ids.add(i)
             touched |= objects
-        where = {o: f.arguments[1] for o, found in fluents.items() for f in found if f.name == "at"}
+        where = {o: read(f).arguments[1] for o, found in fluents.items() for f in found if read(f).name == "at"}
         keep = _closure(relevance.seed(ids, where), fluents, hands, relevance.homes)
         implied_facts, implied_ids = [], []
         for i in ids:
@@ -348,8 +359,8 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
         ids += implied_ids
         keep = _closure(relevance.seed(ids, where), fluents, hands, relevance.homes)
         # prepared(O) too: the dominance rule of planning.lp holds across stages as in the full program
-        state = [f"init({f})." for o in sorted(keep, key=str) for f in sorted(fluents.get(o, ()), key=str)
-                 if f.name in ("at", "state", "prepared")]
+        state = [f"init({text(f)})." for o in sorted(keep, key=text) for f in sorted(fluents.get(o, ()), key=text)
+                 if read(f).name in ("at", "state", "prepared")]
         dynamic = _Facts(roles + [f"ready({r},{v})." for r, v in sorted(ready.items())], relevance.objects, named)
         facts = (static_facts.about(keep) + state + done + dynamic.about(keep) + instruction_facts(group)
                  + implied_facts)
@@ -456,11 +467,11 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 fluents[obj] = set()
             done = []
             for fluent in final:
-                name = fluent.name
+                name, arguments = read(fluent)[1:3]
                 if name == "done":
-                    done.append(f"init({fluent}).")
-                elif name in _CARRIED and fluent.arguments[0] in keep:
-                    fluents[fluent.arguments[0]].add(fluent)
+                    done.append(f"init({text(fluent)}).")
+                elif name in _CARRIED and arguments[0] in keep:
+                    fluents[arguments[0]].add(fluent)
         fixed.append(time.monotonic() - stage_started - improving)
     return Stages(sequence, used, max(ready.values(), default=0), list(whole))
 
