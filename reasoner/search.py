@@ -43,6 +43,21 @@ def _timing_ast() -> tuple[clingo.ast.AST, ...]:
     return tuple(statements)
 
 
+@functools.cache
+def _timing_rewritten() -> dict[int, tuple[clingo.ast.AST, ...]]:
+    """What clingo-dl rewrites each statement of timing.lp into (its theory atoms in clingo-dl's
+    own terms), by the identity of the statement in :func:`_timing_ast` (a cached tuple: the
+    statements live as long as the process).  The rewrite depends on the statement alone, so it
+    is done once, not once for every stage's Control."""
+    theory = ClingoDLTheory()
+    rewritten: dict[int, tuple[clingo.ast.AST, ...]] = {}
+    for stm in _timing_ast():
+        found: list[clingo.ast.AST] = []
+        theory.rewrite_ast(stm, found.append)
+        rewritten[id(stm)] = tuple(found)
+    return rewritten
+
+
 @dataclasses.dataclass(frozen=True)
 class _Guard:
     """The main motions a rule of a unit file can only apply to: its body holds ``instruction(I,m)``
@@ -262,11 +277,14 @@ class Search:
         self.ctl = clingo.Control(args, logger=lambda code, msg: None)
         self.theory = ClingoDLTheory()
         self.theory.register(self.ctl)
-        # only timing.lp has theory atoms that clingo-dl rewrites; the rest is added as text
+        # only timing.lp has theory atoms that clingo-dl rewrites (once: _timing_rewritten); the
+        # rest is added as parsed
         timing, program = _program_ast(library, facts)
+        rewritten = _timing_rewritten()
         with clingo.ast.ProgramBuilder(self.ctl) as builder:
             for stm in timing:
-                self.theory.rewrite_ast(stm, builder.add)
+                for part in rewritten[id(stm)]:
+                    builder.add(part)
             for stm in program:
                 builder.add(stm)
         self.ctl.add("base", [], "\n".join(facts))
@@ -295,10 +313,10 @@ class Search:
     # -- grounding ----------------------------------------------------------------------
     def ground_base(self) -> None:
         self.ctl.ground([("base", []), ("initial", []), ("derive", [clingo.Number(0)]), ("landmarks", [])])
-        actions = sorted((a.symbol.arguments[0] for a in self.ctl.symbolic_atoms.by_signature("action", 1)),
-                         key=str)
+        actions = sorted((arguments(a.symbol)[0] for a in self.ctl.symbolic_atoms.by_signature("action", 1)),
+                         key=text)
         self.actions = actions
-        keys = "".join(f"key({a},{k})." for k, a in enumerate(actions))
+        keys = "".join(f"key({text(a)},{k})." for k, a in enumerate(actions))
         self.ctl.add("keys", [], keys)
         # only steps read the keys: they are grounded with the first steps (a ground call less)
         self._pending = [("keys", [])]
@@ -342,7 +360,7 @@ class Search:
         if kind not in self._check_symbols:
             kinds = {"filled": ("filled", "distinct")}.get(kind, (kind,))
             self._check_symbols[kind] = [a.symbol for a in self.ctl.symbolic_atoms.by_signature("check", 1)
-                                         if a.symbol.arguments[0].name in kinds]
+                                         if read(arguments(a.symbol)[0]).name in kinds]
         return self._check_symbols[kind]
 
     def assumptions(self, kind: str) -> list[tuple[clingo.Symbol, bool]]:
@@ -356,9 +374,9 @@ class Search:
 
     def full_atoms(self, shown: list[clingo.Symbol]) -> list[clingo.Symbol]:
         """Every atom of the plan the shown atoms describe (its steps fixed), for building the plan."""
-        occ = {s.arguments[1].number: s.arguments[0] for s in shown if s.name == "occ"}
+        occ = {read(read(s).arguments[1]).number: read(s).arguments[0] for s in shown if read(s).name == "occ"}
         fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in occ.items()]
-        fixed += [(s, True) for s in shown if s.name == "role"]  # the objects the units worked on
+        fixed += [(s, True) for s in shown if read(s).name == "role"]  # the objects the units worked on
         fixed += [(clingo.Function("busy", [clingo.Number(t)]), False)
                   for t in range(1, self.horizon + 1) if t not in occ]
         self.ctl.configuration.solve.opt_mode = "ignore"
