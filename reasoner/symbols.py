@@ -25,7 +25,7 @@ _FUNCTION = clingo.SymbolType.Function
 _NUMBER = clingo.SymbolType.Number
 _STRING = clingo.SymbolType.String
 
-_LIMIT = 2_000_000
+_LIMIT = 500_000
 """Reads kept before the caches start over (a long benchmark run reads many recipes' symbols)."""
 
 
