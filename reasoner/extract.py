@@ -26,7 +26,7 @@ from kb.model import (
 from reasoner.facts import camel, name_of
 from reasoner.search import schedule
 from reasoner.solve import Solution
-from reasoner.symbols import Converted, parse, read, text
+from reasoner.symbols import Converted, parse, parts, read, text
 
 __all__ = ["TextSource", "build_plan"]
 
@@ -53,7 +53,7 @@ def _index(atoms: list[clingo.Symbol]) -> dict[tuple[str, int], list]:
     by: dict[tuple[str, int], list] = defaultdict(list)
     holds = by[("holds", 2)]
     for s in atoms:
-        name, arguments = read(s)[1:3]
+        name, arguments = parts(s)
         if name == "holds":
             fluent, step = arguments
             holds.append((text(fluent), read(step).number))
@@ -91,7 +91,7 @@ class _World:
             self.holds.add((fluent, t))
             found = seen.get(fluent, False)
             if found is False:
-                name, arguments = read(parse(fluent))[1:3]
+                name, arguments = parts(parse(fluent))
                 args = [self.names.name(a) for a in arguments]
                 self._about[fluent] = args[0] if args else None
                 found = seen[fluent] = (name, *args) if name in ("at", "state") else None

@@ -25,7 +25,7 @@ from clingodl import ClingoDLTheory
 
 from reasoner.library import UnitLibrary, head_name
 from reasoner.liveness import Reach, defined_names, fact_names
-from reasoner.symbols import arguments, read, text
+from reasoner.symbols import arguments, parts, read, text
 
 __all__ = ["GroundAtoms", "Search", "schedule", "earliest_times", "makespan_of", "used_by_step",
            "implied_instructions", "all_implied", "free_on_reaper"]
@@ -515,7 +515,7 @@ def _read_steps(atoms: list[clingo.Symbol]) -> tuple[list[tuple[int, clingo.Symb
     shown: dict[int, int] = {}
     of_action: dict[str, int] = {}
     for s in atoms:
-        name, arguments = read(s)[1:3]
+        name, arguments = parts(s)
         if name == "occ":
             a, t = arguments
             occ.append((read(t).number, a))

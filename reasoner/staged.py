@@ -19,7 +19,7 @@ from kb.model import PlanningError
 from reasoner.facts import InstructionFacts, instruction_facts
 from reasoner.library import UnitLibrary
 from reasoner.search import GroundAtoms, Search, schedule, used_by_step
-from reasoner.symbols import function, number, parse, read, text
+from reasoner.symbols import function, number, parse, parts, read, text
 
 __all__ = ["Relevance", "Stages", "plan_by_stages", "canonical_order"]
 
@@ -55,7 +55,7 @@ def _read_stage(atoms: list[clingo.Symbol], offset: int, last: int, first_stage:
     final: list[clingo.Symbol] = []
     roles: list[str] = []
     for s in atoms:
-        name, arguments = read(s)[1:3]
+        name, arguments = parts(s)
         if name in _STATIC:
             shifted.append(s)
             if name == "role" and arguments[0] in indices:
@@ -123,7 +123,7 @@ class Relevance:
             candidates.setdefault((index, role), set()).add(obj)
         held_in: dict[tuple[clingo.Symbol, clingo.Symbol], set[clingo.Symbol]] = {}
         for (index, fluent), _ in ground("pre", 2):
-            name, arguments = read(fluent)[1:3]
+            name, arguments = parts(fluent)
             if name == "on" and len(arguments) == 2:
                 held_in.setdefault((index, arguments[1]), set()).add(arguments[0])
         # the objects an instruction's roles are bound to whatever the plan: no container can be one
@@ -143,7 +143,7 @@ class Relevance:
                 of_instruction.setdefault(index, set()).update(found)
         initial: dict[clingo.Symbol, set[clingo.Symbol]] = {}
         for fluent, t in ground.facts("holds", 2):
-            name, arguments = read(fluent)[1:3]
+            name, arguments = parts(fluent)
             if read(t).number == 0 and name in _CARRIED and arguments and arguments[0] in objects:
                 initial.setdefault(arguments[0], set()).add(fluent)
         homes = {obj: home for (obj, home), _ in ground("origin", 2)}
@@ -202,7 +202,8 @@ like an object: FOON's ``container`` beside a bowl that is a container)."""
 def _mentions(symbol: clingo.Symbol) -> set[clingo.Symbol]:
     """The constants and strings a fact is made of where an object can stand (the object names
     among them)."""
-    kind, name, arguments = read(symbol)[:3]
+    found = read(symbol)
+    kind, name, arguments = found.type, found.name, found.arguments
     if kind == clingo.SymbolType.Function:
         if not arguments:
             return {symbol}
@@ -239,7 +240,7 @@ def _closure(seed: set[clingo.Symbol], fluents: dict[clingo.Symbol, set[clingo.S
     on: dict[clingo.Symbol, clingo.Symbol] = {}
     for obj, found in fluents.items():
         for f in found:
-            name, arguments = read(f)[1:3]
+            name, arguments = parts(f)
             if name == "at" and len(arguments) == 2:
                 on[obj] = arguments[1]
     keep = set(seed) | {o for o, x in on.items() if x in hands}
@@ -467,7 +468,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
                 fluents[obj] = set()
             done = []
             for fluent in final:
-                name, arguments = read(fluent)[1:3]
+                name, arguments = parts(fluent)
                 if name == "done":
                     done.append(f"init({text(fluent)}).")
                 elif name in _CARRIED and arguments[0] in keep:

@@ -19,7 +19,7 @@ from typing import Generic, NamedTuple, TypeVar
 
 import clingo
 
-__all__ = ["Read", "read", "arguments", "text", "function", "number", "parse", "Converted"]
+__all__ = ["Read", "read", "parts", "arguments", "text", "function", "number", "parse", "Converted"]
 
 _FUNCTION = clingo.SymbolType.Function
 _NUMBER = clingo.SymbolType.Number
@@ -51,6 +51,12 @@ def read(symbol: clingo.Symbol) -> Read:
     if found is None:
         found = _read(symbol)
     return found
+
+
+def parts(symbol: clingo.Symbol) -> tuple[str, tuple[clingo.Symbol, ...]]:
+    """A function's name and arguments (``("at", (knife, left))``), read once."""
+    found = read(symbol)
+    return found.name, found.arguments
 
 
 _ARGUMENTS: dict[int, tuple[clingo.Symbol, ...]] = {}
