@@ -25,6 +25,7 @@ from clingodl import ClingoDLTheory
 
 from reasoner.library import UnitLibrary, head_name
 from reasoner.liveness import Reach, defined_names, fact_names
+from reasoner.symbols import arguments, parts, read, text
 
 __all__ = ["GroundAtoms", "Search", "schedule", "earliest_times", "makespan_of", "used_by_step",
            "implied_instructions", "all_implied", "free_on_reaper"]
@@ -40,6 +41,21 @@ def _timing_ast() -> tuple[clingo.ast.AST, ...]:
     statements: list[clingo.ast.AST] = []
     clingo.ast.parse_string(_encoding("timing.lp"), statements.append)
     return tuple(statements)
+
+
+@functools.cache
+def _timing_rewritten() -> dict[int, tuple[clingo.ast.AST, ...]]:
+    """What clingo-dl rewrites each statement of timing.lp into (its theory atoms in clingo-dl's
+    own terms), by the identity of the statement in :func:`_timing_ast` (a cached tuple: the
+    statements live as long as the process).  The rewrite depends on the statement alone, so it
+    is done once, not once for every stage's Control."""
+    theory = ClingoDLTheory()
+    rewritten: dict[int, tuple[clingo.ast.AST, ...]] = {}
+    for stm in _timing_ast():
+        found: list[clingo.ast.AST] = []
+        theory.rewrite_ast(stm, found.append)
+        rewritten[id(stm)] = tuple(found)
+    return rewritten
 
 
 @dataclasses.dataclass(frozen=True)
@@ -59,8 +75,8 @@ def _parsed(library: UnitLibrary) -> tuple[tuple[clingo.ast.AST, _Guard | None],
     each statement with the main motions that guard it (see :func:`_guard`)."""
     statements: list[clingo.ast.AST] = []
     clingo.ast.parse_string(_encoding("planning.lp"), statements.append)
-    for _, text in library.program():
-        clingo.ast.parse_string(text, statements.append)
+    for _, unit_text in library.program():
+        clingo.ast.parse_string(unit_text, statements.append)
     statements = [stm for stm in statements if stm.ast_type != clingo.ast.ASTType.Comment]
     # a guard is only sound while no rule derives instructions: then the facts name them all
     if any(head_name(stm) == "instruction" for stm in statements if stm.ast_type == clingo.ast.ASTType.Rule):
@@ -183,7 +199,7 @@ class GroundAtoms:
         """(arguments, is_fact) of every atom of ``name/arity``."""
         key = (name, arity)
         if key not in self._read:
-            self._read[key] = [(tuple(a.symbol.arguments), a.is_fact)
+            self._read[key] = [(arguments(a.symbol), a.is_fact)
                                for a in self._ctl.symbolic_atoms.by_signature(name, arity)]
         return self._read[key]
 
@@ -261,11 +277,14 @@ class Search:
         self.ctl = clingo.Control(args, logger=lambda code, msg: None)
         self.theory = ClingoDLTheory()
         self.theory.register(self.ctl)
-        # only timing.lp has theory atoms that clingo-dl rewrites; the rest is added as text
+        # only timing.lp has theory atoms that clingo-dl rewrites (once: _timing_rewritten); the
+        # rest is added as parsed
         timing, program = _program_ast(library, facts)
+        rewritten = _timing_rewritten()
         with clingo.ast.ProgramBuilder(self.ctl) as builder:
             for stm in timing:
-                self.theory.rewrite_ast(stm, builder.add)
+                for part in rewritten[id(stm)]:
+                    builder.add(part)
             for stm in program:
                 builder.add(stm)
         self.ctl.add("base", [], "\n".join(facts))
@@ -294,10 +313,10 @@ class Search:
     # -- grounding ----------------------------------------------------------------------
     def ground_base(self) -> None:
         self.ctl.ground([("base", []), ("initial", []), ("derive", [clingo.Number(0)]), ("landmarks", [])])
-        actions = sorted((a.symbol.arguments[0] for a in self.ctl.symbolic_atoms.by_signature("action", 1)),
-                         key=str)
+        actions = sorted((arguments(a.symbol)[0] for a in self.ctl.symbolic_atoms.by_signature("action", 1)),
+                         key=text)
         self.actions = actions
-        keys = "".join(f"key({a},{k})." for k, a in enumerate(actions))
+        keys = "".join(f"key({text(a)},{k})." for k, a in enumerate(actions))
         self.ctl.add("keys", [], keys)
         # only steps read the keys: they are grounded with the first steps (a ground call less)
         self._pending = [("keys", [])]
@@ -341,7 +360,7 @@ class Search:
         if kind not in self._check_symbols:
             kinds = {"filled": ("filled", "distinct")}.get(kind, (kind,))
             self._check_symbols[kind] = [a.symbol for a in self.ctl.symbolic_atoms.by_signature("check", 1)
-                                         if a.symbol.arguments[0].name in kinds]
+                                         if read(arguments(a.symbol)[0]).name in kinds]
         return self._check_symbols[kind]
 
     def assumptions(self, kind: str) -> list[tuple[clingo.Symbol, bool]]:
@@ -355,9 +374,9 @@ class Search:
 
     def full_atoms(self, shown: list[clingo.Symbol]) -> list[clingo.Symbol]:
         """Every atom of the plan the shown atoms describe (its steps fixed), for building the plan."""
-        occ = {s.arguments[1].number: s.arguments[0] for s in shown if s.name == "occ"}
+        occ = {read(read(s).arguments[1]).number: read(s).arguments[0] for s in shown if read(s).name == "occ"}
         fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in occ.items()]
-        fixed += [(s, True) for s in shown if s.name == "role"]  # the objects the units worked on
+        fixed += [(s, True) for s in shown if read(s).name == "role"]  # the objects the units worked on
         fixed += [(clingo.Function("busy", [clingo.Number(t)]), False)
                   for t in range(1, self.horizon + 1) if t not in occ]
         self.ctl.configuration.solve.opt_mode = "ignore"
@@ -496,22 +515,22 @@ def _read_steps(atoms: list[clingo.Symbol]) -> tuple[list[tuple[int, clingo.Symb
     shown: dict[int, int] = {}
     of_action: dict[str, int] = {}
     for s in atoms:
-        name = s.name
+        name, arguments = parts(s)
         if name == "occ":
-            a, t = s.arguments
-            occ.append((t.number, a))
+            a, t = arguments
+            occ.append((read(t).number, a))
         elif name == "used":
-            r, t = s.arguments
-            used.setdefault(t.number, set()).add(str(r))
+            r, t = arguments
+            used.setdefault(read(t).number, set()).add(text(r))
         elif name == "step_duration":
-            t, d = s.arguments
-            shown[t.number] = d.number
+            t, d = arguments
+            shown[read(t).number] = read(d).number
         elif name == "duration":
-            a, d = s.arguments
-            if d.type == clingo.SymbolType.Number:
-                of_action[str(a)] = d.number
+            a, d = arguments
+            if (seconds := read(d).number) is not None:
+                of_action[text(a)] = seconds
     occ.sort(key=lambda p: p[0])
-    durations = shown or {t: of_action[str(a)] for t, a in occ}
+    durations = shown or {t: of_action[text(a)] for t, a in occ}
     return occ, used, durations
 
 
