@@ -114,19 +114,21 @@ def _from_stages(library: UnitLibrary, facts: list[str], implied: dict[clingo.Sy
     # larger stages are less greedy and cost more each: three instructions a stage when the
     # time limit leaves enough per instruction, else two
     window = 3 if options.time_limit >= _SECONDS_FOR_WIDER_STAGES * len(instructions) else 2
-    return plan_by_stages(library, static, stage_order(instructions, full), implied, Relevance.of(full),
-                          time_limit=budget, hands_free_at_end=options.hands_free_at_end, explain=explain,
-                          window=window)
+    return plan_by_stages(library, static, stages_of(instructions, full, window), implied, Relevance.of(full),
+                          time_limit=budget, hands_free_at_end=options.hands_free_at_end, explain=explain)
 
 
-def stage_order(instructions, full: GroundAtoms) -> list:
-    """The order the stages take the instructions in: the text's, except that of the instructions
-    that may come next, one whose instruments (the knife, the peeler, the board: planning.lp's
-    instrument/2) are most like the last one's comes first -- a tool change less, as a cook peels
-    everything before chopping.  The text order binds only through objects (DESIGN.md): every order
-    the planning program may require (the ``after/2`` atoms of the full problem, ``full``, also
-    those that only some choice of roles makes true) is kept: a stage orders only its own
-    instructions, and one taken too early could leave what a later one needs elsewhere."""
+def stages_of(instructions, full: GroundAtoms, window: int) -> list[list]:
+    """The stages the instructions are planned in, ``window`` at most a stage (reasoner.staged).
+
+    Their order is the text's, except that of the instructions that may come next, one whose
+    instruments (the knife, the peeler, the board: planning.lp's instrument/2) are most like the
+    last one's comes first -- a tool change less, as a cook peels everything before chopping; and a
+    stage ends where the instruments change, so that no stage of two peels and a chop chops in
+    between.  The text order binds only through objects (DESIGN.md): every order the planning
+    program may require (the ``after/2`` atoms of the full problem, ``full``, also those that only
+    some choice of roles makes true) is kept: a stage orders only its own instructions, and one
+    taken too early could leave what a later one needs elsewhere."""
     by_index = {clingo.Number(ins.index): ins for ins in instructions}
     before: dict[clingo.Symbol, set[clingo.Symbol]] = {i: set() for i in by_index}
     for (first, later), _ in full("after", 2):
@@ -145,10 +147,16 @@ def stage_order(instructions, full: GroundAtoms) -> list:
         ready = [i for i in left if before[i] <= placed]
         pick = max(ready, key=lambda i: len(means[i] & last))  # the first of those sharing the most
         last = means[pick] or last
-        order.append(by_index[pick])
+        order.append(pick)
         placed.add(pick)
         left.remove(pick)
-    return order
+    stages: list[list] = []
+    for k, i in enumerate(order):
+        previous = means[order[k - 1]] if k else set()
+        if not stages or len(stages[-1]) >= window or (means[i] and previous and means[i] != previous):
+            stages.append([])
+        stages[-1].append(by_index[i])
+    return stages
 
 
 def _hands(facts: list[str]) -> frozenset[clingo.Symbol]:

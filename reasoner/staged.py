@@ -304,12 +304,13 @@ def _time_to_improve(until: float, search: Search) -> float:
     return min(until - time.monotonic(), search.remaining())
 
 
-def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequence[InstructionFacts],
+def plan_by_stages(library: UnitLibrary, static: list[str], stages: Sequence[Sequence[InstructionFacts]],
                    implied: dict[clingo.Symbol, list[str]], relevance: Relevance, *,
                    time_limit: float, hands_free_at_end: bool,
-                   explain: Callable[[list[clingo.Symbol], str, clingo.Control], str], window: int = 2) -> Stages:
-    """Plan the instructions in text order, ``window`` at a time, each stage completed and scheduled
-    given the earlier ones.  A stage is grounded over its own objects only (:func:`_closure`); the
+                   explain: Callable[[list[clingo.Symbol], str, clingo.Control], str]) -> Stages:
+    """Plan the instructions stage by stage (``stages``: the instructions of each, in order), each
+    stage completed and scheduled given the earlier ones; a stage that finds no first plan in time
+    is planned again as one stage an instruction.  A stage is grounded over its own objects only (:func:`_closure`); the
     others keep their place and state, and are written into the plan's atoms as such.  Each stage
     tightens and optimises its first plan within its share of ``time_limit``, so that a long recipe
     past its limit still ends soon after it, with every stage's first plan.
@@ -327,7 +328,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], instructions: Sequen
     sequence: list[clingo.Symbol] = []
     used: list[frozenset[str]] = []
     whole: set[clingo.Symbol] = set()
-    groups = [list(instructions[k:k + window]) for k in range(0, len(instructions), window)]
+    groups = [list(stage) for stage in stages]
     fixed: list[float] = []  # seconds each stage took beside improving its first plan
     position = -1
     while position + 1 < len(groups):

@@ -445,7 +445,7 @@ def test_a_food_in_storage_is_never_poured_by_a_unit_the_text_does_not_ask_for()
 
 def test_stages_take_the_instructions_of_one_tool_together() -> None:
     """Nine instructions that alternate between the peeler and the knife are planned stage by stage;
-    the stages take the peels together (solve.stage_order), so the tools change hands or are fetched
+    the stages take the peels together (solve.stages_of), so the tools change hands or are fetched
     at most four times, not at every instruction."""
     text = ("Peel the garlic. Chop the tomato. Peel the carrot. Chop the onion. Peel the potato. "
             "Slice the cucumber. Peel the zucchini. Chop the pork. Peel the egg.")

@@ -33,14 +33,17 @@ def _wait_until(condition, seconds: float = 10.0) -> bool:
 def test_every_control_of_a_staged_plan_is_freed_on_the_reaper_thread(monkeypatch) -> None:
     controls: list[weakref.ref] = []
     freed_on: list[str] = []
+    ours: set[int] = set()  # the Controls this plan made (an earlier test's may be collected meanwhile)
     make, free = clingo.Control.__init__, clingo.Control.__del__
 
     def made(self, *args, **kwargs):
         make(self, *args, **kwargs)
         controls.append(weakref.ref(self))
+        ours.add(id(self))
 
     def freed(self):
-        freed_on.append(threading.current_thread().name)
+        if id(self) in ours:
+            freed_on.append(threading.current_thread().name)
         free(self)
 
     monkeypatch.setattr(clingo.Control, "__init__", made)
