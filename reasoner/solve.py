@@ -139,7 +139,7 @@ def stages_of(instructions, full: GroundAtoms, window: int) -> list[list]:
     for (i, r, o), fact in full("role", 3):
         if fact and (i, r) in instrumental and i in means:
             means[i].add(o)
-    order: list = []
+    order: list[clingo.Symbol] = []
     placed: set[clingo.Symbol] = set()
     left = [clingo.Number(ins.index) for ins in instructions]
     last: set[clingo.Symbol] = set()  # the instruments of the last instruction that had any

@@ -310,8 +310,9 @@ def plan_by_stages(library: UnitLibrary, static: list[str], stages: Sequence[Seq
                    explain: Callable[[list[clingo.Symbol], str, clingo.Control], str]) -> Stages:
     """Plan the instructions stage by stage (``stages``: the instructions of each, in order), each
     stage completed and scheduled given the earlier ones; a stage that finds no first plan in time
-    is planned again as one stage an instruction.  A stage is grounded over its own objects only (:func:`_closure`); the
-    others keep their place and state, and are written into the plan's atoms as such.  Each stage
+    is planned again as one stage an instruction.  A stage is grounded over its own objects only
+    (:func:`_closure`); the others keep their place and state, and are written into the plan's atoms
+    as such.  Each stage
     tightens and optimises its first plan within its share of ``time_limit``, so that a long recipe
     past its limit still ends soon after it, with every stage's first plan.
 
