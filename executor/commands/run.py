@@ -18,14 +18,15 @@ from typing import Any
 
 from executor.commands.plan import SCENE_FILE
 
-__all__ = ["register", "load_plan_file", "execute_and_print", "scene_beside"]
+__all__ = ["register", "read_json", "load_plan_file", "run_program_file", "execute_and_print", "scene_beside"]
 
 
 PROGRAM_SCENE = "table-setting"
 """The scene a program runs in when ``--scene`` names none (the scene of the table-setting demonstrations)."""
 
 
-def _read_json(path: Path) -> Any:
+def read_json(path: Path) -> Any:
+    """A JSON file's content; an unreadable or malformed file raises ValueError naming it."""
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
@@ -45,7 +46,7 @@ def load_plan_file(path: Path, data: Any = None) -> Any:
     from kb.model import Plan
 
     if data is None:
-        data = _read_json(path)
+        data = read_json(path)
     try:
         return Plan.from_json(data)
     except ValueError as exc:
@@ -87,9 +88,12 @@ def _run(args: argparse.Namespace) -> int:
     from kb.program import PROGRAM_SCHEMA
 
     path = Path(args.plan)
-    data = _read_json(path)
+    data = read_json(path)
     if isinstance(data, dict) and data.get("schema") == PROGRAM_SCHEMA:
-        return run_program_file(path, data, args)
+        if args.video:
+            raise ValueError("--video records plans; a program's run is printed leaf by leaf")
+        return run_program_file(path, data, robot=args.robot, symbolic=args.symbolic, scene=args.scene,
+                                seed=args.seed, as_json=args.json)
     if args.symbolic:
         raise ValueError(f"{path}: --symbolic runs a program (from `sous compile`), and this is a plan")
     plan = load_plan_file(path, data)
@@ -98,9 +102,11 @@ def _run(args: argparse.Namespace) -> int:
     return execute_and_print(plan, args)
 
 
-def run_program_file(path: Path, data: dict[str, Any], args: argparse.Namespace) -> int:
-    """Run a compiled program (seed 002, VI.B) in the simulation, or on the symbolic robot with
-    ``--symbolic``; print its leaves as they ran, where the objects ended and the check."""
+def run_program_file(path: Path, data: dict[str, Any], *, robot: str | None, symbolic: bool, scene: str | None,
+                     seed: int = 0, hidden: tuple[str, ...] = (), as_json: bool = False) -> int:
+    """Run a compiled program (seed 002, VI.B) in the simulation, or on the symbolic robot
+    (``symbolic``; ``hidden``: objects its camera cannot see); print its leaves as they ran, where
+    the objects ended and the check (``sous run`` and ``sous run-program``)."""
     from executor.program_run import SymbolicRobot, run_program
     from kb.program import Program, ProgramError
 
@@ -108,19 +114,17 @@ def run_program_file(path: Path, data: dict[str, Any], args: argparse.Namespace)
         program = Program.from_json(data)
     except (ProgramError, KeyError, TypeError, ValueError) as exc:
         raise ValueError(f"{path}: not a sous program ({exc}); expected the JSON `sous compile` writes") from None
-    if args.robot is not None and args.robot != program.robot:
-        raise ValueError(f"{path}: the program was compiled for {program.robot}, not {args.robot}; "
-                         f"compile it again with --robot {args.robot}")
-    if args.video:
-        raise ValueError("--video records plans; a program's run is printed leaf by leaf")
+    if robot is not None and robot != program.robot:
+        raise ValueError(f"{path}: the program was compiled for {program.robot}, not {robot}; "
+                         f"compile it again with --robot {robot}")
     places: dict[str, str] = {}
-    if args.symbolic:
-        run = run_program(program, SymbolicRobot(program.robot, program.pre))
+    if symbolic:
+        run = run_program(program, SymbolicRobot(program.robot, program.pre, hidden=hidden))
     else:
         from executor.program_sim import run_in_simulation
 
-        run, places, _ = run_in_simulation(program, args.scene or PROGRAM_SCENE, seed=args.seed)
-    if args.json:
+        run, places, _ = run_in_simulation(program, scene or PROGRAM_SCENE, seed=seed)
+    if as_json:
         print(json.dumps({**run.to_json(), "places": places}, indent=1))
     else:
         for step in run.steps:

@@ -10,7 +10,6 @@ with the expected final state, 1 otherwise.  (``sous run PROGRAM`` runs it in th
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 __all__ = ["register", "run_run_program"]
@@ -26,24 +25,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run_run_program(args: argparse.Namespace) -> int:
-    from executor.program_run import SymbolicRobot, run_program
-    from kb.program import Program
+    from executor.commands.run import read_json, run_program_file
 
     path = Path(args.program)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}:{exc.lineno}: not a program JSON file ({exc.msg})") from None
-    program = Program.from_json(data)
-    robot_name = args.robot or program.robot
-    if robot_name != program.robot:
-        raise ValueError(f"{path}: the program was compiled for {program.robot}, not {robot_name}; "
-                         f"compile it again with --robot {robot_name}")
-    run = run_program(program, SymbolicRobot(robot_name, program.pre, hidden=args.hide))
-    if args.json:
-        print(json.dumps(run.to_json(), indent=1))
-    else:
-        for s in run.steps:
-            print(f"{s.start:7.2f}-{s.end:7.2f}  {s.command:<10} {s.name}")
-        print(run.summary())
-    return 0 if run.success else 1
+    return run_program_file(path, read_json(path), robot=args.robot, symbolic=True, scene=None,
+                            hidden=tuple(args.hide), as_json=args.json)
