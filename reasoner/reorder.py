@@ -1,18 +1,29 @@
-"""Improving a plan by moving its units: each unit tried earlier in the plan, or on the other hand.
+"""Improving a plan by moving its units: earlier or later, to the other hand, a tool's stay in one
+hand as a block, or two stays of one tool made one.
 
 A plan built stage by stage (seed 000, Fig. 9's loop over the main motions) inserts each sub-unit
 when its main unit's stage comes: the plate is brought out of storage when the text first puts
-something on it, by the one hand that reaches it, however busy that hand is by then.  Brought out
-at the start, while that hand waits for the cutting board anyway, it costs nothing.  Such a move
-changes no unit, only the order (or the hand), so it is cheap to try: the schedule of every
-candidate order is estimated in Python (each unit keeps its seconds and what it touches, the
-other hand's name put in for the one it leaves), and only the most promising candidates are
-checked by the planning program (every unit's input nodes, with all steps fixed).
+something on it, by the one hand that reaches it, however busy that hand is by then; the peeler
+is put down to set the cucumber on the board, because the stage that peels the potato did not
+know the cucumber would be peeled next.  Such moves change the order, the hand, or drop a
+release and the grasp that follows it, so they are cheap to try:
+
+- which units must keep their order is read off their input and output nodes
+  (:class:`_Interference`: one changes what the other reads or changes, or the text orders them);
+  whether the hands are free where a unit needs them and reach what it takes, by following the
+  order (:meth:`_Interference.feasible`);
+- the schedule of every candidate order is estimated in Python (each unit keeps its seconds and
+  what it touches, the other hand's name put in for the one it leaves); a compound move is
+  compacted first (:func:`_compacted`, a serial schedule generation);
+- only the most promising candidates are checked by the planning program (every unit's input
+  nodes, with all steps fixed), which has the last word.
 """
 
 from __future__ import annotations
 
+from collections import defaultdict
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import clingo
 
@@ -28,29 +39,6 @@ _CHECKED_PER_ROUND = 12
 def _estimate(sequence: Sequence[tuple[int, frozenset[str]]]) -> int:
     """The makespan of units run in this order, given as (seconds, what each touches)."""
     return max((end for _, end in earliest_times(sequence)), default=0)
-
-
-_NEEDS_FREE_HAND = frozenset({"pick_and_place", "grasp"})
-
-
-def _hands_free(order: Sequence[clingo.Symbol], position: int, hands: set[str]) -> bool:
-    """Whether the hand of a pick-and-place or a grasp at ``position`` holds nothing there: what
-    the grasps, releases and hand-overs before it leave in the hands."""
-    unit = order[position]
-    if unit.name not in _NEEDS_FREE_HAND:
-        return True
-    holding: dict[str, int] = {}
-    for earlier in order[:position]:
-        names = [str(x) for x in earlier.arguments]
-        if earlier.name == "grasp":
-            holding[names[-1]] = holding.get(names[-1], 0) + 1
-        elif earlier.name == "release":
-            holding[names[-1]] = holding.get(names[-1], 0) - 1
-        elif earlier.name == "hand_over":
-            holding[names[1]] = holding.get(names[1], 0) - 1
-            holding[names[2]] = holding.get(names[2], 0) + 1
-    hand = next((str(x) for x in unit.arguments if str(x) in hands), None)
-    return hand is None or holding.get(hand, 0) <= 0
 
 
 def _other_hand(action: clingo.Symbol, hands: tuple[clingo.Symbol, clingo.Symbol]) -> clingo.Symbol | None:
@@ -79,41 +67,355 @@ def plan_in_order(search: Search, order: Sequence[clingo.Symbol], used: dict[cli
     return atoms if status == "sat" else None
 
 
+def _tool_segments(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]]) -> list[list[int]]:
+    """Each stay of a tool in one hand (seed 000, 3.1.2: the spatula grasped, stirred with, put
+    back): the positions of its grasp, of the units that use the tool meanwhile, and of its release."""
+    segments: list[list[int]] = []
+    for p, unit in enumerate(order):
+        if unit.name != "grasp":
+            continue
+        tool = str(unit.arguments[0])
+        members = [p]
+        for r in range(p + 1, len(order)):
+            later = order[r]
+            if later.name in ("release", "hand_over") and str(later.arguments[0]) == tool:
+                if later.name == "release":
+                    segments.append(members + [r])
+                break
+            if tool in used[later]:
+                members.append(r)
+    return segments
+
+
+def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dict[clingo.Symbol, frozenset[str]],
+                   seconds: dict[clingo.Symbol, int], hands: tuple[clingo.Symbol, clingo.Symbol] | None,
+                   known: set[clingo.Symbol], interference: _Interference) -> list[list[clingo.Symbol]]:
+    """A tool's stay in one hand moved as one block, on the same hand or the other, to every place
+    where each of its units keeps its order with the units it must (the stirring spoon taken up by
+    the idle hand while the other still cuts)."""
+    hand_names = {str(h) for h in hands} if hands else set()
+    block = [order[p] for p in members]
+    inside = set(members)
+    rest = [a for p, a in enumerate(order) if p not in inside]
+    # the block goes after every unit before one of its units that it must follow, and before
+    # every unit after one of them that must follow it
+    first, last = 0, len(rest)
+    position = 0
+    for p, unit in enumerate(order):
+        if p in inside:
+            continue
+        if any(p < m and interference.ordered(unit, order[m], used) for m in members):
+            first = max(first, position + 1)
+        if any(p > m and interference.ordered(order[m], unit, used) for m in members):
+            last = min(last, position)
+        position += 1
+    if first > last:
+        return []
+    variants = [block]
+    if hands:
+        other = [_other_hand(a, hands) for a in block]
+        if all(o is not None and o in known and o not in order for o in other):
+            for a, o in zip(block, other, strict=True):
+                seconds[o] = seconds[a]
+                used[o] = frozenset((used[a] - hand_names) | {str(h) for h in o.arguments if h in hands})
+            variants.append(other)
+    found: list[list[clingo.Symbol]] = []
+    for units in variants:
+        for q in range(first, last + 1):
+            moved = rest[:q] + units + rest[q:]
+            if moved != list(order):
+                found.append(moved)
+    return found
+
+
+class _Interference:
+    """Which units of a plan must keep their order, read off their input and output nodes (seed
+    000, 3.2.2: a unit's inputs are the configuration it needs, its outputs what it changes).
+    Two units keep their order when one changes an object the other reads or changes, or when
+    the text orders them (after/2) -- the deordering of a plan (Baeckstroem 1998): any order that
+    keeps these pairs gives every unit the inputs it had.  The hands are left out here (a hand is
+    read by every unit on it); :meth:`feasible` checks them over the whole order instead.
+    What a unit carries along (the tomato in the bowl it moves) is taken from the plan's steps."""
+
+    def __init__(self, search: Search, hands: set[str]) -> None:
+        atoms = search.ctl.symbolic_atoms
+        self.hands = hands
+        self.reads: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        self.changes: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        self.uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        self.needs_free: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        self.takes: dict[clingo.Symbol, list[tuple[str, str]]] = defaultdict(list)  # (object, where)
+        for atom in atoms.by_signature("pre", 2):
+            unit, fluent = atom.symbol.arguments
+            names = [str(x) for x in fluent.arguments]
+            if fluent.name == "free":
+                self.needs_free[unit].update(names)
+            else:
+                self.reads[unit].update(n for n in names if n not in hands)
+        for name in ("add", "del"):
+            for atom in atoms.by_signature(name, 2):
+                unit, fluent = atom.symbol.arguments
+                if fluent.arguments:
+                    self.changes[unit].add(str(fluent.arguments[0]))
+                if name == "add" and fluent.name == "at":
+                    self.takes[unit].append((str(fluent.arguments[0]), str(fluent.arguments[1])))
+        for atom in atoms.by_signature("uses", 2):
+            unit, obj = atom.symbol.arguments
+            self.uses[unit].add(str(obj))
+        text_of = {atom.symbol.arguments[0]: atom.symbol.arguments[1] for atom in atoms.by_signature("main_of", 2)}
+        self._text_of = text_of
+        self._after = {(i, j) for i, j in (atom.symbol.arguments for atom in atoms.by_signature("after", 2))}
+        self._acting = {atom.symbol.arguments[0]: str(atom.symbol.arguments[1])
+                        for atom in atoms.by_signature("acting", 2)}
+        self._origin = {str(o): str(x) for o, x in (atom.symbol.arguments for atom in atoms.by_signature("origin", 2))}
+        self._out_of_reach = {(str(h), str(o)) for h, o in (atom.symbol.arguments
+                                                             for atom in atoms.by_signature("out_of_reach", 2))}
+
+    def changed(self, unit: clingo.Symbol, used: frozenset[str]) -> set[str]:
+        """What a unit changes: what it moves or changes the state of, and what lies in or on what
+        it moves (in ``used`` and not among its own objects)."""
+        carried = used - self.uses[unit] - self.hands if self.takes[unit] else set()
+        return (self.changes[unit] & used) | carried
+
+    def ordered(self, a: clingo.Symbol, b: clingo.Symbol, used: dict[clingo.Symbol, frozenset[str]]) -> bool:
+        """Whether units a and b must keep their order.  A main unit's input and output nodes are
+        ground for every object that can fill its roles; ``used`` (what each step of the plan
+        touches) says which fill them in this plan."""
+        ca, cb = self.changed(a, used[a]), self.changed(b, used[b])
+        if ca & ((self.reads[b] & used[b]) | cb) or cb & self.reads[a] & used[a]:
+            return True
+        i, j = self._text_of.get(a), self._text_of.get(b)
+        return i is not None and j is not None and ((i, j) in self._after or (j, i) in self._after)
+
+    def feasible(self, order: Sequence[clingo.Symbol]) -> bool:
+        """Whether every unit that needs a hand free finds it holding nothing, given what the units
+        before it put into the hands and took out of them, and no hand takes an object from where
+        the scene has it beyond its arm's reach (planning.lp's reach rule, seed 000 Fig. 13)."""
+        hands = _HandState()
+        return all(self.take_turn(unit, hands) for unit in order)
+
+    def can_run(self, unit: clingo.Symbol, hands: _HandState) -> bool:
+        """Whether the unit may run now, after the units that brought the hands into ``hands``."""
+        needs = self.needs_free[unit]
+        if needs and any(h in needs for h in hands.held.values()):
+            return False
+        hand = self._acting.get(unit)
+        return not any(obj not in hands.away and (hand, obj) in self._out_of_reach for obj, _ in self.takes[unit])
+
+    def take_turn(self, unit: clingo.Symbol, hands: _HandState) -> bool:
+        """Run the unit on ``hands`` if it may run now (:meth:`can_run`); whether it did."""
+        if not self.can_run(unit, hands):
+            return False
+        for obj, where in self.takes[unit]:
+            if where in self.hands:
+                hands.held[obj] = where
+            else:
+                hands.held.pop(obj, None)
+            if where == self._origin.get(obj):
+                hands.away.discard(obj)
+            else:
+                hands.away.add(obj)
+        return True
+
+
+@dataclass
+class _HandState:
+    """What each hand holds (object -> hand) and which objects are no longer where the scene has them."""
+
+    held: dict[str, str] = field(default_factory=dict)
+    away: set[str] = field(default_factory=set)
+
+
+class _Precedence:
+    """For an order of a plan's units, the earlier positions each unit must follow
+    (:meth:`_Interference.ordered` of the pair, each pair asked once)."""
+
+    def __init__(self, interference: _Interference, used: dict[clingo.Symbol, frozenset[str]]) -> None:
+        self._interference = interference
+        self._used = used
+        self._ordered: dict[tuple[clingo.Symbol, clingo.Symbol], bool] = {}
+
+    def __call__(self, order: Sequence[clingo.Symbol]) -> list[set[int]]:
+        found: list[set[int]] = []
+        for j, later in enumerate(order):
+            mine: set[int] = set()
+            for k in range(j):
+                pair = (order[k], later)
+                known = self._ordered.get(pair)
+                if known is None:
+                    known = self._ordered[pair] = self._interference.ordered(order[k], later, self._used)
+                if known:
+                    mine.add(k)
+            found.append(mine)
+        return found
+
+
+def _compacted(order: Sequence[clingo.Symbol], seconds: dict[clingo.Symbol, int],
+               used: dict[clingo.Symbol, frozenset[str]], precede: list[set[int]], interference: _Interference,
+               hand_names: set[str]) -> list[clingo.Symbol] | None:
+    """The order a serial schedule generation (Kolisch 1996) makes of it: again and again, of the
+    units whose predecessors have run and that may run now, the one that can start first (the
+    earlier in ``order`` on a tie).  A grasp waits for what its hand must do before the units of
+    its stay (else the hand would hold the tool where it must be free).  None at a dead end."""
+    n = len(order)
+    waits = [set(p) for p in precede]
+    for members in _tool_segments(order, used):
+        hand = used[order[members[0]]] & hand_names
+        before_stay = set().union(*(precede[m] for m in members[1:])) - set(members)
+        waits[members[0]] |= {k for k in before_stay if used[order[k]] & hand}
+    done = [False] * n
+    hands = _HandState()
+    last_end: dict[str, int] = {}
+    result: list[clingo.Symbol] = []
+    while len(result) < n:
+        best: tuple[int, int] | None = None
+        for j in range(n):
+            if done[j] or not all(done[k] for k in waits[j]) or not interference.can_run(order[j], hands):
+                continue
+            start = max((last_end.get(r, 0) for r in used[order[j]]), default=0)
+            if best is None or start < best[0]:
+                best = (start, j)
+        if best is None:
+            return None
+        start, j = best
+        unit = order[j]
+        interference.take_turn(unit, hands)
+        for r in used[unit]:
+            last_end[r] = start + seconds[unit]
+        done[j] = True
+        result.append(unit)
+    return result
+
+
+def _earlier_with_closure(chosen: set[int], before: int, precede: list[set[int]]) -> tuple[list[int], set[int]]:
+    """The positions of an order with those ``chosen`` moved to just before position ``before``,
+    together with every position between that one of them must follow (the others keep their
+    order); and the positions moved."""
+    group = set(chosen)
+    for k in range(max(chosen), before - 1, -1):
+        if k not in group and any(k in precede[g] for g in group if g > k):
+            group.add(k)
+    rest = [k for k in range(before, len(precede)) if k not in group]
+    return list(range(before)) + sorted(group) + rest, group
+
+
+def _later_with_closure(chosen: set[int], after: int, precede: list[set[int]]) -> tuple[list[int], set[int]]:
+    """The positions of an order with those ``chosen`` moved to just after position ``after``,
+    together with every position between that must follow one of them (the others keep their
+    order); and the positions moved."""
+    group = set(chosen)
+    for k in range(min(chosen), after + 1):
+        if k not in group and precede[k] & group:
+            group.add(k)
+    kept = [k for k in range(after + 1) if k not in group]
+    return kept + sorted(group) + list(range(after + 1, len(precede))), group
+
+
+def _joined_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]],
+                  precede: list[set[int]]) -> list[list[clingo.Symbol]]:
+    """Two stays of one tool in one hand made one (seed 000, 3.1.2: a cook does not put the
+    knife down between two cuts to fetch the onion): the release that ends the first and the
+    grasp that begins the second are dropped, and what the hand did between them is moved out of
+    the way -- before the first stay, with whatever it must follow; or after the second, with
+    whatever must follow it; or each part where it can go -- unless that would move a unit that
+    works with the tool.  ``precede``: :func:`_must_precede` of the order."""
+    found: list[list[clingo.Symbol]] = []
+    stays = _tool_segments(order, used)
+    for p, unit in enumerate(order):
+        if unit.name != "release":
+            continue
+        tool, hand = (str(x) for x in unit.arguments)
+        grasps = [k for k in range(p) if order[k].name == "grasp" and order[k].arguments == unit.arguments]
+        q = next((k for k in range(p + 1, len(order)) if order[k].name in ("grasp", "release", "hand_over")
+                  and str(order[k].arguments[0]) == tool), None)
+        if not grasps or q is None or order[q].name != "grasp" or order[q].arguments != unit.arguments:
+            continue
+        end = next((k for k in range(q + 1, len(order)) if order[k].name in ("release", "hand_over")
+                    and str(order[k].arguments[0]) == tool), None)
+        if end is None:
+            continue
+        first = grasps[-1]
+        between = {k for k in range(p + 1, q) if hand in used[order[k]]}
+        with_tool = {k for k in range(len(order)) if tool in used[order[k]]} - {p, q}
+
+        def keep(positions: list[int], p: int = p, q: int = q) -> list[clingo.Symbol]:
+            return [order[k] for k in positions if k not in (p, q)]
+
+        if not between:
+            found.append(keep(list(range(len(order)))))
+            continue
+        for positions, group in (_earlier_with_closure(between, first, precede),
+                                 _later_with_closure(between, end, precede)):
+            if not group & with_tool:
+                found.append(keep(positions))
+        # each part where it can go: before the first stay what can (the cucumber set on the board
+        # before the peeler is taken up), after the second the rest (the cuts after the last peel);
+        # another tool's stay in the hand goes one way as a whole
+        stay_of = {k: set(members) for members in stays for k in members if between.issuperset(members)}
+        early: set[int] = set()
+        for k in sorted(between):
+            group = _earlier_with_closure(stay_of.get(k, {k}), first, precede)[1]
+            if not group & with_tool and all(stay_of.get(g, {g}) <= group for g in group & between):
+                early |= group
+        if not early or not between - early:
+            continue
+        late = _later_with_closure(between - early, end, precede)[1]
+        if not late & (with_tool | early):
+            middle = [k for k in range(first, end + 1) if k not in early and k not in late]
+            found.append(keep(list(range(first)) + sorted(early) + middle + sorted(late)
+                              + list(range(end + 1, len(order)))))
+    return found
+
+
 def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int,
                      hands: tuple[clingo.Symbol, clingo.Symbol] | None) -> list[clingo.Symbol]:
-    """Move one unit at a time, earlier in the plan or to the other hand, while a move shortens the
-    makespan and the search has time; the plan is returned as the search's model of it."""
-    known = set(search.actions)
+    """Move one unit at a time, earlier or later in the plan or to the other hand, or a tool's
+    stay in one hand as a block, or drop a tool put down and taken up again, while a move shortens
+    the makespan and the search has time; the plan is returned as the search's model of it.  A
+    unit passes only units it need not keep its order with (:class:`_Interference`)."""
+    # the units the search may choose (not left out, nor beyond reach wherever they run)
+    atoms = search.ctl.symbolic_atoms
+    known = {a for a in search.actions if atoms[clingo.Function("occ", [a, clingo.Number(1)])] is not None}
     hand_names = {str(h) for h in hands} if hands else set()
+    interference = _Interference(search, hand_names)
     span = makespan_of(plan)
     while span > lower_bound and search.remaining() > 0:
         order, times = schedule(plan)
         used_at = used_by_step(plan)
         seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), order, strict=True)}
         used = {a: used_at.get(t, frozenset()) for t, a in zip(sorted(times), order, strict=True)}
-        candidates: list[tuple[int, list[clingo.Symbol]]] = []
+        orders: list[list[clingo.Symbol]] = []
         for p, unit in enumerate(order):
             rest = order[:p] + order[p + 1:]
-            objects = used[unit] - hand_names
             for q in range(p - 1, -1, -1):
-                # a unit passes only units on other objects (what it works on keeps its order), and
-                # sub-units that need a free hand only to where that hand holds nothing
-                if used[order[q]] & objects:
+                if interference.ordered(order[q], unit, used):
                     break
-                moved = rest[:q] + [unit] + rest[q:]
-                if not _hands_free(moved, q, hand_names):
-                    continue
-                estimate = _estimate([(seconds[a], used[a]) for a in moved])
-                if estimate < span:
-                    candidates.append((estimate, moved))
+                orders.append(rest[:q] + [unit] + rest[q:])
+            for q in range(p + 1, len(order)):
+                if interference.ordered(unit, order[q], used):
+                    break
+                orders.append(rest[:q] + [unit] + rest[q:])
             other = _other_hand(unit, hands) if hands else None
             if other is not None and other in known and other not in used:
                 seconds[other] = seconds[unit]
                 used[other] = frozenset((used[unit] - hand_names) | {str(h) for h in other.arguments if h in hands})
-                swapped = order[:p] + [other] + order[p + 1:]
-                estimate = _estimate([(seconds[a], used[a]) for a in swapped])
-                if estimate < span:
-                    candidates.append((estimate, swapped))
+                orders.append(order[:p] + [other] + order[p + 1:])
+        for members in _tool_segments(order, used):
+            orders.extend(_segment_moves(order, members, used, seconds, hands, known, interference))
+        precede_of = _Precedence(interference, used)
+
+        # a compound move leaves units waiting that could go earlier now: compact the order it
+        # makes, and the plan's own
+        for moved in _joined_stays(order, used, precede_of(order)) + [order]:
+            orders.append(moved)
+            compact = _compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
+            if compact is not None:
+                orders.append(compact)
+        candidates: list[tuple[int, list[clingo.Symbol]]] = []
+        for moved in orders:
+            estimate = _estimate([(seconds[a], used[a]) for a in moved])
+            if estimate < span and interference.feasible(moved):
+                candidates.append((estimate, moved))
         candidates.sort(key=lambda c: c[0])
         better = None
         for _, moved in candidates[:_CHECKED_PER_ROUND]:

@@ -58,3 +58,52 @@ def test_a_container_brought_out_late_is_brought_out_while_its_hand_waits() -> N
     assert moved.index(bowl) < moved.index(tomato)  # the bowl comes out while the board is put down
     assert sorted(map(str, moved)) == sorted(map(str, late))  # the same units, in another order
     assert makespan_of(better) == makespan_of(plan)
+
+
+def test_a_tool_put_down_to_fetch_something_is_kept_in_hand_once_that_is_fetched_first() -> None:
+    # the right hand alone reaches the cucumber and the peeler: it puts the peeler down between
+    # the two peels to set the cucumber on the board, and takes it up again
+    search, plan = _search("Peel the potato. Peel the cucumber.")
+    steps, _ = schedule(plan)
+    used = dict(zip(steps, used_by_step(plan).values(), strict=True))
+    by_name = {str(a): a for a in search.actions}
+    interrupted = [by_name[name] for name in (
+        "pick_and_place(cutting_board,work_space,left)", "pick_and_place(potato,cutting_board,left)",
+        "grasp(peeler,right)", "main(0,right,none)", "release(peeler,right)",
+        "pick_and_place(cucumber,cutting_board,right)", "grasp(peeler,right)", "main(1,right,none)",
+        "release(peeler,right)")]
+    search.add_step(len(interrupted) - search.horizon)
+    slow = plan_in_order(search, interrupted, used, 5.0)
+    assert slow is not None and makespan_of(slow) == makespan_of(plan) + 4
+    hands = tuple(sorted({clingo.Function("left"), clingo.Function("right")}, key=str))
+    better = improve_by_moves(search, slow, 0, hands)
+    moved, _ = schedule(better)
+    assert makespan_of(better) == makespan_of(plan)
+    assert [str(a) for a in moved].count("grasp(peeler,right)") == 1  # one stay of the peeler
+    assert len(moved) == len(interrupted) - 2
+    assert moved.index(by_name["pick_and_place(cucumber,cutting_board,right)"]) < moved.index(
+        by_name["grasp(peeler,right)"])
+
+
+def test_units_keep_their_order_only_where_one_changes_what_the_other_needs() -> None:
+    from reasoner.reorder import _Interference
+
+    search, plan = _search("Peel the potato. Peel the cucumber.")
+    steps, _ = schedule(plan)
+    used = dict(zip(steps, used_by_step(plan).values(), strict=True))
+    by_name = {str(a): a for a in steps}
+    interference = _Interference(search, {"left", "right"})
+    peel_potato, peel_cucumber = by_name["main(0,right,none)"], by_name["main(1,right,none)"]
+    # two peels on one board with one peeler: either may come first (the text's order does not bind)
+    assert not interference.ordered(peel_potato, peel_cucumber, used)
+    # the potato is peeled only once it is on the board, and the board is set out first
+    assert interference.ordered(by_name["pick_and_place(potato,cutting_board,left)"], peel_potato, used)
+    assert interference.ordered(by_name["pick_and_place(cutting_board,work_space,left)"],
+                                by_name["pick_and_place(potato,cutting_board,left)"], used)
+    # the hands: the left arm does not reach the peeler where the scene has it, nor is a hand that
+    # holds the peeler free to set out the board
+    grasp_left = next(a for a in search.actions if str(a) == "grasp(peeler,left)")
+    assert not interference.feasible([grasp_left])
+    assert interference.feasible(steps)
+    board_by_right = next(a for a in search.actions if str(a) == "pick_and_place(cutting_board,work_space,right)")
+    assert not interference.feasible([by_name["grasp(peeler,right)"], board_by_right])
