@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from reasoner.search import Search, earliest_times, makespan_of, schedule, used_by_step
+from reasoner.search import Search, schedule, used_by_step
 from reasoner.staged import Stages, canonical_order
 
 __all__ = ["improve_by_moves", "plan_in_order"]
@@ -36,9 +36,78 @@ _CHECKED_PER_ROUND = 12
 """Candidates (best estimate first) the planning program checks before a round gives up."""
 
 
-def _estimate(sequence: Sequence[tuple[int, frozenset[str]]]) -> int:
-    """The makespan of units run in this order, given as (seconds, what each touches)."""
-    return max((end for _, end in earliest_times(sequence)), default=0)
+class _Estimate:
+    """The makespan of the plan's units run in a given order, and the sum of their ends: of two
+    orders that end together, the one whose units end sooner leaves more room to the moves after
+    it (the tomato set on the board before the peeler is taken up ends no peel sooner, until the
+    bowl is set out early too).  Each unit keeps its seconds and what it touches.
+
+    The estimate runs for every candidate order of a round, and most of them begin as the plan's
+    own order (``base``): the schedule of each of its beginnings is kept, and a candidate is
+    estimated from where it leaves the plan's order.  Units are looked up by identity (the
+    orders of a round are made of the same symbols) and what they touch is numbered."""
+
+    def __init__(self, seconds: dict[clingo.Symbol, int], used: dict[clingo.Symbol, frozenset[str]],
+                 base: Sequence[clingo.Symbol]) -> None:
+        self._seconds = seconds
+        self._used = used
+        self._numbers: dict[str, int] = {}
+        for touched in used.values():
+            for r in touched:
+                self._numbers.setdefault(r, len(self._numbers))
+        self._rows: dict[int, tuple[clingo.Symbol, int, tuple[int, ...]]] = {}
+        self._base = list(base)
+        # the schedule before each position of the base order: (last end of each resource, makespan, sum of ends)
+        self._before: list[tuple[list[int], int, int]] = []
+        last_end, makespan, total = [0] * len(self._numbers), 0, 0
+        for unit in self._base:
+            self._before.append((list(last_end), makespan, total))
+            makespan, total = self._run(unit, last_end, makespan, total)
+        self._before.append((last_end, makespan, total))
+
+    def _row(self, unit: clingo.Symbol) -> tuple[int, tuple[int, ...]]:
+        row = self._rows.get(id(unit))
+        if row is None or row[0] is not unit:
+            touched = tuple(self._numbers[r] for r in self._used[unit])
+            row = self._rows[id(unit)] = (unit, self._seconds[unit], touched)
+        return row[1], row[2]
+
+    def _run(self, unit: clingo.Symbol, last_end: list[int], makespan: int, total: int) -> tuple[int, int]:
+        seconds, touched = self._row(unit)
+        end = max([last_end[r] for r in touched], default=0) + seconds
+        for r in touched:
+            last_end[r] = end
+        return max(makespan, end), total + end
+
+    def __call__(self, order: Sequence[clingo.Symbol]) -> tuple[int, int]:
+        base = self._base
+        shared = 0
+        limit = min(len(order), len(base))
+        while shared < limit and order[shared] is base[shared]:
+            shared += 1
+        last_end, makespan, total = self._before[shared]
+        last_end = list(last_end)
+        rows = self._rows
+        for unit in order[shared:]:  # _run, inlined: this loop is most of a round's time
+            row = rows.get(id(unit))
+            if row is None or row[0] is not unit:
+                self._row(unit)
+                row = rows[id(unit)]
+            touched = row[2]
+            end = max([last_end[r] for r in touched], default=0) + row[1]
+            for r in touched:
+                last_end[r] = end
+            total += end
+            if end > makespan:
+                makespan = end
+        return makespan, total
+
+
+def _measure(plan: list[clingo.Symbol]) -> tuple[int, int]:
+    """What :class:`_Estimate` measures, of a plan's own schedule."""
+    _, times = schedule(plan)
+    ends = [end for _, end in times.values()]
+    return max(ends, default=0), sum(ends)
 
 
 def _other_hand(action: clingo.Symbol, hands: tuple[clingo.Symbol, clingo.Symbol]) -> clingo.Symbol | None:
@@ -120,12 +189,28 @@ def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dic
                 used[o] = frozenset((used[a] - hand_names) | {str(h) for h in o.arguments if h in hands})
             variants.append(other)
     found: list[list[clingo.Symbol]] = []
+    in_place = members == list(range(members[0], members[0] + len(members)))  # a block already
     for units in variants:
         for q in range(first, last + 1):
             moved = rest[:q] + units + rest[q:]
-            if moved != list(order):
+            if not (units is block and in_place and q == members[0]):
                 found.append(moved)
     return found
+
+
+@dataclass(frozen=True)
+class _Nodes:
+    """What the interference of units reads of one unit: the objects its input nodes name, those
+    its output nodes change, those it uses, the hands it needs free, where it puts what it moves
+    ((object, where) pairs), its acting hand and its text instruction (None for a sub-unit)."""
+
+    reads: frozenset[str] = frozenset()
+    changes: frozenset[str] = frozenset()
+    uses: frozenset[str] = frozenset()
+    needs_free: frozenset[str] = frozenset()
+    takes: tuple[tuple[str, str], ...] = ()
+    hand: str | None = None
+    text: clingo.Symbol | None = None
 
 
 class _Interference:
@@ -140,51 +225,65 @@ class _Interference:
     def __init__(self, search: Search, hands: set[str]) -> None:
         atoms = search.ctl.symbolic_atoms
         self.hands = hands
-        self.reads: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        self.changes: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        self.uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        self.needs_free: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        self.takes: dict[clingo.Symbol, list[tuple[str, str]]] = defaultdict(list)  # (object, where)
+        reads: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        changes: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        needs_free: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        takes: dict[clingo.Symbol, list[tuple[str, str]]] = defaultdict(list)
         for atom in atoms.by_signature("pre", 2):
             unit, fluent = atom.symbol.arguments
             names = [str(x) for x in fluent.arguments]
             if fluent.name == "free":
-                self.needs_free[unit].update(names)
+                needs_free[unit].update(names)
             else:
-                self.reads[unit].update(n for n in names if n not in hands)
+                reads[unit].update(n for n in names if n not in hands)
         for name in ("add", "del"):
             for atom in atoms.by_signature(name, 2):
                 unit, fluent = atom.symbol.arguments
                 if fluent.arguments:
-                    self.changes[unit].add(str(fluent.arguments[0]))
+                    changes[unit].add(str(fluent.arguments[0]))
                 if name == "add" and fluent.name == "at":
-                    self.takes[unit].append((str(fluent.arguments[0]), str(fluent.arguments[1])))
+                    takes[unit].append((str(fluent.arguments[0]), str(fluent.arguments[1])))
         for atom in atoms.by_signature("uses", 2):
             unit, obj = atom.symbol.arguments
-            self.uses[unit].add(str(obj))
+            uses[unit].add(str(obj))
         text_of = {atom.symbol.arguments[0]: atom.symbol.arguments[1] for atom in atoms.by_signature("main_of", 2)}
-        self._text_of = text_of
+        acting = {atom.symbol.arguments[0]: str(atom.symbol.arguments[1]) for atom in atoms.by_signature("acting", 2)}
+        self._nodes = {unit: _Nodes(frozenset(reads[unit]), frozenset(changes[unit]), frozenset(uses[unit]),
+                                    frozenset(needs_free[unit]), tuple(takes[unit]), acting.get(unit),
+                                    text_of.get(unit))
+                       for unit in set(reads) | set(changes) | set(uses) | set(needs_free) | set(acting)}
+        self._by_id: dict[int, tuple[clingo.Symbol, _Nodes]] = {}
         self._after = {(i, j) for i, j in (atom.symbol.arguments for atom in atoms.by_signature("after", 2))}
-        self._acting = {atom.symbol.arguments[0]: str(atom.symbol.arguments[1])
-                        for atom in atoms.by_signature("acting", 2)}
         self._origin = {str(o): str(x) for o, x in (atom.symbol.arguments for atom in atoms.by_signature("origin", 2))}
         self._out_of_reach = {(str(h), str(o)) for h, o in (atom.symbol.arguments
                                                              for atom in atoms.by_signature("out_of_reach", 2))}
 
-    def changed(self, unit: clingo.Symbol, used: frozenset[str]) -> set[str]:
+    def nodes(self, unit: clingo.Symbol) -> _Nodes:
+        """The unit's :class:`_Nodes` (looked up by identity first: the orders of a round are made
+        of the same symbols, and a symbol's hash is a call into clingo)."""
+        found = self._by_id.get(id(unit))
+        if found is None or found[0] is not unit:
+            found = self._by_id[id(unit)] = (unit, self._nodes.get(unit, _Nodes()))
+        return found[1]
+
+    def changed(self, unit: clingo.Symbol, used: frozenset[str]) -> frozenset[str]:
         """What a unit changes: what it moves or changes the state of, and what lies in or on what
         it moves (in ``used`` and not among its own objects)."""
-        carried = used - self.uses[unit] - self.hands if self.takes[unit] else set()
-        return (self.changes[unit] & used) | carried
+        nodes = self.nodes(unit)
+        if nodes.takes:
+            return (nodes.changes & used) | (used - nodes.uses - self.hands)
+        return nodes.changes & used
 
     def ordered(self, a: clingo.Symbol, b: clingo.Symbol, used: dict[clingo.Symbol, frozenset[str]]) -> bool:
         """Whether units a and b must keep their order.  A main unit's input and output nodes are
         ground for every object that can fill its roles; ``used`` (what each step of the plan
         touches) says which fill them in this plan."""
-        ca, cb = self.changed(a, used[a]), self.changed(b, used[b])
-        if ca & ((self.reads[b] & used[b]) | cb) or cb & self.reads[a] & used[a]:
+        used_a, used_b = used[a], used[b]
+        ca, cb = self.changed(a, used_a), self.changed(b, used_b)
+        if ca & ((self.nodes(b).reads & used_b) | cb) or cb & self.nodes(a).reads & used_a:
             return True
-        i, j = self._text_of.get(a), self._text_of.get(b)
+        i, j = self.nodes(a).text, self.nodes(b).text
         return i is not None and j is not None and ((i, j) in self._after or (j, i) in self._after)
 
     def feasible(self, order: Sequence[clingo.Symbol]) -> bool:
@@ -196,17 +295,16 @@ class _Interference:
 
     def can_run(self, unit: clingo.Symbol, hands: _HandState) -> bool:
         """Whether the unit may run now, after the units that brought the hands into ``hands``."""
-        needs = self.needs_free[unit]
-        if needs and any(h in needs for h in hands.held.values()):
+        nodes = self.nodes(unit)
+        if nodes.needs_free and any(h in nodes.needs_free for h in hands.held.values()):
             return False
-        hand = self._acting.get(unit)
-        return not any(obj not in hands.away and (hand, obj) in self._out_of_reach for obj, _ in self.takes[unit])
+        return not any(obj not in hands.away and (nodes.hand, obj) in self._out_of_reach for obj, _ in nodes.takes)
 
     def take_turn(self, unit: clingo.Symbol, hands: _HandState) -> bool:
         """Run the unit on ``hands`` if it may run now (:meth:`can_run`); whether it did."""
         if not self.can_run(unit, hands):
             return False
-        for obj, where in self.takes[unit]:
+        for obj, where in self.nodes(unit).takes:
             if where in self.hands:
                 hands.held[obj] = where
             else:
@@ -378,8 +476,8 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
     known = {a for a in search.actions if atoms[clingo.Function("occ", [a, clingo.Number(1)])] is not None}
     hand_names = {str(h) for h in hands} if hands else set()
     interference = _Interference(search, hand_names)
-    span = makespan_of(plan)
-    while span > lower_bound and search.remaining() > 0:
+    measure = _measure(plan)
+    while measure[0] > lower_bound and search.remaining() > 0:
         order, times = schedule(plan)
         used_at = used_by_step(plan)
         seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), order, strict=True)}
@@ -411,10 +509,11 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
             compact = _compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
             if compact is not None:
                 orders.append(compact)
-        candidates: list[tuple[int, list[clingo.Symbol]]] = []
+        candidates: list[tuple[tuple[int, int], list[clingo.Symbol]]] = []
+        estimate_of = _Estimate(seconds, used, order)
         for moved in orders:
-            estimate = _estimate([(seconds[a], used[a]) for a in moved])
-            if estimate < span and interference.feasible(moved):
+            estimate = estimate_of(moved)
+            if estimate < measure and interference.feasible(moved):
                 candidates.append((estimate, moved))
         candidates.sort(key=lambda c: c[0])
         better = None
@@ -422,10 +521,10 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
             if search.remaining() <= 0:
                 break
             atoms = plan_in_order(search, moved, used, min(search.remaining(), 0.3))
-            if atoms is not None and makespan_of(atoms) < span:
+            if atoms is not None and _measure(atoms) < measure:
                 better = atoms
                 break
         if better is None:
             break
-        plan, span = better, makespan_of(better)
+        plan, measure = better, _measure(better)
     return plan
