@@ -254,7 +254,12 @@ class _Interference:
                                     text_of.get(unit))
                        for unit in set(reads) | set(changes) | set(uses) | set(needs_free) | set(acting)}
         self._by_id: dict[int, tuple[clingo.Symbol, _Nodes]] = {}
-        self._after = {(i, j) for i, j in (atom.symbol.arguments for atom in atoms.by_signature("after", 2))}
+        # the text's order: after/2 holds for every choice of roles that makes the two instructions
+        # share an object; where that is not a fact, the plan's own choice says whether they do
+        self._after: dict[tuple[clingo.Symbol, clingo.Symbol], bool] = {}
+        for atom in atoms.by_signature("after", 2):
+            first, later = atom.symbol.arguments
+            self._after[(first, later)] = atom.is_fact
         self._origin = {str(o): str(x) for o, x in (atom.symbol.arguments for atom in atoms.by_signature("origin", 2))}
         self._out_of_reach = {(str(h), str(o)) for h, o in (atom.symbol.arguments
                                                              for atom in atoms.by_signature("out_of_reach", 2))}
@@ -284,7 +289,10 @@ class _Interference:
         if ca & ((self.nodes(b).reads & used_b) | cb) or cb & self.nodes(a).reads & used_a:
             return True
         i, j = self.nodes(a).text, self.nodes(b).text
-        return i is not None and j is not None and ((i, j) in self._after or (j, i) in self._after)
+        if i is None or j is None:
+            return False
+        fact = self._after.get((i, j), self._after.get((j, i)))
+        return fact is not None and (fact or bool((used_a & used_b) - self.hands))
 
     def feasible(self, order: Sequence[clingo.Symbol]) -> bool:
         """Whether every unit that needs a hand free finds it holding nothing, given what the units
