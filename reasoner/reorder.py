@@ -123,9 +123,11 @@ def plan_in_order(search: Search, order: Sequence[clingo.Symbol], used: dict[cli
                   budget: float) -> list[clingo.Symbol] | None:
     """The plan of these units in this order (put in the order the symmetry breaking of timing.lp
     wants first, with what each touches in ``used``), if the planning program accepts it; the
-    search's steps after the last unit stay empty."""
+    search's steps after the last unit stay empty, and it grounds the steps a longer order needs."""
     key = {str(a): k for k, a in enumerate(search.actions)}
     steps = canonical_order(Stages(list(order), [used[a] for a in order], 0, []), key)
+    if len(steps) > search.horizon:
+        search.add_step(len(steps) - search.horizon)
     fixed = [(clingo.Function("occ", [a, clingo.Number(t)]), True) for t, a in enumerate(steps, start=1)]
     atoms = search.ctl.symbolic_atoms
     if any(atoms[occ] is None for occ, _ in fixed):  # a unit the search left out, or none at that step
@@ -211,6 +213,8 @@ class _Nodes:
     takes: tuple[tuple[str, str], ...] = ()
     hand: str | None = None
     text: clingo.Symbol | None = None
+    seconds: int | None = None
+    occupies: frozenset[str] = frozenset()  # its acting and supporting hands
 
 
 class _Interference:
@@ -249,9 +253,15 @@ class _Interference:
             uses[unit].add(str(obj))
         text_of = {atom.symbol.arguments[0]: atom.symbol.arguments[1] for atom in atoms.by_signature("main_of", 2)}
         acting = {atom.symbol.arguments[0]: str(atom.symbol.arguments[1]) for atom in atoms.by_signature("acting", 2)}
+        occupies: dict[clingo.Symbol, set[str]] = defaultdict(set)
+        for name in ("acting", "support"):
+            for atom in atoms.by_signature(name, 2):
+                occupies[atom.symbol.arguments[0]].add(str(atom.symbol.arguments[1]))
+        seconds = {unit: d.number for unit, d in (atom.symbol.arguments for atom in atoms.by_signature("duration", 2))
+                   if d.type == clingo.SymbolType.Number}
         self._nodes = {unit: _Nodes(frozenset(reads[unit]), frozenset(changes[unit]), frozenset(uses[unit]),
                                     frozenset(needs_free[unit]), tuple(takes[unit]), acting.get(unit),
-                                    text_of.get(unit))
+                                    text_of.get(unit), seconds.get(unit), frozenset(occupies[unit]))
                        for unit in set(reads) | set(changes) | set(uses) | set(needs_free) | set(acting)}
         self._by_id: dict[int, tuple[clingo.Symbol, _Nodes]] = {}
         # the text's order: after/2 holds for every choice of roles that makes the two instructions
@@ -473,15 +483,68 @@ def _joined_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
     return found
 
 
+def _handed_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]],
+                  seconds: dict[clingo.Symbol, int], hands: tuple[clingo.Symbol, clingo.Symbol],
+                  known: set[clingo.Symbol], interference: _Interference) -> list[list[clingo.Symbol]]:
+    """A tool's stay in one hand with its last units handed to the other hand (seed 000, Table 2:
+    the hand-over sub-motion): the hand that alone reaches the knife hands it over for the last
+    cuts and stirs meanwhile; the other hand puts the tool back, or hands it back to be put back
+    where only the first reaches.  Each split of the stay is tried; the units the hand-overs and
+    the other hand's variants need (their seconds, what they touch) are added to ``seconds`` and
+    ``used``."""
+    found: list[list[clingo.Symbol]] = []
+    names = {str(h) for h in hands}
+    for members in _tool_segments(order, used):
+        grasp, release = order[members[0]], order[members[-1]]
+        if release.name != "release":
+            continue
+        tool, hand = grasp.arguments
+        other = hands[1] if hand == hands[0] else hands[0]
+        over = clingo.Function("hand_over", [tool, hand, other])
+        back = clingo.Function("hand_over", [tool, other, hand])
+        put_back = clingo.Function("release", [tool, other])
+        if over not in known:
+            continue
+        for unit in (over, back, put_back):
+            nodes = interference.nodes(unit)
+            if unit in known and nodes.seconds is not None:
+                seconds[unit] = nodes.seconds
+                used[unit] = frozenset({str(tool)} | nodes.occupies)
+        ending = [put_back] if put_back in known else [back, release] if back in known else None
+        if ending is None:
+            continue
+        mains = members[1:-1]
+        for split in range(len(mains)):
+            moved = [_other_hand(order[k], hands) for k in mains[split:]]
+            if any(m is None or m not in known for m in moved):
+                continue
+            for k, m in zip(mains[split:], moved, strict=True):
+                seconds[m] = seconds[order[k]]
+                used[m] = frozenset((used[order[k]] - names) | {str(h) for h in m.arguments if h in hands})
+            swap = dict(zip(mains[split:], moved, strict=True))
+            result: list[clingo.Symbol] = []
+            for k, unit in enumerate(order):
+                if k == mains[split]:
+                    result.append(over)
+                if k == members[-1]:
+                    result.extend(ending)
+                else:
+                    result.append(swap.get(k, unit))
+            found.append(result)
+    return found
+
+
 def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int,
                      hands: tuple[clingo.Symbol, clingo.Symbol] | None) -> list[clingo.Symbol]:
     """Move one unit at a time, earlier or later in the plan or to the other hand, or a tool's
     stay in one hand as a block, or drop a tool put down and taken up again, while a move shortens
     the makespan and the search has time; the plan is returned as the search's model of it.  A
     unit passes only units it need not keep its order with (:class:`_Interference`)."""
-    # the units the search may choose (not left out, nor beyond reach wherever they run)
+    # the units the search may choose (not left out, nor beyond reach wherever they run; the
+    # grounder leaves out of the first steps a unit whose input nodes cannot hold that early)
     atoms = search.ctl.symbolic_atoms
-    known = {a for a in search.actions if atoms[clingo.Function("occ", [a, clingo.Number(1)])] is not None}
+    last = clingo.Number(search.horizon)
+    known = {a for a in search.actions if atoms[clingo.Function("occ", [a, last])] is not None}
     hand_names = {str(h) for h in hands} if hands else set()
     interference = _Interference(search, hand_names)
     measure = _measure(plan)
@@ -512,7 +575,8 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
 
         # a compound move leaves units waiting that could go earlier now: compact the order it
         # makes, and the plan's own
-        for moved in _joined_stays(order, used, precede_of(order)) + [order]:
+        handed = _handed_stays(order, used, seconds, hands, known, interference) if hands else []
+        for moved in _joined_stays(order, used, precede_of(order)) + handed + [order]:
             orders.append(moved)
             compact = _compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
             if compact is not None:

@@ -107,3 +107,30 @@ def test_units_keep_their_order_only_where_one_changes_what_the_other_needs() ->
     assert interference.feasible(steps)
     board_by_right = next(a for a in search.actions if str(a) == "pick_and_place(cutting_board,work_space,right)")
     assert not interference.feasible([by_name["grasp(peeler,right)"], board_by_right])
+
+
+def test_a_stay_of_the_knife_is_handed_to_the_other_hand_for_its_last_cuts() -> None:
+    from reasoner.reorder import _handed_stays, _Interference
+
+    # the right arm alone reaches the knife; the left may cut with it once it is handed over, and
+    # hands it back to be put back where the scene had it
+    search, plan = _search("Cut the tomato. Cut the cucumber.")
+    steps, times = schedule(plan)
+    used = dict(zip(steps, used_by_step(plan).values(), strict=True))
+    seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), steps, strict=True)}
+    assert [str(a) for a in steps if a.name in ("grasp", "release", "main")][0] == "grasp(knife,right)"
+    hands = tuple(sorted({clingo.Function("left"), clingo.Function("right")}, key=str))
+    last = clingo.Number(search.horizon)
+    known = {a for a in search.actions if search.ctl.symbolic_atoms[clingo.Function("occ", [a, last])] is not None}
+    interference = _Interference(search, {"left", "right"})
+    handed = _handed_stays(steps, used, seconds, hands, known, interference)
+    assert len(handed) == 2  # the left cuts both, or the second only
+    for order in handed:
+        names = [str(a) for a in order]
+        over, back = names.index("hand_over(knife,right,left)"), names.index("hand_over(knife,left,right)")
+        assert over < back < names.index("release(knife,right)")
+        assert all(a.arguments[1].name == "left" for a in order[over:back] if a.name == "main")
+        assert interference.feasible(order)
+        checked = plan_in_order(search, order, used, 5.0)
+        assert checked is not None  # the planning program agrees: a valid plan
+        assert makespan_of(checked) == makespan_of(plan) + 6  # the two hand-overs, on one board
