@@ -21,6 +21,7 @@ release and the grasp that follows it, so they are cheap to try:
 
 from __future__ import annotations
 
+import functools
 from collections import defaultdict
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -110,8 +111,10 @@ def _measure(plan: list[clingo.Symbol]) -> tuple[int, int]:
     return max(ends, default=0), sum(ends)
 
 
+@functools.lru_cache(maxsize=4096)
 def _other_hand(action: clingo.Symbol, hands: tuple[clingo.Symbol, clingo.Symbol]) -> clingo.Symbol | None:
-    """The same unit on the other hand (a main unit's acting and supporting hands swapped)."""
+    """The same unit on the other hand (a main unit's acting and supporting hands swapped); the
+    same symbol every time, so that the moves' caches by identity know it again."""
     left, right = hands
     swap = {left: right, right: left}
     if not any(x in swap for x in action.arguments):
@@ -343,26 +346,38 @@ class _HandState:
 
 
 class _Precedence:
-    """For an order of a plan's units, the earlier positions each unit must follow
-    (:meth:`_Interference.ordered` of the pair, each pair asked once)."""
+    """For an order of a plan's units, the earlier positions each unit must follow.  Whether two
+    units must keep their order (:meth:`_Interference.ordered`, which is symmetric) is asked once
+    for each pair of the units the round's orders are made of: each unit, when first seen, is
+    compared with those seen before.  Units are told apart by identity (a symbol's hash is a call
+    into clingo) and kept alive, so that no other symbol takes their identity."""
 
     def __init__(self, interference: _Interference, used: dict[clingo.Symbol, frozenset[str]]) -> None:
         self._interference = interference
         self._used = used
-        self._ordered: dict[tuple[clingo.Symbol, clingo.Symbol], bool] = {}
+        self._units: list[clingo.Symbol] = []
+        self._index: dict[int, int] = {}
+        self._conflicts: list[set[int]] = []
+
+    def _intern(self, unit: clingo.Symbol) -> int:
+        i = self._index.get(id(unit))
+        if i is not None and self._units[i] is unit:
+            return i
+        i = len(self._units)
+        mine = {k for k, other in enumerate(self._units) if self._interference.ordered(other, unit, self._used)}
+        for k in mine:
+            self._conflicts[k].add(i)
+        self._units.append(unit)
+        self._index[id(unit)] = i
+        self._conflicts.append(mine)
+        return i
 
     def __call__(self, order: Sequence[clingo.Symbol]) -> list[set[int]]:
+        indices = [self._intern(unit) for unit in order]
+        position = {i: j for j, i in enumerate(indices)}
         found: list[set[int]] = []
-        for j, later in enumerate(order):
-            mine: set[int] = set()
-            for k in range(j):
-                pair = (order[k], later)
-                known = self._ordered.get(pair)
-                if known is None:
-                    known = self._ordered[pair] = self._interference.ordered(order[k], later, self._used)
-                if known:
-                    mine.add(k)
-            found.append(mine)
+        for j, i in enumerate(indices):
+            found.append({p for c in self._conflicts[i] if (p := position.get(c, j)) < j})
         return found
 
 
@@ -379,28 +394,37 @@ def _compacted(order: Sequence[clingo.Symbol], seconds: dict[clingo.Symbol, int]
         hand = used[order[members[0]]] & hand_names
         before_stay = set().union(*(precede[m] for m in members[1:])) - set(members)
         waits[members[0]] |= {k for k in before_stay if used[order[k]] & hand}
-    done = [False] * n
+    touched = [used[unit] for unit in order]
+    waiting = [len(w) for w in waits]  # predecessors not yet run
+    followers: list[list[int]] = [[] for _ in range(n)]
+    for j, w in enumerate(waits):
+        for k in w:
+            followers[k].append(j)
+    ready = [j for j in range(n) if not waiting[j]]
     hands = _HandState()
     last_end: dict[str, int] = {}
     result: list[clingo.Symbol] = []
-    while len(result) < n:
+    while ready:
         best: tuple[int, int] | None = None
-        for j in range(n):
-            if done[j] or not all(done[k] for k in waits[j]) or not interference.can_run(order[j], hands):
-                continue
-            start = max((last_end.get(r, 0) for r in used[order[j]]), default=0)
-            if best is None or start < best[0]:
+        for j in ready:
+            start = max([last_end.get(r, 0) for r in touched[j]], default=0)
+            if (best is None or (start, j) < best) and interference.can_run(order[j], hands):
                 best = (start, j)
         if best is None:
             return None
         start, j = best
         unit = order[j]
         interference.take_turn(unit, hands)
-        for r in used[unit]:
-            last_end[r] = start + seconds[unit]
-        done[j] = True
+        end = start + seconds[unit]
+        for r in touched[j]:
+            last_end[r] = end
         result.append(unit)
-    return result
+        ready.remove(j)
+        for k in followers[j]:
+            waiting[k] -= 1
+            if not waiting[k]:
+                ready.append(k)
+    return result if len(result) == n else None
 
 
 def _earlier_with_closure(chosen: set[int], before: int, precede: list[set[int]]) -> tuple[list[int], set[int]]:
@@ -554,29 +578,33 @@ def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int
         seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), order, strict=True)}
         used = {a: used_at.get(t, frozenset()) for t, a in zip(sorted(times), order, strict=True)}
         orders: list[list[clingo.Symbol]] = []
+        precede_of = _Precedence(interference, used)
+        precede = precede_of(order)
+        swaps: list[list[clingo.Symbol]] = []  # one unit on the other hand
         for p, unit in enumerate(order):
             rest = order[:p] + order[p + 1:]
             for q in range(p - 1, -1, -1):
-                if interference.ordered(order[q], unit, used):
+                if q in precede[p]:
                     break
                 orders.append(rest[:q] + [unit] + rest[q:])
             for q in range(p + 1, len(order)):
-                if interference.ordered(unit, order[q], used):
+                if p in precede[q]:
                     break
                 orders.append(rest[:q] + [unit] + rest[q:])
             other = _other_hand(unit, hands) if hands else None
             if other is not None and other in known and other not in used:
                 seconds[other] = seconds[unit]
                 used[other] = frozenset((used[unit] - hand_names) | {str(h) for h in other.arguments if h in hands})
-                orders.append(order[:p] + [other] + order[p + 1:])
+                swaps.append(order[:p] + [other] + order[p + 1:])
         for members in _tool_segments(order, used):
             orders.extend(_segment_moves(order, members, used, seconds, hands, known, interference))
-        precede_of = _Precedence(interference, used)
 
         # a compound move leaves units waiting that could go earlier now: compact the order it
         # makes, and the plan's own
         handed = _handed_stays(order, used, seconds, hands, known, interference) if hands else []
-        for moved in _joined_stays(order, used, precede_of(order)) + handed + [order]:
+        # (a unit on the other hand often has to wait for it somewhere else: the onion put in the
+        # pot by the hand that first puts the knife down)
+        for moved in _joined_stays(order, used, precede) + handed + swaps + [order]:
             orders.append(moved)
             compact = _compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
             if compact is not None:
