@@ -1,5 +1,5 @@
 """Improving a plan by moving its units: earlier or later, to the other hand, a tool's stay in one
-hand as a block, or two stays of one tool made one.
+hand as a block, two stays of one tool made one, or a stay's last units handed to the other hand.
 
 A plan built stage by stage (seed 000, Fig. 9's loop over the main motions) inserts each sub-unit
 when its main unit's stage comes: the plate is brought out of storage when the text first puts
@@ -8,13 +8,11 @@ is put down to set the cucumber on the board, because the stage that peels the p
 know the cucumber would be peeled next.  Such moves change the order, the hand, or drop a
 release and the grasp that follows it, so they are cheap to try:
 
-- which units must keep their order is read off their input and output nodes
-  (:class:`_Interference`: one changes what the other reads or changes, or the text orders them);
-  whether the hands are free where a unit needs them and reach what it takes, by following the
-  order (:meth:`_Interference.feasible`);
+- which units must keep their order, and whether the hands allow an order, is read off the
+  units' input and output nodes (:mod:`reasoner.interference`);
 - the schedule of every candidate order is estimated in Python (each unit keeps its seconds and
   what it touches, the other hand's name put in for the one it leaves); a compound move is
-  compacted first (:func:`_compacted`, a serial schedule generation);
+  compacted first (:func:`compacted`, a serial schedule generation);
 - only the most promising candidates are checked by the planning program (every unit's input
   nodes, with all steps fixed), which has the last word.
 """
@@ -22,12 +20,11 @@ release and the grasp that follows it, so they are cheap to try:
 from __future__ import annotations
 
 import functools
-from collections import defaultdict
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 
 import clingo
 
+from reasoner.interference import Interference, Precedence, compacted, tool_stays
 from reasoner.search import Search, schedule, used_by_step
 from reasoner.staged import Stages, canonical_order
 
@@ -141,32 +138,12 @@ def plan_in_order(search: Search, order: Sequence[clingo.Symbol], used: dict[cli
     return atoms if status == "sat" else None
 
 
-def _tool_segments(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]]) -> list[list[int]]:
-    """Each stay of a tool in one hand (seed 000, 3.1.2: the spatula grasped, stirred with, put
-    back): the positions of its grasp, of the units that use the tool meanwhile, and of its release."""
-    segments: list[list[int]] = []
-    for p, unit in enumerate(order):
-        if unit.name != "grasp":
-            continue
-        tool = str(unit.arguments[0])
-        members = [p]
-        for r in range(p + 1, len(order)):
-            later = order[r]
-            if later.name in ("release", "hand_over") and str(later.arguments[0]) == tool:
-                if later.name == "release":
-                    segments.append(members + [r])
-                break
-            if tool in used[later]:
-                members.append(r)
-    return segments
-
-
 def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dict[clingo.Symbol, frozenset[str]],
                    seconds: dict[clingo.Symbol, int], hands: tuple[clingo.Symbol, clingo.Symbol] | None,
-                   known: set[clingo.Symbol], interference: _Interference) -> list[list[clingo.Symbol]]:
+                   known: set[clingo.Symbol], precede: list[set[int]]) -> list[list[clingo.Symbol]]:
     """A tool's stay in one hand moved as one block, on the same hand or the other, to every place
     where each of its units keeps its order with the units it must (the stirring spoon taken up by
-    the idle hand while the other still cuts)."""
+    the idle hand while the other still cuts).  ``precede``: :class:`Precedence` of the order."""
     hand_names = {str(h) for h in hands} if hands else set()
     block = [order[p] for p in members]
     inside = set(members)
@@ -175,12 +152,12 @@ def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dic
     # every unit after one of them that must follow it
     first, last = 0, len(rest)
     position = 0
-    for p, unit in enumerate(order):
+    for p in range(len(order)):
         if p in inside:
             continue
-        if any(p < m and interference.ordered(unit, order[m], used) for m in members):
+        if any(p < m and p in precede[m] for m in members):
             first = max(first, position + 1)
-        if any(p > m and interference.ordered(order[m], unit, used) for m in members):
+        if any(p > m and m in precede[p] for m in members):
             last = min(last, position)
         position += 1
     if first > last:
@@ -201,230 +178,6 @@ def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dic
             if not (units is block and in_place and q == members[0]):
                 found.append(moved)
     return found
-
-
-@dataclass(frozen=True)
-class _Nodes:
-    """What the interference of units reads of one unit: the objects its input nodes name, those
-    its output nodes change, those it uses, the hands it needs free, where it puts what it moves
-    ((object, where) pairs), its acting hand and its text instruction (None for a sub-unit)."""
-
-    reads: frozenset[str] = frozenset()
-    changes: frozenset[str] = frozenset()
-    uses: frozenset[str] = frozenset()
-    needs_free: frozenset[str] = frozenset()
-    takes: tuple[tuple[str, str], ...] = ()
-    hand: str | None = None
-    text: clingo.Symbol | None = None
-    seconds: int | None = None
-    occupies: frozenset[str] = frozenset()  # its acting and supporting hands
-
-
-class _Interference:
-    """Which units of a plan must keep their order, read off their input and output nodes (seed
-    000, 3.2.2: a unit's inputs are the configuration it needs, its outputs what it changes).
-    Two units keep their order when one changes an object the other reads or changes, or when
-    the text orders them (after/2) -- the deordering of a plan (Baeckstroem 1998): any order that
-    keeps these pairs gives every unit the inputs it had.  The hands are left out here (a hand is
-    read by every unit on it); :meth:`feasible` checks them over the whole order instead.
-    What a unit carries along (the tomato in the bowl it moves) is taken from the plan's steps."""
-
-    def __init__(self, search: Search, hands: set[str]) -> None:
-        atoms = search.ctl.symbolic_atoms
-        self.hands = hands
-        reads: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        changes: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        needs_free: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        takes: dict[clingo.Symbol, list[tuple[str, str]]] = defaultdict(list)
-        for atom in atoms.by_signature("pre", 2):
-            unit, fluent = atom.symbol.arguments
-            names = [str(x) for x in fluent.arguments]
-            if fluent.name == "free":
-                needs_free[unit].update(names)
-            else:
-                reads[unit].update(n for n in names if n not in hands)
-        for name in ("add", "del"):
-            for atom in atoms.by_signature(name, 2):
-                unit, fluent = atom.symbol.arguments
-                if fluent.arguments:
-                    changes[unit].add(str(fluent.arguments[0]))
-                if name == "add" and fluent.name == "at":
-                    takes[unit].append((str(fluent.arguments[0]), str(fluent.arguments[1])))
-        for atom in atoms.by_signature("uses", 2):
-            unit, obj = atom.symbol.arguments
-            uses[unit].add(str(obj))
-        text_of = {atom.symbol.arguments[0]: atom.symbol.arguments[1] for atom in atoms.by_signature("main_of", 2)}
-        acting = {atom.symbol.arguments[0]: str(atom.symbol.arguments[1]) for atom in atoms.by_signature("acting", 2)}
-        occupies: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for name in ("acting", "support"):
-            for atom in atoms.by_signature(name, 2):
-                occupies[atom.symbol.arguments[0]].add(str(atom.symbol.arguments[1]))
-        seconds = {unit: d.number for unit, d in (atom.symbol.arguments for atom in atoms.by_signature("duration", 2))
-                   if d.type == clingo.SymbolType.Number}
-        self._nodes = {unit: _Nodes(frozenset(reads[unit]), frozenset(changes[unit]), frozenset(uses[unit]),
-                                    frozenset(needs_free[unit]), tuple(takes[unit]), acting.get(unit),
-                                    text_of.get(unit), seconds.get(unit), frozenset(occupies[unit]))
-                       for unit in set(reads) | set(changes) | set(uses) | set(needs_free) | set(acting)}
-        self._by_id: dict[int, tuple[clingo.Symbol, _Nodes]] = {}
-        # the text's order: after/2 holds for every choice of roles that makes the two instructions
-        # share an object; where that is not a fact, the plan's own choice says whether they do
-        self._after: dict[tuple[clingo.Symbol, clingo.Symbol], bool] = {}
-        for atom in atoms.by_signature("after", 2):
-            first, later = atom.symbol.arguments
-            self._after[(first, later)] = atom.is_fact
-        self._origin = {str(o): str(x) for o, x in (atom.symbol.arguments for atom in atoms.by_signature("origin", 2))}
-        self._out_of_reach = {(str(h), str(o)) for h, o in (atom.symbol.arguments
-                                                             for atom in atoms.by_signature("out_of_reach", 2))}
-
-    def nodes(self, unit: clingo.Symbol) -> _Nodes:
-        """The unit's :class:`_Nodes` (looked up by identity first: the orders of a round are made
-        of the same symbols, and a symbol's hash is a call into clingo)."""
-        found = self._by_id.get(id(unit))
-        if found is None or found[0] is not unit:
-            found = self._by_id[id(unit)] = (unit, self._nodes.get(unit, _Nodes()))
-        return found[1]
-
-    def changed(self, unit: clingo.Symbol, used: frozenset[str]) -> frozenset[str]:
-        """What a unit changes: what it moves or changes the state of, and what lies in or on what
-        it moves (in ``used`` and not among its own objects)."""
-        nodes = self.nodes(unit)
-        if nodes.takes:
-            return (nodes.changes & used) | (used - nodes.uses - self.hands)
-        return nodes.changes & used
-
-    def ordered(self, a: clingo.Symbol, b: clingo.Symbol, used: dict[clingo.Symbol, frozenset[str]]) -> bool:
-        """Whether units a and b must keep their order.  A main unit's input and output nodes are
-        ground for every object that can fill its roles; ``used`` (what each step of the plan
-        touches) says which fill them in this plan."""
-        used_a, used_b = used[a], used[b]
-        ca, cb = self.changed(a, used_a), self.changed(b, used_b)
-        if ca & ((self.nodes(b).reads & used_b) | cb) or cb & self.nodes(a).reads & used_a:
-            return True
-        i, j = self.nodes(a).text, self.nodes(b).text
-        if i is None or j is None:
-            return False
-        fact = self._after.get((i, j), self._after.get((j, i)))
-        return fact is not None and (fact or bool((used_a & used_b) - self.hands))
-
-    def feasible(self, order: Sequence[clingo.Symbol]) -> bool:
-        """Whether every unit that needs a hand free finds it holding nothing, given what the units
-        before it put into the hands and took out of them, and no hand takes an object from where
-        the scene has it beyond its arm's reach (planning.lp's reach rule, seed 000 Fig. 13)."""
-        hands = _HandState()
-        return all(self.take_turn(unit, hands) for unit in order)
-
-    def can_run(self, unit: clingo.Symbol, hands: _HandState) -> bool:
-        """Whether the unit may run now, after the units that brought the hands into ``hands``."""
-        nodes = self.nodes(unit)
-        if nodes.needs_free and any(h in nodes.needs_free for h in hands.held.values()):
-            return False
-        return not any(obj not in hands.away and (nodes.hand, obj) in self._out_of_reach for obj, _ in nodes.takes)
-
-    def take_turn(self, unit: clingo.Symbol, hands: _HandState) -> bool:
-        """Run the unit on ``hands`` if it may run now (:meth:`can_run`); whether it did."""
-        if not self.can_run(unit, hands):
-            return False
-        for obj, where in self.nodes(unit).takes:
-            if where in self.hands:
-                hands.held[obj] = where
-            else:
-                hands.held.pop(obj, None)
-            if where == self._origin.get(obj):
-                hands.away.discard(obj)
-            else:
-                hands.away.add(obj)
-        return True
-
-
-@dataclass
-class _HandState:
-    """What each hand holds (object -> hand) and which objects are no longer where the scene has them."""
-
-    held: dict[str, str] = field(default_factory=dict)
-    away: set[str] = field(default_factory=set)
-
-
-class _Precedence:
-    """For an order of a plan's units, the earlier positions each unit must follow.  Whether two
-    units must keep their order (:meth:`_Interference.ordered`, which is symmetric) is asked once
-    for each pair of the units the round's orders are made of: each unit, when first seen, is
-    compared with those seen before.  Units are told apart by identity (a symbol's hash is a call
-    into clingo) and kept alive, so that no other symbol takes their identity."""
-
-    def __init__(self, interference: _Interference, used: dict[clingo.Symbol, frozenset[str]]) -> None:
-        self._interference = interference
-        self._used = used
-        self._units: list[clingo.Symbol] = []
-        self._index: dict[int, int] = {}
-        self._conflicts: list[set[int]] = []
-
-    def _intern(self, unit: clingo.Symbol) -> int:
-        i = self._index.get(id(unit))
-        if i is not None and self._units[i] is unit:
-            return i
-        i = len(self._units)
-        mine = {k for k, other in enumerate(self._units) if self._interference.ordered(other, unit, self._used)}
-        for k in mine:
-            self._conflicts[k].add(i)
-        self._units.append(unit)
-        self._index[id(unit)] = i
-        self._conflicts.append(mine)
-        return i
-
-    def __call__(self, order: Sequence[clingo.Symbol]) -> list[set[int]]:
-        indices = [self._intern(unit) for unit in order]
-        position = {i: j for j, i in enumerate(indices)}
-        found: list[set[int]] = []
-        for j, i in enumerate(indices):
-            found.append({p for c in self._conflicts[i] if (p := position.get(c, j)) < j})
-        return found
-
-
-def _compacted(order: Sequence[clingo.Symbol], seconds: dict[clingo.Symbol, int],
-               used: dict[clingo.Symbol, frozenset[str]], precede: list[set[int]], interference: _Interference,
-               hand_names: set[str]) -> list[clingo.Symbol] | None:
-    """The order a serial schedule generation (Kolisch 1996) makes of it: again and again, of the
-    units whose predecessors have run and that may run now, the one that can start first (the
-    earlier in ``order`` on a tie).  A grasp waits for what its hand must do before the units of
-    its stay (else the hand would hold the tool where it must be free).  None at a dead end."""
-    n = len(order)
-    waits = [set(p) for p in precede]
-    for members in _tool_segments(order, used):
-        hand = used[order[members[0]]] & hand_names
-        before_stay = set().union(*(precede[m] for m in members[1:])) - set(members)
-        waits[members[0]] |= {k for k in before_stay if used[order[k]] & hand}
-    touched = [used[unit] for unit in order]
-    waiting = [len(w) for w in waits]  # predecessors not yet run
-    followers: list[list[int]] = [[] for _ in range(n)]
-    for j, w in enumerate(waits):
-        for k in w:
-            followers[k].append(j)
-    ready = [j for j in range(n) if not waiting[j]]
-    hands = _HandState()
-    last_end: dict[str, int] = {}
-    result: list[clingo.Symbol] = []
-    while ready:
-        best: tuple[int, int] | None = None
-        for j in ready:
-            start = max([last_end.get(r, 0) for r in touched[j]], default=0)
-            if (best is None or (start, j) < best) and interference.can_run(order[j], hands):
-                best = (start, j)
-        if best is None:
-            return None
-        start, j = best
-        unit = order[j]
-        interference.take_turn(unit, hands)
-        end = start + seconds[unit]
-        for r in touched[j]:
-            last_end[r] = end
-        result.append(unit)
-        ready.remove(j)
-        for k in followers[j]:
-            waiting[k] -= 1
-            if not waiting[k]:
-                ready.append(k)
-    return result if len(result) == n else None
 
 
 def _earlier_with_closure(chosen: set[int], before: int, precede: list[set[int]]) -> tuple[list[int], set[int]]:
@@ -460,7 +213,7 @@ def _joined_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
     whatever must follow it; or each part where it can go -- unless that would move a unit that
     works with the tool.  ``precede``: :func:`_must_precede` of the order."""
     found: list[list[clingo.Symbol]] = []
-    stays = _tool_segments(order, used)
+    stays = tool_stays(order, used)
     for p, unit in enumerate(order):
         if unit.name != "release":
             continue
@@ -509,7 +262,7 @@ def _joined_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
 
 def _handed_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]],
                   seconds: dict[clingo.Symbol, int], hands: tuple[clingo.Symbol, clingo.Symbol],
-                  known: set[clingo.Symbol], interference: _Interference) -> list[list[clingo.Symbol]]:
+                  known: set[clingo.Symbol], interference: Interference) -> list[list[clingo.Symbol]]:
     """A tool's stay in one hand with its last units handed to the other hand (seed 000, Table 2:
     the hand-over sub-motion): the hand that alone reaches the knife hands it over for the last
     cuts and stirs meanwhile; the other hand puts the tool back, or hands it back to be put back
@@ -518,7 +271,7 @@ def _handed_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
     ``used``."""
     found: list[list[clingo.Symbol]] = []
     names = {str(h) for h in hands}
-    for members in _tool_segments(order, used):
+    for members in tool_stays(order, used):
         grasp, release = order[members[0]], order[members[-1]]
         if release.name != "release":
             continue
@@ -558,59 +311,69 @@ def _handed_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
     return found
 
 
+def _neighbours(order: list[clingo.Symbol], seconds: dict[clingo.Symbol, int],
+                used: dict[clingo.Symbol, frozenset[str]], hands: tuple[clingo.Symbol, clingo.Symbol] | None,
+                known: set[clingo.Symbol],
+                interference: Interference) -> list[list[clingo.Symbol]]:
+    """Every order one move away from ``order``: a unit earlier or later (past the units it need
+    not keep its order with) or on the other hand; a tool's stay as a block (:func:`_segment_moves`),
+    two stays joined (:func:`_joined_stays`), a stay's last units handed over (:func:`_handed_stays`).
+    The units a move brings in get their seconds and what they touch in ``seconds`` and ``used``."""
+    hand_names = {str(h) for h in hands} if hands else set()
+    precede_of = Precedence(interference, used)
+    precede = precede_of(order)
+    orders: list[list[clingo.Symbol]] = []
+    swaps: list[list[clingo.Symbol]] = []  # one unit on the other hand
+    for p, unit in enumerate(order):
+        rest = order[:p] + order[p + 1:]
+        for q in range(p - 1, -1, -1):
+            if q in precede[p]:
+                break
+            orders.append(rest[:q] + [unit] + rest[q:])
+        for q in range(p + 1, len(order)):
+            if p in precede[q]:
+                break
+            orders.append(rest[:q] + [unit] + rest[q:])
+        other = _other_hand(unit, hands) if hands else None
+        if other is not None and other in known and other not in used:
+            seconds[other] = seconds[unit]
+            used[other] = frozenset((used[unit] - hand_names) | {str(h) for h in other.arguments if h in hands})
+            swaps.append(order[:p] + [other] + order[p + 1:])
+    for members in tool_stays(order, used):
+        orders.extend(_segment_moves(order, members, used, seconds, hands, known, precede))
+    handed = _handed_stays(order, used, seconds, hands, known, interference) if hands else []
+    # a compound move leaves units waiting that could go earlier now, and a unit on the other hand
+    # often has to wait for that hand somewhere else (the onion put in the pot by the hand that
+    # first puts the knife down): each is tried as it is and compacted, and so is the plan's own order
+    for moved in _joined_stays(order, used, precede) + handed + swaps + [order]:
+        orders.append(moved)
+        compact = compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
+        if compact is not None:
+            orders.append(compact)
+    return orders
+
+
 def improve_by_moves(search: Search, plan: list[clingo.Symbol], lower_bound: int,
                      hands: tuple[clingo.Symbol, clingo.Symbol] | None) -> list[clingo.Symbol]:
-    """Move one unit at a time, earlier or later in the plan or to the other hand, or a tool's
-    stay in one hand as a block, or drop a tool put down and taken up again, while a move shortens
-    the makespan and the search has time; the plan is returned as the search's model of it.  A
-    unit passes only units it need not keep its order with (:class:`_Interference`)."""
+    """Make the best of the moves (:func:`_neighbours`), again and again, while one shortens the
+    makespan, or ends the units sooner (:class:`_Estimate`), and the search has time; the plan is
+    returned as the search's model of it.  Each round estimates every move in Python and has the
+    planning program check the best few (:func:`plan_in_order`)."""
     # the units the search may choose (not left out, nor beyond reach wherever they run; the
     # grounder leaves out of the first steps a unit whose input nodes cannot hold that early)
     atoms = search.ctl.symbolic_atoms
     last = clingo.Number(search.horizon)
     known = {a for a in search.actions if atoms[clingo.Function("occ", [a, last])] is not None}
-    hand_names = {str(h) for h in hands} if hands else set()
-    interference = _Interference(search, hand_names)
+    interference = Interference(search, {str(h) for h in hands} if hands else set())
     measure = _measure(plan)
     while measure[0] > lower_bound and search.remaining() > 0:
         order, times = schedule(plan)
         used_at = used_by_step(plan)
         seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), order, strict=True)}
         used = {a: used_at.get(t, frozenset()) for t, a in zip(sorted(times), order, strict=True)}
-        orders: list[list[clingo.Symbol]] = []
-        precede_of = _Precedence(interference, used)
-        precede = precede_of(order)
-        swaps: list[list[clingo.Symbol]] = []  # one unit on the other hand
-        for p, unit in enumerate(order):
-            rest = order[:p] + order[p + 1:]
-            for q in range(p - 1, -1, -1):
-                if q in precede[p]:
-                    break
-                orders.append(rest[:q] + [unit] + rest[q:])
-            for q in range(p + 1, len(order)):
-                if p in precede[q]:
-                    break
-                orders.append(rest[:q] + [unit] + rest[q:])
-            other = _other_hand(unit, hands) if hands else None
-            if other is not None and other in known and other not in used:
-                seconds[other] = seconds[unit]
-                used[other] = frozenset((used[unit] - hand_names) | {str(h) for h in other.arguments if h in hands})
-                swaps.append(order[:p] + [other] + order[p + 1:])
-        for members in _tool_segments(order, used):
-            orders.extend(_segment_moves(order, members, used, seconds, hands, known, interference))
-
-        # a compound move leaves units waiting that could go earlier now: compact the order it
-        # makes, and the plan's own
-        handed = _handed_stays(order, used, seconds, hands, known, interference) if hands else []
-        # (a unit on the other hand often has to wait for it somewhere else: the onion put in the
-        # pot by the hand that first puts the knife down)
-        for moved in _joined_stays(order, used, precede) + handed + swaps + [order]:
-            orders.append(moved)
-            compact = _compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
-            if compact is not None:
-                orders.append(compact)
-        candidates: list[tuple[tuple[int, int], list[clingo.Symbol]]] = []
+        orders = _neighbours(order, seconds, used, hands, known, interference)
         estimate_of = _Estimate(seconds, used, order)
+        candidates: list[tuple[tuple[int, int], list[clingo.Symbol]]] = []
         for moved in orders:
             estimate = estimate_of(moved)
             if estimate < measure and interference.feasible(moved):

@@ -86,13 +86,13 @@ def test_a_tool_put_down_to_fetch_something_is_kept_in_hand_once_that_is_fetched
 
 
 def test_units_keep_their_order_only_where_one_changes_what_the_other_needs() -> None:
-    from reasoner.reorder import _Interference
+    from reasoner.interference import Interference
 
     search, plan = _search("Peel the potato. Peel the cucumber.")
     steps, _ = schedule(plan)
     used = dict(zip(steps, used_by_step(plan).values(), strict=True))
     by_name = {str(a): a for a in steps}
-    interference = _Interference(search, {"left", "right"})
+    interference = Interference(search, {"left", "right"})
     peel_potato, peel_cucumber = by_name["main(0,right,none)"], by_name["main(1,right,none)"]
     # two peels on one board with one peeler: either may come first (the text's order does not bind)
     assert not interference.ordered(peel_potato, peel_cucumber, used)
@@ -110,7 +110,8 @@ def test_units_keep_their_order_only_where_one_changes_what_the_other_needs() ->
 
 
 def test_a_stay_of_the_knife_is_handed_to_the_other_hand_for_its_last_cuts() -> None:
-    from reasoner.reorder import _handed_stays, _Interference
+    from reasoner.interference import Interference
+    from reasoner.reorder import _handed_stays
 
     # the right arm alone reaches the knife; the left may cut with it once it is handed over, and
     # hands it back to be put back where the scene had it
@@ -122,7 +123,7 @@ def test_a_stay_of_the_knife_is_handed_to_the_other_hand_for_its_last_cuts() -> 
     hands = tuple(sorted({clingo.Function("left"), clingo.Function("right")}, key=str))
     last = clingo.Number(search.horizon)
     known = {a for a in search.actions if search.ctl.symbolic_atoms[clingo.Function("occ", [a, last])] is not None}
-    interference = _Interference(search, {"left", "right"})
+    interference = Interference(search, {"left", "right"})
     handed = _handed_stays(steps, used, seconds, hands, known, interference)
     assert len(handed) == 2  # the left cuts both, or the second only
     for order in handed:
