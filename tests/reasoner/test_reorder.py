@@ -135,3 +135,35 @@ def test_a_stay_of_the_knife_is_handed_to_the_other_hand_for_its_last_cuts() -> 
         checked = plan_in_order(search, order, used, 5.0)
         assert checked is not None  # the planning program agrees: a valid plan
         assert makespan_of(checked) == makespan_of(plan) + 6  # the two hand-overs, on one board
+
+
+def test_a_serial_schedule_generation_starts_each_unit_as_early_as_its_predecessors_and_hands_allow() -> None:
+    from reasoner.interference import Interference, Precedence, compacted
+    from reasoner.search import earliest_times
+
+    search, plan = _search("Cut the tomato. Put it in the bowl.")
+    steps, times = schedule(plan)
+    used = dict(zip(steps, used_by_step(plan).values(), strict=True))
+    seconds = {a: times[t][1] - times[t][0] for t, a in zip(sorted(times), steps, strict=True)}
+    [bowl] = [a for a in steps if a.name == "pick_and_place" and str(a.arguments[0]) == "bowl"]
+    [tomato] = [a for a in steps if a.name == "pick_and_place" and str(a.arguments[0]) == "tomato"]
+    # the bowl set out after the tomato by the same hand: valid, but the knife waits for it
+    late = [a for a in steps if a != bowl]
+    late.insert(late.index(tomato) + 1, bowl)
+    interference = Interference(search, {"left", "right"})
+    assert interference.feasible(late)
+
+    def span(order: list[clingo.Symbol]) -> int:
+        return max(end for _, end in earliest_times([(seconds[a], used[a]) for a in order]))
+
+    assert span(late) == makespan_of(plan) + 4
+    precede = Precedence(interference, used)(late)
+    put = next(k for k, a in enumerate(late) if a.name == "main" and a.arguments[0].number == 1)
+    assert late.index(bowl) in precede[put]  # "Put it in the bowl" waits for the bowl
+    assert late.index(tomato) not in precede[late.index(bowl)]  # the bowl need not wait for the tomato
+    order = compacted(late, seconds, used, precede, interference, {"left", "right"})
+    assert order is not None and sorted(map(str, order)) == sorted(map(str, late))
+    assert order.index(bowl) < order.index(tomato)
+    assert span(order) == makespan_of(plan)
+    checked = plan_in_order(search, order, used, 5.0)
+    assert checked is not None and makespan_of(checked) == makespan_of(plan)
