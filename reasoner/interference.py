@@ -20,7 +20,7 @@ import clingo
 
 from reasoner.search import Search
 
-__all__ = ["Interference", "HandState", "Precedence", "tool_stays", "compacted"]
+__all__ = ["Interference", "UnitNodes", "HandState", "Precedence", "tool_stays", "compacted"]
 
 
 def tool_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]]) -> list[list[int]]:
@@ -44,7 +44,7 @@ def tool_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozens
 
 
 @dataclass(frozen=True)
-class _Nodes:
+class UnitNodes:
     """What the interference of units reads of one unit: the objects its input nodes name, those
     its output nodes change, those it uses, the hands it needs free, where it puts what it moves
     ((object, where) pairs), its acting hand and its text instruction (None for a sub-unit)."""
@@ -102,11 +102,11 @@ class Interference:
                 occupies[atom.symbol.arguments[0]].add(str(atom.symbol.arguments[1]))
         seconds = {unit: d.number for unit, d in (atom.symbol.arguments for atom in atoms.by_signature("duration", 2))
                    if d.type == clingo.SymbolType.Number}
-        self._nodes = {unit: _Nodes(frozenset(reads[unit]), frozenset(changes[unit]), frozenset(uses[unit]),
+        self._nodes = {unit: UnitNodes(frozenset(reads[unit]), frozenset(changes[unit]), frozenset(uses[unit]),
                                     frozenset(needs_free[unit]), tuple(takes[unit]), acting.get(unit),
                                     text_of.get(unit), seconds.get(unit), frozenset(occupies[unit]))
                        for unit in set(reads) | set(changes) | set(uses) | set(needs_free) | set(acting)}
-        self._by_id: dict[int, tuple[clingo.Symbol, _Nodes]] = {}
+        self._by_id: dict[int, tuple[clingo.Symbol, UnitNodes]] = {}
         # the text's order: after/2 holds for every choice of roles that makes the two instructions
         # share an object; where that is not a fact, the plan's own choice says whether they do
         self._after: dict[tuple[clingo.Symbol, clingo.Symbol], bool] = {}
@@ -117,12 +117,12 @@ class Interference:
         self._out_of_reach = {(str(h), str(o)) for h, o in (atom.symbol.arguments
                                                              for atom in atoms.by_signature("out_of_reach", 2))}
 
-    def nodes(self, unit: clingo.Symbol) -> _Nodes:
-        """The unit's :class:`_Nodes` (looked up by identity first: the orders of a round are made
+    def nodes(self, unit: clingo.Symbol) -> UnitNodes:
+        """The unit's :class:`UnitNodes` (looked up by identity first: the orders of a round are made
         of the same symbols, and a symbol's hash is a call into clingo)."""
         found = self._by_id.get(id(unit))
         if found is None or found[0] is not unit:
-            found = self._by_id[id(unit)] = (unit, self._nodes.get(unit, _Nodes()))
+            found = self._by_id[id(unit)] = (unit, self._nodes.get(unit, UnitNodes()))
         return found[1]
 
     def changed(self, unit: clingo.Symbol, used: frozenset[str]) -> frozenset[str]:

@@ -211,7 +211,7 @@ def _joined_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
     grasp that begins the second are dropped, and what the hand did between them is moved out of
     the way -- before the first stay, with whatever it must follow; or after the second, with
     whatever must follow it; or each part where it can go -- unless that would move a unit that
-    works with the tool.  ``precede``: :func:`_must_precede` of the order."""
+    works with the tool.  ``precede``: :class:`~reasoner.interference.Precedence` of the order."""
     found: list[list[clingo.Symbol]] = []
     stays = tool_stays(order, used)
     for p, unit in enumerate(order):
