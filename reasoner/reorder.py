@@ -57,25 +57,31 @@ class _Estimate:
         self._base = list(base)
         # the schedule before each position of the base order: (last end of each resource, makespan, sum of ends)
         self._before: list[tuple[list[int], int, int]] = []
-        last_end, makespan, total = [0] * len(self._numbers), 0, 0
-        for unit in self._base:
-            self._before.append((list(last_end), makespan, total))
-            makespan, total = self._run(unit, last_end, makespan, total)
-        self._before.append((last_end, makespan, total))
+        self._run(self._base, [0] * len(self._numbers), 0, 0, self._before)
 
-    def _row(self, unit: clingo.Symbol) -> tuple[int, tuple[int, ...]]:
-        row = self._rows.get(id(unit))
-        if row is None or row[0] is not unit:
-            touched = tuple(self._numbers[r] for r in self._used[unit])
-            row = self._rows[id(unit)] = (unit, self._seconds[unit], touched)
-        return row[1], row[2]
-
-    def _run(self, unit: clingo.Symbol, last_end: list[int], makespan: int, total: int) -> tuple[int, int]:
-        seconds, touched = self._row(unit)
-        end = max([last_end[r] for r in touched], default=0) + seconds
-        for r in touched:
-            last_end[r] = end
-        return max(makespan, end), total + end
+    def _run(self, units: Sequence[clingo.Symbol], last_end: list[int], makespan: int, total: int,
+             record: list[tuple[list[int], int, int]] | None = None) -> tuple[int, int]:
+        """Schedule ``units`` after a beginning that left ``last_end``, ``makespan`` and ``total``
+        (``last_end`` is changed); with ``record``, keep the schedule before each of them, and after
+        the last.  This loop is most of a round's time: rows are looked up by identity."""
+        rows = self._rows
+        for unit in units:
+            if record is not None:
+                record.append((list(last_end), makespan, total))
+            row = rows.get(id(unit))
+            if row is None or row[0] is not unit:
+                row = rows[id(unit)] = (unit, self._seconds[unit],
+                                        tuple(self._numbers[r] for r in self._used[unit]))
+            touched = row[2]
+            end = max([last_end[r] for r in touched], default=0) + row[1]
+            for r in touched:
+                last_end[r] = end
+            total += end
+            if end > makespan:
+                makespan = end
+        if record is not None:
+            record.append((last_end, makespan, total))
+        return makespan, total
 
     def __call__(self, order: Sequence[clingo.Symbol]) -> tuple[int, int]:
         base = self._base
@@ -84,21 +90,7 @@ class _Estimate:
         while shared < limit and order[shared] is base[shared]:
             shared += 1
         last_end, makespan, total = self._before[shared]
-        last_end = list(last_end)
-        rows = self._rows
-        for unit in order[shared:]:  # _run, inlined: this loop is most of a round's time
-            row = rows.get(id(unit))
-            if row is None or row[0] is not unit:
-                self._row(unit)
-                row = rows[id(unit)]
-            touched = row[2]
-            end = max([last_end[r] for r in touched], default=0) + row[1]
-            for r in touched:
-                last_end[r] = end
-            total += end
-            if end > makespan:
-                makespan = end
-        return makespan, total
+        return self._run(order[shared:], list(last_end), makespan, total)
 
 
 def _measure(plan: list[clingo.Symbol]) -> tuple[int, int]:
