@@ -18,7 +18,8 @@ import clingo
 from reasoner.search import GroundAtoms
 from reasoner.symbols import Converted, read, text
 
-__all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "unit_lower_bound", "unreachable_inputs"]
+__all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "work_lower_bound", "unit_lower_bound",
+           "unreachable_inputs"]
 
 _INF = float("inf")
 
@@ -304,6 +305,10 @@ class Landmarks:
         self.initial = {fluent for fluent, _ in problem.init}
         self.place_type = problem.place_type
         hands = problem.hands
+        # what lies on a place or in a hand at first changes place only when it is moved itself;
+        # what starts in or on another object moves with it (planning.lp's lm_anchored/1)
+        self.anchored = {key[1] for _, key in problem.init
+                         if key[0] == "at" and len(key) == 3 and (key[2] in self.place_type or key[2] in hands)}
         self.texts = set(problem.texts)
         self.roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
         for index, obj in problem.roles:
@@ -335,7 +340,9 @@ class Landmarks:
 
     def adders_of(self, fluent: str) -> set[str]:
         """The units that can make a fluent true (an ``at_type`` or ``accessible`` fluent: those
-        that put the object where it is so).  The set is shared: do not change it."""
+        that put the object where it is so, or on or in another object, which may be there; none
+        for an object that starts in or on another, which moving that one moves).  The set is
+        shared: do not change it."""
         found = self._adders_of.get(fluent)
         if found is not None:
             return found
@@ -344,9 +351,15 @@ class Landmarks:
             inner = fluent[fluent.index("(") + 1:-1]
             obj = inner.split(",")[0]
             kind = inner.split(",")[1] if "," in inner else None
+            if obj not in self.anchored:  # moving what holds it would do: no unit of its own is sure
+                self._adders_of[fluent] = set()
+                return self._adders_of[fluent]
             for where, acts in self._at_adders.get(obj, ()):
-                if (kind is None and "storage" not in self.place_type.get(where, {"storage"}) or
-                        kind is not None and kind in self.place_type.get(where, ())):
+                # put on or in another object, it is wherever that object is: on the board at
+                # the work space, it is out of storage too
+                types = self.place_type.get(where)
+                if (types is None or kind is None and "storage" not in types or
+                        kind is not None and kind in types):
                     found |= acts
         self._adders_of[fluent] = found
         return found
@@ -382,6 +395,18 @@ def unit_lower_bound(marks: Landmarks) -> int:
     for i in marks.texts:
         needs.update(marks.needed(i))
     return len(marks.texts) + len(marks.distinct(needs, marks.duration))
+
+
+def work_lower_bound(marks: Landmarks, hands: int) -> int:
+    """Work bound: every unit keeps a hand busy (its acting hand), and every plan runs each text
+    instruction once and a distinct unit for each landmark (:meth:`Landmarks.distinct`: no unit
+    makes two of them true, and none is a text unit) -- their least seconds, shared by the hands.
+    For a one-armed robot it is the plan's whole work; for two arms it is half of it."""
+    needs: dict[str, set[str]] = {}
+    for i in marks.texts:
+        needs.update(marks.needed(i))
+    work = sum(marks.text_duration.values()) + sum(d for _, d in marks.distinct(needs, marks.duration))
+    return -(-work // max(hands, 1))
 
 
 def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:

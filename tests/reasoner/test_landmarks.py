@@ -80,3 +80,38 @@ def test_no_stage_of_a_foon_recipe_has_a_plan_shorter_than_its_landmarks(monkeyp
             texts = sum(1 for f in facts if f.startswith("text("))
             assert not _plans_within(search, texts + least - 1)
     assert counted >= len(stages) // 2  # the bound counts in most stages
+
+
+def _marks(monkeypatch, text: str, hands: int):
+    from reasoner.bounds import Landmarks
+    from reasoner.search import GroundAtoms
+
+    plan = None
+
+    def run():
+        nonlocal plan
+        plan = plan_recipe(text, "kitchen", hands=hands)
+
+    (library, facts, kwargs), *_ = _problems(monkeypatch, run)
+    search = _grounded(library, facts, kwargs)
+    return plan, Landmarks(GroundAtoms(search.ctl))
+
+
+def test_a_food_set_on_the_cutting_board_is_out_of_storage(monkeypatch) -> None:
+    # the tomato is seasoned where it is cut: setting it on the board (an object, at the work space
+    # by then) makes it accessible, and no landmark may ask for another unit to bring it out
+    plan, marks = _marks(monkeypatch, "Cut the tomato. Season the tomato with salt.", 1)
+    assert "pick_and_place(tomato,cutting_board,right)" in marks.adders_of("accessible(tomato)")
+    moved = [u for u in plan.sub_units if u.motion.motion == "PickAndPlace" and u.objects[0] == "tomato"]
+    assert len(moved) == 1 and moved[0].outputs[0].place == "cutting_board"
+
+
+def test_a_one_armed_robot_does_all_its_work_with_one_hand(monkeypatch) -> None:
+    from reasoner.bounds import work_lower_bound
+
+    plan, marks = _marks(monkeypatch, "Cut the tomato. Season the tomato with salt.", 1)
+    bound = work_lower_bound(marks, 1)
+    assert plan.optimal
+    # the cut and the season, and the board, the tomato and the knife: every plan has them
+    assert sum(marks.text_duration.values()) + 4 + 4 + 2 <= bound <= plan.makespan
+    assert plan.lower_bound == plan.makespan
