@@ -135,6 +135,11 @@ class _Problem:
         return [(i, self.text(o)) for i, _, o in self._ground.facts("role", 3)]
 
     @functools.cached_property
+    def acting(self) -> set[str]:
+        """The units that have an acting hand (acting/2)."""
+        return {self.text(a) for a, _ in (args for args, _ in self._ground("acting", 2))}
+
+    @functools.cached_property
     def uses(self) -> list[tuple[str, str]]:
         """uses/2: (unit, object)."""
         return [(self.text(a), self.text(o)) for (a, o), _ in self._ground("uses", 2)]
@@ -310,6 +315,7 @@ class Landmarks:
         self.anchored = {key[1] for _, key in problem.init
                          if key[0] == "at" and len(key) == 3 and (key[2] in self.place_type or key[2] in hands)}
         self.texts = set(problem.texts)
+        self.acting = problem.acting
         self.roles: dict[clingo.Symbol, set[str]] = defaultdict(set)
         for index, obj in problem.roles:
             self.roles[index].add(obj)
@@ -401,11 +407,14 @@ def work_lower_bound(marks: Landmarks, hands: int) -> int:
     """Work bound: every unit keeps a hand busy (its acting hand), and every plan runs each text
     instruction once and a distinct unit for each landmark (:meth:`Landmarks.distinct`: no unit
     makes two of them true, and none is a text unit) -- their least seconds, shared by the hands.
-    For a one-armed robot it is the plan's whole work; for two arms it is half of it."""
+    For a one-armed robot it is the plan's whole work; for two arms it is half of it.  A unit of
+    a library that has no acting hand keeps none busy: its seconds are not counted."""
     needs: dict[str, set[str]] = {}
     for i in marks.texts:
         needs.update(marks.needed(i))
-    work = sum(marks.text_duration.values()) + sum(d for _, d in marks.distinct(needs, marks.duration))
+    work = sum(min(marks.duration.get(v, 0) if v in marks.acting else 0 for v in marks.variants[i])
+               for i in marks.text_duration)
+    work += sum(d for acts, d in marks.distinct(needs, marks.duration) if acts <= marks.acting)
     return -(-work // max(hands, 1))
 
 
