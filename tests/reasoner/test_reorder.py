@@ -167,3 +167,18 @@ def test_a_serial_schedule_generation_starts_each_unit_as_early_as_its_predecess
     assert span(order) == makespan_of(plan)
     checked = plan_in_order(search, order, used, 5.0)
     assert checked is not None and makespan_of(checked) == makespan_of(plan)
+
+
+def test_the_text_orders_two_instructions_only_where_the_plans_roles_make_them_share_an_object() -> None:
+    from reasoner.interference import Interference
+
+    # a shaker's salt could be poured from any container, the pot too: after(0,1) is ground, not
+    # a fact; in this plan the seasoning shares nothing with the pot, and either may come first
+    search, plan = _search("Put the cucumber in the pot. Season the carrot with salt.")
+    steps, _ = schedule(plan)
+    used = dict(zip(steps, used_by_step(plan).values(), strict=True))
+    after = {str(a.symbol): a.is_fact for a in search.ctl.symbolic_atoms.by_signature("after", 2)}
+    assert after["after(0,1)"] is False
+    put, season = sorted((a for a in steps if a.name == "main"), key=lambda a: a.arguments[0].number)
+    assert not (used[put] & used[season]) - {"left", "right"}
+    assert not Interference(search, {"left", "right"}).ordered(put, season, used)
