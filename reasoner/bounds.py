@@ -343,6 +343,7 @@ class Landmarks:
                 self._at_adders[obj].append((rest[:-1], acts))
         self._adders_of: dict[str, set[str]] = {}
         self._needed: dict[clingo.Symbol, dict[str, set[str]]] = {}
+        self._every_plans: list[tuple[set[str], int]] | None = None
 
     def adders_of(self, fluent: str) -> set[str]:
         """The units that can make a fluent true (an ``at_type`` or ``accessible`` fluent: those
@@ -383,6 +384,16 @@ class Landmarks:
             self._needed[i] = {f: acts for f, acts in found.items() if not acts & self.text_units}
         return dict(self._needed[i])
 
+    def every_plans(self) -> list[tuple[set[str], int]]:
+        """The landmarks of the whole plan that need distinct units (:meth:`distinct` of the
+        input nodes every text unit needs), with the least seconds of each."""
+        if self._every_plans is None:
+            needs: dict[str, set[str]] = {}
+            for i in self.texts:
+                needs.update(self.needed(i))
+            self._every_plans = self.distinct(needs, self.duration)
+        return self._every_plans
+
     @staticmethod
     def distinct(needs: dict[str, set[str]], duration) -> list[tuple[set[str], int]]:
         """Landmarks that need distinct units: no unit can make two of them true."""
@@ -397,10 +408,7 @@ class Landmarks:
 
 def unit_lower_bound(marks: Landmarks) -> int:
     """Fewer units than this cannot make a plan: one per text instruction, one per landmark."""
-    needs: dict[str, set[str]] = {}
-    for i in marks.texts:
-        needs.update(marks.needed(i))
-    return len(marks.texts) + len(marks.distinct(needs, marks.duration))
+    return len(marks.texts) + len(marks.every_plans())
 
 
 def work_lower_bound(marks: Landmarks, hands: int) -> int:
@@ -409,12 +417,9 @@ def work_lower_bound(marks: Landmarks, hands: int) -> int:
     makes two of them true, and none is a text unit) -- their least seconds, shared by the hands.
     For a one-armed robot it is the plan's whole work; for two arms it is half of it.  A unit of
     a library that has no acting hand keeps none busy: its seconds are not counted."""
-    needs: dict[str, set[str]] = {}
-    for i in marks.texts:
-        needs.update(marks.needed(i))
     work = sum(min(marks.duration.get(v, 0) if v in marks.acting else 0 for v in marks.variants[i])
                for i in marks.text_duration)
-    work += sum(d for acts, d in marks.distinct(needs, marks.duration) if acts <= marks.acting)
+    work += sum(d for acts, d in marks.every_plans() if acts <= marks.acting)
     return -(-work // max(hands, 1))
 
 

@@ -18,7 +18,8 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from reasoner.search import Search
+from reasoner.search import GroundAtoms, Search
+from reasoner.symbols import parts, read, text
 
 __all__ = ["Interference", "UnitNodes", "HandState", "Precedence", "tool_stays", "compacted"]
 
@@ -70,52 +71,47 @@ class Interference:
     What a unit carries along (the tomato in the bowl it moves) is taken from the plan's steps."""
 
     def __init__(self, search: Search, hands: set[str]) -> None:
-        atoms = search.ctl.symbolic_atoms
+        ground = GroundAtoms(search.ctl)
         self.hands = hands
         reads: dict[clingo.Symbol, set[str]] = defaultdict(set)
         changes: dict[clingo.Symbol, set[str]] = defaultdict(set)
         uses: dict[clingo.Symbol, set[str]] = defaultdict(set)
         needs_free: dict[clingo.Symbol, set[str]] = defaultdict(set)
         takes: dict[clingo.Symbol, list[tuple[str, str]]] = defaultdict(list)
-        for atom in atoms.by_signature("pre", 2):
-            unit, fluent = atom.symbol.arguments
-            names = [str(x) for x in fluent.arguments]
-            if fluent.name == "free":
+        for (unit, fluent), _ in ground("pre", 2):
+            name, args = parts(fluent)
+            names = [text(x) for x in args]
+            if name == "free":
                 needs_free[unit].update(names)
             else:
                 reads[unit].update(n for n in names if n not in hands)
-        for name in ("add", "del"):
-            for atom in atoms.by_signature(name, 2):
-                unit, fluent = atom.symbol.arguments
-                if fluent.arguments:
-                    changes[unit].add(str(fluent.arguments[0]))
-                if name == "add" and fluent.name == "at":
-                    takes[unit].append((str(fluent.arguments[0]), str(fluent.arguments[1])))
-        for atom in atoms.by_signature("uses", 2):
-            unit, obj = atom.symbol.arguments
-            uses[unit].add(str(obj))
-        text_of = {atom.symbol.arguments[0]: atom.symbol.arguments[1] for atom in atoms.by_signature("main_of", 2)}
-        acting = {atom.symbol.arguments[0]: str(atom.symbol.arguments[1]) for atom in atoms.by_signature("acting", 2)}
+        for signature in ("add", "del"):
+            for (unit, fluent), _ in ground(signature, 2):
+                name, args = parts(fluent)
+                if args:
+                    changes[unit].add(text(args[0]))
+                if signature == "add" and name == "at":
+                    takes[unit].append((text(args[0]), text(args[1])))
+        for (unit, obj), _ in ground("uses", 2):
+            uses[unit].add(text(obj))
+        text_of = {unit: index for (unit, index), _ in ground("main_of", 2)}
+        acting = {unit: text(hand) for (unit, hand), _ in ground("acting", 2)}
         occupies: dict[clingo.Symbol, set[str]] = defaultdict(set)
-        for name in ("acting", "support"):
-            for atom in atoms.by_signature(name, 2):
-                occupies[atom.symbol.arguments[0]].add(str(atom.symbol.arguments[1]))
-        seconds = {unit: d.number for unit, d in (atom.symbol.arguments for atom in atoms.by_signature("duration", 2))
-                   if d.type == clingo.SymbolType.Number}
+        for signature in ("acting", "support"):
+            for (unit, hand), _ in ground(signature, 2):
+                occupies[unit].add(text(hand))
+        seconds = {unit: read(d).number for (unit, d), _ in ground("duration", 2)
+                   if read(d).type == clingo.SymbolType.Number}
         self._nodes = {unit: UnitNodes(frozenset(reads[unit]), frozenset(changes[unit]), frozenset(uses[unit]),
-                                    frozenset(needs_free[unit]), tuple(takes[unit]), acting.get(unit),
-                                    text_of.get(unit), seconds.get(unit), frozenset(occupies[unit]))
+                                       frozenset(needs_free[unit]), tuple(takes[unit]), acting.get(unit),
+                                       text_of.get(unit), seconds.get(unit), frozenset(occupies[unit]))
                        for unit in set(reads) | set(changes) | set(uses) | set(needs_free) | set(acting)}
         self._by_id: dict[int, tuple[clingo.Symbol, UnitNodes]] = {}
         # the text's order: after/2 holds for every choice of roles that makes the two instructions
         # share an object; where that is not a fact, the plan's own choice says whether they do
-        self._after: dict[tuple[clingo.Symbol, clingo.Symbol], bool] = {}
-        for atom in atoms.by_signature("after", 2):
-            first, later = atom.symbol.arguments
-            self._after[(first, later)] = atom.is_fact
-        self._origin = {str(o): str(x) for o, x in (atom.symbol.arguments for atom in atoms.by_signature("origin", 2))}
-        self._out_of_reach = {(str(h), str(o)) for h, o in (atom.symbol.arguments
-                                                             for atom in atoms.by_signature("out_of_reach", 2))}
+        self._after = {(first, later): fact for (first, later), fact in ground("after", 2)}
+        self._origin = {text(o): text(x) for (o, x), _ in ground("origin", 2)}
+        self._out_of_reach = {(text(h), text(o)) for (h, o), _ in ground("out_of_reach", 2)}
 
     def nodes(self, unit: clingo.Symbol) -> UnitNodes:
         """The unit's :class:`UnitNodes` (looked up by identity first: the orders of a round are made
@@ -222,8 +218,8 @@ class Precedence:
 
 
 def compacted(order: Sequence[clingo.Symbol], seconds: dict[clingo.Symbol, int],
-               used: dict[clingo.Symbol, frozenset[str]], precede: list[set[int]], interference: Interference,
-               hand_names: set[str]) -> list[clingo.Symbol] | None:
+               used: dict[clingo.Symbol, frozenset[str]], precede: list[set[int]],
+               interference: Interference) -> list[clingo.Symbol] | None:
     """The order a serial schedule generation (Kolisch 1996) makes of it: again and again, of the
     units whose predecessors have run and that may run now, the one that can start first (the
     earlier in ``order`` on a tie).  A grasp waits for what its hand must do before the units of
@@ -231,7 +227,7 @@ def compacted(order: Sequence[clingo.Symbol], seconds: dict[clingo.Symbol, int],
     n = len(order)
     waits = [set(p) for p in precede]
     for members in tool_stays(order, used):
-        hand = used[order[members[0]]] & hand_names
+        hand = used[order[members[0]]] & interference.hands
         before_stay = set().union(*(precede[m] for m in members[1:])) - set(members)
         waits[members[0]] |= {k for k in before_stay if used[order[k]] & hand}
     touched = [used[unit] for unit in order]

@@ -111,6 +111,19 @@ def _other_hand(action: clingo.Symbol, hands: tuple[clingo.Symbol, clingo.Symbol
     return clingo.Function(action.name, [swap.get(x, x) for x in action.arguments])
 
 
+def _on_other_hand(unit: clingo.Symbol, hands: tuple[clingo.Symbol, clingo.Symbol],
+                   seconds: dict[clingo.Symbol, int], used: dict[clingo.Symbol, frozenset[str]],
+                   ) -> clingo.Symbol | None:
+    """:func:`_other_hand` of the unit, given the unit's seconds and what it touches, the other
+    hand's name put in for its own (in ``seconds`` and ``used``); None for a unit of no hand."""
+    other = _other_hand(unit, hands)
+    if other is not None and other not in used:
+        names = {str(h) for h in hands}
+        seconds[other] = seconds[unit]
+        used[other] = frozenset((used[unit] - names) | {str(h) for h in other.arguments if h in hands})
+    return other
+
+
 def plan_in_order(search: Search, order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, frozenset[str]],
                   budget: float) -> list[clingo.Symbol] | None:
     """The plan of these units in this order (put in the order the symmetry breaking of timing.lp
@@ -136,7 +149,6 @@ def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dic
     """A tool's stay in one hand moved as one block, on the same hand or the other, to every place
     where each of its units keeps its order with the units it must (the stirring spoon taken up by
     the idle hand while the other still cuts).  ``precede``: :class:`Precedence` of the order."""
-    hand_names = {str(h) for h in hands} if hands else set()
     block = [order[p] for p in members]
     inside = set(members)
     rest = [a for p, a in enumerate(order) if p not in inside]
@@ -156,11 +168,8 @@ def _segment_moves(order: Sequence[clingo.Symbol], members: list[int], used: dic
         return []
     variants = [block]
     if hands:
-        other = [_other_hand(a, hands) for a in block]
+        other = [_on_other_hand(a, hands, seconds, used) for a in block]
         if all(o is not None and o in known and o not in order for o in other):
-            for a, o in zip(block, other, strict=True):
-                seconds[o] = seconds[a]
-                used[o] = frozenset((used[a] - hand_names) | {str(h) for h in o.arguments if h in hands})
             variants.append(other)
     found: list[list[clingo.Symbol]] = []
     in_place = members == list(range(members[0], members[0] + len(members)))  # a block already
@@ -262,7 +271,6 @@ def _handed_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
     the other hand's variants need (their seconds, what they touch) are added to ``seconds`` and
     ``used``."""
     found: list[list[clingo.Symbol]] = []
-    names = {str(h) for h in hands}
     for members in tool_stays(order, used):
         grasp, release = order[members[0]], order[members[-1]]
         if release.name != "release":
@@ -284,12 +292,9 @@ def _handed_stays(order: Sequence[clingo.Symbol], used: dict[clingo.Symbol, froz
             continue
         mains = members[1:-1]
         for split in range(len(mains)):
-            moved = [_other_hand(order[k], hands) for k in mains[split:]]
+            moved = [_on_other_hand(order[k], hands, seconds, used) for k in mains[split:]]
             if any(m is None or m not in known for m in moved):
                 continue
-            for k, m in zip(mains[split:], moved, strict=True):
-                seconds[m] = seconds[order[k]]
-                used[m] = frozenset((used[order[k]] - names) | {str(h) for h in m.arguments if h in hands})
             swap = dict(zip(mains[split:], moved, strict=True))
             result: list[clingo.Symbol] = []
             for k, unit in enumerate(order):
@@ -311,7 +316,6 @@ def _neighbours(order: list[clingo.Symbol], seconds: dict[clingo.Symbol, int],
     not keep its order with) or on the other hand; a tool's stay as a block (:func:`_segment_moves`),
     two stays joined (:func:`_joined_stays`), a stay's last units handed over (:func:`_handed_stays`).
     The units a move brings in get their seconds and what they touch in ``seconds`` and ``used``."""
-    hand_names = {str(h) for h in hands} if hands else set()
     precede_of = Precedence(interference, used)
     precede = precede_of(order)
     orders: list[list[clingo.Symbol]] = []
@@ -326,10 +330,8 @@ def _neighbours(order: list[clingo.Symbol], seconds: dict[clingo.Symbol, int],
             if p in precede[q]:
                 break
             orders.append(rest[:q] + [unit] + rest[q:])
-        other = _other_hand(unit, hands) if hands else None
-        if other is not None and other in known and other not in used:
-            seconds[other] = seconds[unit]
-            used[other] = frozenset((used[unit] - hand_names) | {str(h) for h in other.arguments if h in hands})
+        other = _on_other_hand(unit, hands, seconds, used) if hands else None
+        if other is not None and other in known and other not in order:
             swaps.append(order[:p] + [other] + order[p + 1:])
     for members in tool_stays(order, used):
         orders.extend(_segment_moves(order, members, used, seconds, hands, known, precede))
@@ -339,7 +341,7 @@ def _neighbours(order: list[clingo.Symbol], seconds: dict[clingo.Symbol, int],
     # first puts the knife down): each is tried as it is and compacted, and so is the plan's own order
     for moved in _joined_stays(order, used, precede) + handed + swaps + [order]:
         orders.append(moved)
-        compact = compacted(moved, seconds, used, precede_of(moved), interference, hand_names)
+        compact = compacted(moved, seconds, used, precede_of(moved), interference)
         if compact is not None:
             orders.append(compact)
     return orders

@@ -161,7 +161,7 @@ def test_a_serial_schedule_generation_starts_each_unit_as_early_as_its_predecess
     put = next(k for k, a in enumerate(late) if a.name == "main" and a.arguments[0].number == 1)
     assert late.index(bowl) in precede[put]  # "Put it in the bowl" waits for the bowl
     assert late.index(tomato) not in precede[late.index(bowl)]  # the bowl need not wait for the tomato
-    order = compacted(late, seconds, used, precede, interference, {"left", "right"})
+    order = compacted(late, seconds, used, precede, interference)
     assert order is not None and sorted(map(str, order)) == sorted(map(str, late))
     assert order.index(bowl) < order.index(tomato)
     assert span(order) == makespan_of(plan)
