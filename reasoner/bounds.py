@@ -18,8 +18,8 @@ import clingo
 from reasoner.search import GroundAtoms
 from reasoner.symbols import Converted, read, text
 
-__all__ = ["Landmarks", "temporal_lower_bound", "resource_lower_bound", "work_lower_bound", "unit_lower_bound",
-           "unreachable_inputs"]
+__all__ = ["Landmarks", "problem_of", "temporal_lower_bound", "resource_lower_bound", "resource_lower_bounds",
+           "work_lower_bound", "unit_lower_bound", "unreachable_inputs"]
 
 _INF = float("inf")
 
@@ -148,7 +148,7 @@ class _Problem:
 _PROBLEMS: weakref.WeakKeyDictionary[GroundAtoms, _Problem] = weakref.WeakKeyDictionary()
 
 
-def _problem(ground: GroundAtoms) -> _Problem:
+def problem_of(ground: GroundAtoms) -> _Problem:
     """The problem's atoms as Python values, converted once per ``ground``."""
     found = _PROBLEMS.get(ground)
     if found is None:
@@ -162,7 +162,7 @@ def temporal_lower_bound(ground: GroundAtoms) -> int:
     Preconditions of a main unit that depend on a role the solver still has to choose are
     dropped (their atoms are not facts), which keeps the bound admissible.
     """
-    problem = _problem(ground)
+    problem = problem_of(ground)
     earliest, _, texts = relaxed_times(ground)
     bound = max((earliest(("done", problem.text(i))) for i in texts), default=0)
     return 0 if bound == _INF else int(bound)
@@ -171,7 +171,7 @@ def temporal_lower_bound(ground: GroundAtoms) -> int:
 def unreachable_inputs(ground: GroundAtoms, index: clingo.Symbol) -> list[clingo.Symbol]:
     """Input nodes of a text instruction's unit that no sequence of units can ever make true
     (even ignoring hands and time): why the instruction cannot be carried out."""
-    problem = _problem(ground)
+    problem = problem_of(ground)
     earliest, pre, _ = relaxed_times(ground)
     missing: list[clingo.Symbol] = []
     for label, fluents in pre.items():
@@ -187,7 +187,7 @@ def relaxed_times(ground: GroundAtoms):
     """Earliest time of every fluent in the relaxed problem: (earliest(key), pre, text ids), with
     ``pre`` each unit's preconditions as (fluent, key) -- the fluent ``("done", instruction)`` for
     what an ``after/2`` adds.  Computed once per ``ground``."""
-    return _problem(ground).relaxed
+    return problem_of(ground).relaxed
 
 
 def _relaxed_times(problem: _Problem):
@@ -293,7 +293,7 @@ class Landmarks:
     named by their text, fluents by theirs."""
 
     def __init__(self, ground: GroundAtoms) -> None:
-        problem = _problem(ground)
+        problem = problem_of(ground)
         actions = problem.actions
         self.duration: dict[str, int] = {}
         for label, _, seconds, term in problem.duration:
@@ -424,7 +424,12 @@ def work_lower_bound(marks: Landmarks, hands: int) -> int:
 
 
 def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:
-    """One-object bound: the units every plan must run on one object are done one after another.
+    """One-object bound: the largest of :func:`resource_lower_bounds`."""
+    return max(resource_lower_bounds(marks, hands_free_at_end).values(), default=0)
+
+
+def resource_lower_bounds(marks: Landmarks, hands_free_at_end: bool) -> dict[str, int]:
+    """One-object bounds: the units every plan must run on one object are done one after another.
 
     For each object, the text's units that use it and, for each input node of those units that
     does not hold at first and that only units using the object can make true, the shortest such
@@ -450,7 +455,7 @@ def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:
         own = marks.release if hands_free_at_end and holds else 0
         return max([own] + [marks.text_duration.get(j, 0) + tail(j) for j in successors[i]])
 
-    best = 0
+    bounds: dict[str, int] = {}
     for obj in {o for i in marks.texts for o in marks.roles[i]}:
         using = {i for i in marks.texts if obj in marks.roles[i] and marks.variants[i]}
         needs: dict[str, set[str]] = {}
@@ -461,5 +466,5 @@ def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:
         total += sum(d for _, d in marks.distinct(needs, marks.duration))
         # the last of them is one no other of them must follow; what must follow it still takes time
         last = [i for i in using if not (reachable(i) & using)]
-        best = max(best, total + min((tail(i) for i in last), default=0))
-    return best
+        bounds[obj] = total + min((tail(i) for i in last), default=0)
+    return bounds

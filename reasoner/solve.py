@@ -27,7 +27,8 @@ from dataclasses import dataclass, field
 import clingo
 
 from kb.model import PlanningError
-from reasoner.bounds import Landmarks, resource_lower_bound, temporal_lower_bound, unit_lower_bound, work_lower_bound
+from reasoner.bounds import Landmarks, resource_lower_bounds, temporal_lower_bound, unit_lower_bound, work_lower_bound
+from reasoner.hand_bounds import hand_lower_bound
 from reasoner.library import UnitLibrary
 from reasoner.reorder import improve_by_moves, plan_in_order
 from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
@@ -302,8 +303,10 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
             seconds[index] = min(seconds.get(index, duration.number), duration.number)
     main_work = sum(seconds.get(clingo.Number(i.index), 0) for i in instructions)
     marks = Landmarks(ground)
-    relaxed_bound = max(temporal_lower_bound(ground), resource_lower_bound(marks, options.hands_free_at_end),
+    per_object = resource_lower_bounds(marks, options.hands_free_at_end)
+    relaxed_bound = max(temporal_lower_bound(ground), max(per_object.values(), default=0),
                         work_lower_bound(marks, hands))
+    relaxed_bound = max(relaxed_bound, hand_lower_bound(ground, marks, per_object, options.hands_free_at_end))
     min_duration = min(seconds.values(), default=1)
     n_objects = len(ground("object", 1))
     max_steps = options.max_steps or (4 * text_instructions + n_objects + 4)

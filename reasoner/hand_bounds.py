@@ -1,0 +1,341 @@
+"""Lower bounds from what each hand must do: the work only one hand can do, and the hand-overs that
+would let the other hand help (seed 000, 3.3: each unit is given to the hand that can reach what
+it works on; E-1: a hand-over passes a tool between the hands).
+
+Two facts of the domain make a tighter bound than the one-object bound of :mod:`reasoner.bounds`:
+
+* **Some work falls to one hand.**  An arm does not take an object beyond its reach from where the
+  scene has it, so a knife in the right storage is always grasped first by the right hand, the
+  bowl beside it always set out by the right hand.  These are *action landmarks* (Hoffmann,
+  Porteous and Sebastia 2004): sets of units of which every plan runs one, found by deleting the
+  set from the relaxed problem and finding the text's instructions out of reach.
+* **A hand-over keeps both hands busy.**  No unit runs without a hand, so while the hands pass a
+  knife the cutting board waits.  Either a plan passes nothing between the hands -- and each hand
+  does all the work only it can then do (the peels, if only the right hand can take the peeler) --
+  or it passes something, and the busiest object waits for the hand-over.  The bound is the lesser
+  of the two cases.
+
+Both cases read one relaxation (:class:`Relaxation`): units fire once their input nodes have held
+at some time, effects never undo one another, a hand is always free.  The reach rule of
+``planning.lp`` (``at_scene_pose`` and ``out_of_reach``) is kept in relaxed form: an object beyond
+a hand's reach where the scene has it is taken by that hand only once it has been somewhere else.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Collection, Iterable
+
+from reasoner.bounds import Landmarks, problem_of, relaxed_times
+from reasoner.search import GroundAtoms
+from reasoner.symbols import text
+
+__all__ = ["Relaxation", "hand_lower_bound"]
+
+_INF = float("inf")
+
+Key = tuple[str, ...]
+
+
+class Relaxation:
+    """The delete relaxation of the grounded problem, as reachability (no times): which units can
+    ever run and whether every text instruction can be done, with some units left out.
+
+    It never refutes what a real plan does: every precondition it checks holds in a real plan
+    before the unit runs, so the units of a plan, in their order, fire here too.
+    """
+
+    def __init__(self, ground: GroundAtoms) -> None:
+        problem = problem_of(ground)
+        self.hands = frozenset(problem.hands)
+        self.objects = problem.objects
+        self.place_type = problem.place_type
+        self.texts = [text(i) for i in problem.texts]
+        kind = problem.kind
+        unreachable = {text(a) for a, in ground.facts("unreachable", 1)}
+        self.units = [label for label in problem.actions if label not in unreachable]
+        self.origin: dict[str, str] = {text(o): text(x) for o, x in ground.facts("origin", 2)}
+        out_of_reach = {(text(h), text(o)) for h, o in ground.facts("out_of_reach", 2)}
+        acting: dict[str, str] = {text(a): text(h) for (a, h), _ in ground("acting", 2)}
+        self.acting = acting
+        self.uses: dict[str, set[str]] = defaultdict(set)
+        for label, obj in problem.uses:
+            self.uses[label].add(obj)
+        self.duration: dict[str, int] = {}
+        for label, is_unit, seconds, _ in problem.duration:
+            if is_unit and seconds is not None:
+                self.duration[label] = seconds
+        self.pre: dict[str, list[Key]] = defaultdict(list)
+        for label, _, _, key, fact in problem.pre:
+            if kind.get(label) == "main" and not fact:
+                continue  # it depends on a role the solver still chooses: dropped, as in bounds.py
+            self.pre[label].append(key)
+        self.add: dict[str, list[Key]] = defaultdict(list)
+        for label, _, key in problem.add:
+            self.add[label].append(key)
+        self.main_of: dict[str, str] = {}
+        for label, _, index in problem.main_of:
+            self.main_of[label] = index
+            self.add[label].append(("done", index))
+        units_of: dict[str, list[str]] = defaultdict(list)
+        for label, index in self.main_of.items():
+            units_of[index].append(label)
+        for _, before, _, later in problem.after:
+            for label in units_of.get(later, ()):
+                self.pre[label].append(("done", before))
+        # the reach rule: a hand takes an object beyond its reach from the scene only once the
+        # object has been elsewhere -- and, if it takes it loose, somewhere that is not a hand
+        for label in self.units:
+            hand = acting.get(label)
+            moved = {key[1] for key in self.add[label] if key[0] == "at"}
+            for obj in moved:
+                if (hand, obj) in out_of_reach:
+                    loose = ("loose", obj) in self.pre[label]
+                    self.pre[label].append(("away_loose" if loose else "away", obj))
+        self.initial = [key for _, key in problem.init]
+        texts = set(self.texts)
+        self.text_units = frozenset(u for u in self.units if self.main_of.get(u) in texts)
+        self._runs: dict[frozenset[str], tuple[frozenset[str], frozenset[Key], bool]] = {}
+
+    def moves(self, label: str) -> Iterable[tuple[str, str]]:
+        """(object, where) of every position the unit gives an object."""
+        return ((key[1], key[2]) for key in self.add[label] if key[0] == "at" and len(key) == 3)
+
+    def run(self, without: frozenset[str]) -> tuple[frozenset[str], frozenset[Key], bool]:
+        """The units that can run and the fluents that can hold without the units ``without``,
+        and whether every text instruction can then be done (computed once for each ``without``)."""
+        found = self._runs.get(without)
+        if found is None:
+            found = self._runs[without] = self._run(without)
+        return found
+
+    def _run(self, without: frozenset[str]) -> tuple[frozenset[str], frozenset[Key], bool]:
+        holds: set[Key] = set(self.initial)
+        at: dict[str, set[str]] = defaultdict(set)
+        for key in holds:
+            if key[0] == "at" and len(key) == 3:
+                at[key[1]].add(key[2])
+        fired: set[str] = set()
+        waiting = [u for u in self.units if u not in without]
+
+        def derived(key: Key, seen: frozenset[str] = frozenset()) -> bool:
+            name = key[0]
+            if name in ("free", "loose"):
+                return True
+            obj = key[1] if len(key) > 1 else ""
+            if name == "accessible":
+                return any(self._accessible_at(where, seen | {obj}, derived) for where in at[obj])
+            if name == "at_type":
+                return any(key[2] in self.place_type.get(where, ()) or
+                           (where in self.objects and where not in seen and
+                            derived(("at_type", where, key[2]), seen | {obj}))
+                           for where in at[obj])
+            if name in ("away", "away_loose"):
+                home = self.origin.get(obj)
+                if home is None:
+                    return True
+                if any(where != home and (name == "away" or where not in self.hands) for where in at[obj]):
+                    return True
+                return home in self.objects and home not in seen and derived(("away", home), seen | {obj})
+            return key in holds
+
+        changed = True
+        while changed:
+            changed = False
+            still: list[str] = []
+            for label in waiting:
+                if all(derived(key) for key in self.pre[label]):
+                    fired.add(label)
+                    for key in self.add[label]:
+                        if key not in holds:
+                            holds.add(key)
+                            changed = True
+                            if key[0] == "at" and len(key) == 3:
+                                at[key[1]].add(key[2])
+                else:
+                    still.append(label)
+            waiting = still
+        done = all(("done", i) in holds for i in self.texts)
+        return frozenset(fired), frozenset(holds), done
+
+    def _accessible_at(self, where: str, seen: frozenset[str], derived) -> bool:
+        if where in self.place_type:
+            return "storage" not in self.place_type[where]
+        if where in self.objects:
+            return where not in seen and derived(("accessible", where), seen)
+        return True  # in a hand
+
+
+def _landmark_sets(relax: Relaxation, without: frozenset[str], fired: frozenset[str],
+                   must_be_put_down: bool) -> list[set[str]]:
+    """Action landmarks among the units that are not the text's, grouped by object and hand: the
+    units of a hand that take an object into a hand (``Get``), those of a hand that set it on a
+    place or in another object (``Move``) -- each a landmark when leaving it out of the relaxed
+    problem leaves a text instruction undone -- and, when no hand may hold anything at the end,
+    the units that set down an object every plan takes into a hand (``Put``)."""
+    get: dict[tuple[str, str], set[str]] = defaultdict(set)
+    move: dict[tuple[str, str], set[str]] = defaultdict(set)
+    into_hand: dict[str, set[str]] = defaultdict(set)
+    put: dict[str, set[str]] = defaultdict(set)
+    by_text: set[str] = set()  # a text unit may take it or set it down: no landmark of its own
+    for label in fired:
+        text_unit = label in relax.text_units
+        for obj, where in relax.moves(label):
+            if text_unit:
+                by_text.add(obj)
+            elif where in relax.hands:
+                into_hand[obj].add(label)
+            else:
+                put[obj].add(label)
+            if text_unit:
+                continue
+            for hand in relax.hands & relax.uses[label]:
+                (get if where in relax.hands else move)[(obj, hand)].add(label)
+    found: list[set[str]] = []
+    for units in list(get.values()) + list(move.values()):
+        if not relax.run(without | units)[2]:
+            found.append(units)
+    if must_be_put_down:
+        for obj, takers in into_hand.items():
+            if not put.get(obj) or obj in by_text:
+                continue
+            starts_held = any(key[0] == "at" and key[1] == obj and key[2] in relax.hands for key in relax.initial)
+            if starts_held or not relax.run(without | takers)[2]:
+                found.append(put[obj])
+    return found
+
+
+def forced_work(relax: Relaxation, marks: Landmarks, without: frozenset[str], hands_free_at_end: bool
+                ) -> dict[str, float]:
+    """The seconds each hand works in every plan that runs none of the units ``without``: the text's
+    instructions every possible variant of which uses the hand, and one unit of each landmark set
+    (:func:`_landmark_sets`) all of whose units use it; sets that share a unit count once.
+    Infinite when no such plan exists."""
+    fired, _, done = relax.run(without)
+    if not done:
+        return {hand: _INF for hand in relax.hands}
+    work = dict.fromkeys(relax.hands, 0.0)
+    for index in marks.texts:
+        variants = [v for v in marks.variants.get(index, ()) if v in fired]
+        if not variants:
+            continue
+        least = min(marks.duration.get(v, 0) for v in variants)
+        for hand in relax.hands:
+            if all(hand in relax.uses[v] for v in variants):
+                work[hand] += least
+    chosen: list[set[str]] = []
+    sets = _landmark_sets(relax, without, fired, hands_free_at_end)
+    for units in sorted(sets, key=lambda s: (-min(relax.duration.get(u, 0) for u in s), sorted(s))):
+        if any(units & other for other in chosen):
+            continue
+        chosen.append(units)
+        least = min(relax.duration.get(u, 0) for u in units)
+        for hand in relax.hands:
+            if all(hand in relax.uses[u] for u in units):
+                work[hand] += least
+    return work
+
+
+def tool_sequence(relax: Relaxation, marks: Landmarks, earliest_start, without: frozenset[str],
+                  hands_free_at_end: bool) -> dict[str, float]:
+    """Each hand's work once it starts its first tool, in every plan that runs none of ``without``.
+
+    A hand holds one object at a time (every unit that puts an object in a hand needs it free).  So
+    once it starts the first of the text units only it can do with a tool in the hand, it still
+    has to do all of them, to take up each other tool, and to let go of each tool but the last (of
+    each, when no hand may hold anything at the end): "peel the potato, then chop it" grasps the
+    knife after the peel, whatever the plan.  ``earliest_start(unit)`` is the relaxed problem's.
+    """
+    fired, _, done = relax.run(without)
+    found = dict.fromkeys(relax.hands, 0.0)
+    if not done:
+        return found
+    for label in fired:
+        for _, where in relax.moves(label):
+            if where in relax.hands and ("free", where) not in relax.pre[label]:
+                return found  # a hand might hold two things: the argument does not hold
+    for hand in relax.hands:
+        tools: set[str] = set()
+        work, start = 0, _INF
+        for index in marks.texts:
+            variants = [v for v in marks.variants.get(index, ()) if v in fired]
+            if not variants or not all(hand in relax.uses[v] for v in variants):
+                continue
+            held = set.intersection(*({k[1] for k in relax.pre[v] if k[0] == "at" and len(k) == 3 and k[2] == hand}
+                                      for v in variants))
+            if len(held) != 1:
+                continue
+            tools |= held
+            work += min(marks.duration.get(v, 0) for v in variants)
+            start = min(start, min(earliest_start(v) for v in variants))
+        moving = [u for u in fired if any(o in tools for o, _ in relax.moves(u))]
+        if not tools or any(u in relax.text_units for u in moving):
+            continue  # the text itself moves a tool: its unit might be the grasp or the release
+        take = [relax.duration.get(u, 0) for u in moving if any(o in tools and w == hand for o, w in relax.moves(u))]
+        let_go = [relax.duration.get(u, 0) for u in moving
+                  if hand in relax.uses[u] and any(o in tools and w != hand for o, w in relax.moves(u))]
+        if not take or not let_go:
+            continue
+        switches = len(tools) - 1
+        found[hand] = start + work + switches * min(take) + (switches + hands_free_at_end) * min(let_go)
+    return found
+
+
+def _two_hand_units(relax: Relaxation, fired: Collection[str]) -> set[str]:
+    """Units the text does not ask for that keep every hand busy (a hand-over)."""
+    return {u for u in fired if u not in relax.text_units and relax.hands <= relax.uses[u]}
+
+
+def _comes_in_pairs(relax: Relaxation, unit: str, both: set[str], fired: frozenset[str],
+                    reached_alone: frozenset, hands_free_at_end: bool, out_of_reach: set[tuple[str, str]]) -> bool:
+    """Whether every plan that runs this two-hand unit runs another: what it gives a hand, that hand
+    can set down only by a two-hand unit (and must, at the end), or what it takes from a hand, that
+    hand could hold only by one."""
+    for obj, hand in relax.moves(unit):
+        if hand not in relax.hands:
+            continue
+        if not (hands_free_at_end or (hand, obj) in out_of_reach):
+            continue
+        leaving = [v for v in fired if v != unit and any(o == obj and w != hand for o, w in relax.moves(v))
+                   and ("loose", obj) not in relax.pre[v]
+                   and not any(k[0] == "at" and k[1] == obj and k[2] != hand for k in relax.pre[v])]
+        if all(v in both for v in leaving):
+            return True
+    return any(key[0] == "at" and key[2] in relax.hands and key not in reached_alone for key in relax.pre[unit])
+
+
+def hand_lower_bound(ground: GroundAtoms, marks: Landmarks, per_object: dict[str, int],
+                     hands_free_at_end: bool) -> int:
+    """The hand bound of two arms (module docstring): the larger of the work one hand does in every
+    plan, and the lesser of (a) the busiest hand when no two-hand unit runs and (b) the busiest
+    object's bound (``per_object``, :func:`reasoner.bounds.resource_lower_bounds`) plus the
+    two-hand units any plan that runs one must run.  Zero for other robots."""
+    relax = Relaxation(ground)
+    if len(relax.hands) != 2:
+        return 0
+    fired, _, done = relax.run(frozenset())
+    if not done:
+        return 0
+    every_plan = max(forced_work(relax, marks, frozenset(), hands_free_at_end).values())
+    both = frozenset(_two_hand_units(relax, fired))
+    earliest, pre, _ = relaxed_times(ground)
+
+    def earliest_start(unit: str) -> float:
+        return max((earliest(key) for _, key in pre.get(unit, ())), default=0)
+
+    alone = max(max(forced_work(relax, marks, both, hands_free_at_end).values()),
+                max(tool_sequence(relax, marks, earliest_start, both, hands_free_at_end).values()))
+    if not both:
+        return int(max(every_plan, alone))
+    # (b): the object waits while both hands pass something, if every unit needs a hand
+    if any(u not in relax.acting for u in fired):
+        return int(every_plan)
+    _, reached_alone, _ = relax.run(frozenset(both))
+    out_of_reach = {(text(h), text(o)) for h, o in ground.facts("out_of_reach", 2)}
+    least = min(relax.duration.get(u, 0) for u in both)
+    pairs = all(_comes_in_pairs(relax, u, both, fired, reached_alone, hands_free_at_end, out_of_reach) for u in both)
+    waits = least * (2 if pairs else 1)
+    used_by_both = {o for u in both for o in relax.uses[u]}  # a hand-over of the knife keeps the knife busy
+    busiest = max((span for obj, span in per_object.items() if obj not in used_by_both), default=0)
+    passing = busiest + waits
+    return int(max(every_plan, min(alone, passing)))

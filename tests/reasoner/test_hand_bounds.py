@@ -1,0 +1,126 @@
+"""The hand bound (reasoner.hand_bounds): work only one hand can do, and the hand-overs that would
+let the other hand help (seed 000, 3.3 and E-1).  A bound must never exceed a real plan's makespan,
+and it must count where the one-object bound does not."""
+
+from __future__ import annotations
+
+import clingo
+
+from reasoner import plan_recipe
+from reasoner.bounds import Landmarks, resource_lower_bounds
+from reasoner.hand_bounds import Relaxation, forced_work, hand_lower_bound, tool_sequence
+from reasoner.search import GroundAtoms
+from tests.reasoner.test_landmarks import _grounded, _problems
+
+# Two cuts with a knife that only the right arm reaches where the scene has it: the left hand can
+# hold it only after a hand-over, and cannot put it back.
+_PROBLEM = """
+hand(left). hand(right). object(knife). object(potato). object(board).
+place_type(right_storage,storage). place_type(work_space,work_space).
+origin(knife,right_storage). init(at(knife,right_storage)). init(at(potato,board)).
+init(at(board,work_space)). out_of_reach(left,knife).
+action(grasp(knife,H)) :- hand(H).
+acting(grasp(knife,H),H) :- hand(H).
+pre(grasp(knife,H),free(H)) :- hand(H).
+pre(grasp(knife,H),loose(knife)) :- hand(H).
+add(grasp(knife,H),at(knife,H)) :- hand(H).
+duration(grasp(knife,H),2) :- hand(H).
+action(release(knife,H)) :- hand(H).
+acting(release(knife,H),H) :- hand(H).
+pre(release(knife,H),at(knife,H)) :- hand(H).
+add(release(knife,H),at(knife,right_storage)) :- hand(H).
+duration(release(knife,H),2) :- hand(H).
+unreachable(release(knife,left)).
+action(hand_over(knife,H1,H2)) :- hand(H1), hand(H2), H1 != H2.
+acting(hand_over(knife,H1,H2),H2) :- action(hand_over(knife,H1,H2)).
+support(hand_over(knife,H1,H2),H1) :- action(hand_over(knife,H1,H2)).
+uses(hand_over(knife,H1,H2),H1) :- action(hand_over(knife,H1,H2)).
+pre(hand_over(knife,H1,H2),at(knife,H1)) :- action(hand_over(knife,H1,H2)).
+pre(hand_over(knife,H1,H2),free(H2)) :- action(hand_over(knife,H1,H2)).
+add(hand_over(knife,H1,H2),at(knife,H2)) :- action(hand_over(knife,H1,H2)).
+duration(hand_over(knife,H1,H2),3) :- action(hand_over(knife,H1,H2)).
+text(0). text(1). duration(0,10). duration(1,10).
+action(main(I,H,none)) :- text(I), hand(H).
+main_of(main(I,H,none),I) :- action(main(I,H,none)).
+acting(main(I,H,none),H) :- action(main(I,H,none)).
+pre(main(I,H,none),at(knife,H)) :- action(main(I,H,none)).
+uses(main(I,H,none),potato) :- action(main(I,H,none)).
+uses(main(I,H,none),board) :- action(main(I,H,none)).
+duration(main(I,H,none),10) :- action(main(I,H,none)).
+role(I,object,potato) :- text(I). role(I,tool,knife) :- text(I).
+uses(A,knife) :- action(A), not main_of(A,_).
+uses(A,H) :- acting(A,H).
+"""
+
+
+def _ground() -> GroundAtoms:
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], _PROBLEM)
+    ctl.ground([("base", [])])
+    return GroundAtoms(ctl)
+
+
+def test_without_a_hand_over_the_right_hand_does_both_cuts_and_takes_and_returns_the_knife() -> None:
+    ground = _ground()
+    relax, marks = Relaxation(ground), Landmarks(ground)
+    hand_overs = frozenset({"hand_over(knife,left,right)", "hand_over(knife,right,left)"})
+    # the left hand never takes the knife where the scene has it: it cuts only after a hand-over
+    fired, _, done = relax.run(frozenset())
+    assert done and "grasp(knife,left)" not in fired and "main(0,left,none)" in fired
+    fired, _, done = relax.run(hand_overs)
+    assert done and "main(0,left,none)" not in fired and "main(0,right,none)" in fired
+    # every plan: the right hand grasps the knife and puts it back (2 + 2 s)
+    assert forced_work(relax, marks, frozenset(), True) == {"right": 4, "left": 0}
+    # no hand-over: both cuts too
+    assert forced_work(relax, marks, hand_overs, True) == {"right": 24, "left": 0}
+    # the cuts wait for the knife (2 s): then 20 s of cuts and the release
+    assert tool_sequence(relax, marks, lambda unit: 2.0 if unit.startswith("main") else 0.0,
+                         hand_overs, True) == {"right": 24, "left": 0}
+
+
+def test_a_hand_over_costs_the_busiest_object_both_ways() -> None:
+    ground = _ground()
+    marks = Landmarks(ground)
+    # the left cannot put the knife back, so a knife handed over is handed back: 2 x 3 s
+    assert hand_lower_bound(ground, marks, {"board": 16}, True) == 22
+    assert hand_lower_bound(ground, marks, {"board": 20}, True) == 24  # the right does it all
+    assert hand_lower_bound(ground, marks, {"board": 4}, True) == 10
+
+
+def test_two_tools_in_one_hand_are_changed_between_their_units(monkeypatch) -> None:
+    # the right hand alone reaches the peeler and the knife: between the peel and the chop it puts
+    # one back and takes the other, while the board waits -- the one-object bound misses that
+    plan = None
+
+    def run():
+        nonlocal plan
+        plan = plan_recipe("Peel the potato. Chop the potato.", "kitchen")
+
+    (library, facts, kwargs), *_ = _problems(monkeypatch, run)
+    ground = GroundAtoms(_grounded(library, facts, kwargs).ctl)
+    marks = Landmarks(ground)
+    per_object = resource_lower_bounds(marks, True)
+    bound = hand_lower_bound(ground, marks, per_object, True)
+    assert max(per_object.values()) < bound == plan.makespan
+    assert plan.optimal and plan.lower_bound == plan.makespan == 34
+    peel, chop = (u for u in plan.main_units)
+    between = [u.motion.motion for u in plan.sub_units if peel.end <= u.start and u.end <= chop.start]
+    assert sorted(between) == ["Grasp", "Release"]
+
+
+def test_the_hand_bound_never_exceeds_an_optimal_plan(monkeypatch) -> None:
+    import reasoner.solve as solve
+
+    for text in ("Peel the garlic. Peel the potato.", "Cut the tomato. Put the tomato in the bowl.",
+                 "Peel the potato. Peel the onion."):
+        with monkeypatch.context() as patch:
+            patch.setattr(solve, "hand_lower_bound", lambda *args: 0)
+            unbounded = plan_recipe(text, "kitchen")
+        assert unbounded.optimal
+        found: list[int] = []
+        with monkeypatch.context() as patch:
+            patch.setattr(solve, "hand_lower_bound",
+                          lambda *args, **kw: found.append(hand_lower_bound(*args, **kw)) or found[-1])
+            bounded = plan_recipe(text, "kitchen")
+        assert found and found[0] <= unbounded.makespan, text
+        assert bounded.makespan == unbounded.makespan, text
