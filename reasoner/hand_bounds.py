@@ -23,6 +23,7 @@ a hand's reach where the scene has it is taken by that hand only once it has bee
 
 from __future__ import annotations
 
+import functools
 from collections import defaultdict
 from collections.abc import Collection, Iterable
 
@@ -35,6 +36,11 @@ __all__ = ["Relaxation", "hand_lower_bound"]
 _INF = float("inf")
 
 Key = tuple[str, ...]
+
+_ALWAYS = frozenset({"free", "loose"})
+"""Input nodes the relaxation takes as holding: a hand is free, an object loose, when a unit wants."""
+_DERIVED = frozenset({"accessible", "at_type", "away", "away_loose"})
+"""Input nodes derived from where objects are (planning.lp's derive(t))."""
 
 
 class Relaxation:
@@ -93,6 +99,9 @@ class Relaxation:
                     loose = ("loose", obj) in self.pre[label]
                     self.pre[label].append(("away_loose" if loose else "away", obj))
         self.initial = [key for _, key in problem.init]
+        # input nodes looked up as they are, and those derived from where objects are
+        self.plain = {u: [k for k in self.pre[u] if k[0] not in _DERIVED and k[0] not in _ALWAYS] for u in self.units}
+        self.derived = {u: [k for k in self.pre[u] if k[0] in _DERIVED] for u in self.units}
         texts = set(self.texts)
         self.text_units = frozenset(u for u in self.units if self.main_of.get(u) in texts)
         self._runs: dict[frozenset[str], tuple[frozenset[str], frozenset[Key], bool]] = {}
@@ -109,43 +118,61 @@ class Relaxation:
             found = self._runs[without] = self._run(without)
         return found
 
-    def _run(self, without: frozenset[str]) -> tuple[frozenset[str], frozenset[Key], bool]:
+    @functools.cached_property
+    def _order(self) -> list[str]:
+        """The units that can run at all, in the order they first could: leaving units out only
+        removes some, and in this order most of the rest fire in the first pass."""
+        order: list[str] = []
+        self._run(frozenset(), order)
+        return order
+
+    def solvable(self, without: frozenset[str]) -> bool:
+        """Whether every text instruction can be done without the units ``without``."""
+        if without in self._runs:
+            return self._runs[without][2]
+        return self._run(without, until_done=True)[2]
+
+    def _run(self, without: frozenset[str], order: list[str] | None = None, until_done: bool = False
+             ) -> tuple[frozenset[str], frozenset[Key], bool]:
         holds: set[Key] = set(self.initial)
         at: dict[str, set[str]] = defaultdict(set)
         for key in holds:
             if key[0] == "at" and len(key) == 3:
                 at[key[1]].add(key[2])
         fired: set[str] = set()
-        waiting = [u for u in self.units if u not in without]
+        waiting = [u for u in (self.units if order is not None else self._order) if u not in without]
+        goals = {("done", i) for i in self.texts}
+        found: set[Key] = set()  # derived fluents found true: they stay true, as nothing is undone
 
         def derived(key: Key, seen: frozenset[str] = frozenset()) -> bool:
-            name = key[0]
-            if name in ("free", "loose"):
+            if key in found:
                 return True
-            obj = key[1] if len(key) > 1 else ""
+            name, obj = key[0], key[1]
             if name == "accessible":
-                return any(self._accessible_at(where, seen | {obj}, derived) for where in at[obj])
-            if name == "at_type":
-                return any(key[2] in self.place_type.get(where, ()) or
+                true = any(self._accessible_at(where, seen | {obj}, derived) for where in at[obj])
+            elif name == "at_type":
+                true = any(key[2] in self.place_type.get(where, ()) or
                            (where in self.objects and where not in seen and
                             derived(("at_type", where, key[2]), seen | {obj}))
                            for where in at[obj])
-            if name in ("away", "away_loose"):
+            else:  # away, away_loose
                 home = self.origin.get(obj)
-                if home is None:
-                    return True
-                if any(where != home and (name == "away" or where not in self.hands) for where in at[obj]):
-                    return True
-                return home in self.objects and home not in seen and derived(("away", home), seen | {obj})
-            return key in holds
+                true = (home is None or
+                        any(where != home and (name == "away" or where not in self.hands) for where in at[obj]) or
+                        home in self.objects and home not in seen and derived(("away", home), seen | {obj}))
+            if true:
+                found.add(key)
+            return true
 
         changed = True
-        while changed:
+        while changed and not (until_done and goals <= holds):
             changed = False
             still: list[str] = []
             for label in waiting:
-                if all(derived(key) for key in self.pre[label]):
+                if all(key in holds for key in self.plain[label]) and all(map(derived, self.derived[label])):
                     fired.add(label)
+                    if order is not None:
+                        order.append(label)
                     for key in self.add[label]:
                         if key not in holds:
                             holds.add(key)
@@ -155,8 +182,7 @@ class Relaxation:
                 else:
                     still.append(label)
             waiting = still
-        done = all(("done", i) in holds for i in self.texts)
-        return frozenset(fired), frozenset(holds), done
+        return frozenset(fired), frozenset(holds), goals <= holds
 
     def _accessible_at(self, where: str, seen: frozenset[str], derived) -> bool:
         if where in self.place_type:
@@ -193,14 +219,14 @@ def _landmark_sets(relax: Relaxation, without: frozenset[str], fired: frozenset[
                 (get if where in relax.hands else move)[(obj, hand)].add(label)
     found: list[set[str]] = []
     for units in list(get.values()) + list(move.values()):
-        if not relax.run(without | units)[2]:
+        if not relax.solvable(without | units):
             found.append(units)
     if must_be_put_down:
         for obj, takers in into_hand.items():
             if not put.get(obj) or obj in by_text:
                 continue
             starts_held = any(key[0] == "at" and key[1] == obj and key[2] in relax.hands for key in relax.initial)
-            if starts_held or not relax.run(without | takers)[2]:
+            if starts_held or not relax.solvable(without | takers):
                 found.append(put[obj])
     return found
 
