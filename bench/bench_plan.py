@@ -79,6 +79,16 @@ def measure(text: str, scene: str, limit: float, repeat: int) -> dict:
     return {"time": statistics.median(times), "plan": plan, "one": one, "gap": gap}
 
 
+def _bound_by(plan) -> str:
+    """Which of the relaxed bounds (reasoner.solve's ``bounds`` statistic) gives the plan's lower
+    bound: ``search`` when the search proved more than any of them."""
+    bounds = plan.stats.get("bounds") or {}
+    best = max(bounds.values(), default=0)
+    if plan.lower_bound > best:
+        return "search"
+    return next((name for name, value in bounds.items() if value == best), "-")
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
@@ -99,7 +109,7 @@ def main() -> int:
             rows.append((name, mains, measure(text, "kitchen", LIMITS.get(size, 30.0), 1), LIMITS.get(size, 30.0)))
 
     header = (f"{'recipe':<16} {'main':>4} {'units':>5} {'time s':>7} {'limit':>6} {'makespan':>8} "
-              f"{'optimal':>7} {'bound':>6} {'gap':>6} {'1-hand':>7} {'1h gap':>6} {'speed-up':>8}")
+              f"{'optimal':>7} {'bound':>6} {'by':>8} {'gap':>6} {'1-hand':>7} {'1h gap':>6} {'speed-up':>8}")
     print(machine.describe())
     print(header)
     print("-" * len(header))
@@ -107,7 +117,8 @@ def main() -> int:
         p, one = r["plan"], r["one"]
         one_gap = (one.makespan - one.lower_bound) / one.lower_bound if one.lower_bound else 0.0
         print(f"{name:<16} {mains:>4} {len(p.units):>5} {r['time']:>7.3f} {limit:>6g} {p.makespan:>8g} "
-              f"{str(p.optimal):>7} {p.lower_bound:>6g} {r['gap']:>6.1%} {one.makespan:>7g} {one_gap:>6.1%} "
+              f"{str(p.optimal):>7} {p.lower_bound:>6g} {_bound_by(p):>8} {r['gap']:>6.1%} "
+              f"{one.makespan:>7g} {one_gap:>6.1%} "
               f"{one.makespan / p.makespan:>7.2f}x")
     if args.seeds > 1:
         print(f"\ngenerated recipes over {args.seeds} seeds (size: median gap, worst gap, slowest s)")

@@ -304,9 +304,12 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
     main_work = sum(seconds.get(clingo.Number(i.index), 0) for i in instructions)
     marks = Landmarks(ground)
     per_object = resource_lower_bounds(marks, options.hands_free_at_end)
-    relaxed_bound = max(temporal_lower_bound(ground), max(per_object.values(), default=0),
-                        work_lower_bound(marks, hands))
-    relaxed_bound = max(relaxed_bound, hand_lower_bound(ground, marks, per_object, options.hands_free_at_end))
+    # no plan ends sooner than any of these (reasoner.bounds, reasoner.hand_bounds); the plan's
+    # statistics keep each, so that a gap can be traced to the bound that leaves it
+    bounds = {"temporal": temporal_lower_bound(ground), "object": max(per_object.values(), default=0),
+              "work": work_lower_bound(marks, hands),
+              "hand": hand_lower_bound(ground, marks, per_object, options.hands_free_at_end)}
+    relaxed_bound = max(bounds.values())
     min_duration = min(seconds.values(), default=1)
     n_objects = len(ground("object", 1))
     max_steps = options.max_steps or (4 * text_instructions + n_objects + 4)
@@ -350,7 +353,7 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
                 optimal=False, lower_bound=min(span, relaxed_bound),
                 stats={"solves": search.solves, "min_units": None, "horizon": len(stages.sequence),
                        "strategy": "stages", "seconds": round(time.monotonic() - started, 3),
-                       "actions": len(search.actions), "stages_makespan": span})
+                       "actions": len(search.actions), "stages_makespan": span, "bounds": bounds})
 
         if improved is None:
             return staged_solution()
@@ -422,6 +425,6 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
         optimal=optimal,
         lower_bound=lower_bound,
         stats={"solves": search.solves, "min_units": min_units, "horizon": search.horizon, "strategy": strategy,
-               "seconds": round(time.monotonic() - started, 3), "actions": len(search.actions),
+               "seconds": round(time.monotonic() - started, 3), "actions": len(search.actions), "bounds": bounds,
                **({"stages_makespan": stages.makespan} if strategy == "stages+search" else {})},
     )

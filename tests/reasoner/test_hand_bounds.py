@@ -103,6 +103,8 @@ def test_two_tools_in_one_hand_are_changed_between_their_units(monkeypatch) -> N
     bound = hand_lower_bound(ground, marks, per_object, True)
     assert max(per_object.values()) < bound == plan.makespan
     assert plan.optimal and plan.lower_bound == plan.makespan == 34
+    # the plan's statistics say which bound proved it
+    assert plan.stats["bounds"]["hand"] == 34 and plan.stats["bounds"]["object"] == max(per_object.values())
     peel, chop = (u for u in plan.main_units)
     between = [u.motion.motion for u in plan.sub_units if peel.end <= u.start and u.end <= chop.start]
     assert sorted(between) == ["Grasp", "Release"]
@@ -118,9 +120,13 @@ def test_the_hand_bound_never_exceeds_an_optimal_plan(monkeypatch) -> None:
             unbounded = plan_recipe(text, "kitchen")
         assert unbounded.optimal
         found: list[int] = []
+
+        def recorded(*args, found=found):
+            found.append(hand_lower_bound(*args))
+            return found[-1]
+
         with monkeypatch.context() as patch:
-            patch.setattr(solve, "hand_lower_bound",
-                          lambda *args, **kw: found.append(hand_lower_bound(*args, **kw)) or found[-1])
+            patch.setattr(solve, "hand_lower_bound", recorded)
             bounded = plan_recipe(text, "kitchen")
         assert found and found[0] <= unbounded.makespan, text
         assert bounded.makespan == unbounded.makespan, text
