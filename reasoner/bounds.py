@@ -12,14 +12,15 @@ from __future__ import annotations
 import functools
 import weakref
 from collections import defaultdict
+from dataclasses import dataclass
 
 import clingo
 
 from reasoner.search import GroundAtoms
 from reasoner.symbols import Converted, read, text
 
-__all__ = ["Landmarks", "problem_of", "temporal_lower_bound", "resource_lower_bound", "resource_lower_bounds",
-           "work_lower_bound", "unit_lower_bound", "unreachable_inputs"]
+__all__ = ["Landmarks", "ObjectLoad", "object_loads", "problem_of", "temporal_lower_bound", "resource_lower_bound",
+           "resource_lower_bounds", "work_lower_bound", "unit_lower_bound", "unreachable_inputs"]
 
 _INF = float("inf")
 
@@ -429,13 +430,28 @@ def resource_lower_bound(marks: Landmarks, hands_free_at_end: bool) -> int:
 
 
 def resource_lower_bounds(marks: Landmarks, hands_free_at_end: bool) -> dict[str, int]:
-    """One-object bounds: the units every plan must run on one object are done one after another.
+    """One-object bounds: each object's :class:`ObjectLoad`, its work and then its tail."""
+    return {obj: load.work + load.tail for obj, load in object_loads(marks, hands_free_at_end).items()}
 
-    For each object, the text's units that use it and, for each input node of those units that
-    does not hold at first and that only units using the object can make true, the shortest such
-    unit (a landmark, seed 000's inserted sub-unit in every plan), add up; the last of them is
-    followed by what must come after it (later text units, the release of its tool).
-    """
+
+@dataclass(frozen=True)
+class ObjectLoad:
+    """What every plan must do on one object, one unit after another (the one-object bound).
+
+    ``using``: the text's units that use it; ``landmarks``: for input nodes of theirs that do not
+    hold at first and that only units using the object can make true, the units that can (one of
+    them runs in every plan, seed 000's inserted sub-unit), their least seconds, and the text's
+    units that need the node; ``work``: the seconds of all of them; ``tail``: the least time after
+    the last of them before the plan can end (later text units, the release of its tool)."""
+
+    using: frozenset[clingo.Symbol]
+    landmarks: tuple[tuple[frozenset[str], int, frozenset[clingo.Symbol]], ...]
+    work: int
+    tail: int
+
+
+def object_loads(marks: Landmarks, hands_free_at_end: bool) -> dict[str, ObjectLoad]:
+    """Each object's :class:`ObjectLoad`, for the objects the text's units name."""
     successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
     for before, later in marks.after:
         successors[before].add(later)
@@ -455,16 +471,19 @@ def resource_lower_bounds(marks: Landmarks, hands_free_at_end: bool) -> dict[str
         own = marks.release if hands_free_at_end and holds else 0
         return max([own] + [marks.text_duration.get(j, 0) + tail(j) for j in successors[i]])
 
-    bounds: dict[str, int] = {}
+    loads: dict[str, ObjectLoad] = {}
     for obj in {o for i in marks.texts for o in marks.roles[i]}:
         using = {i for i in marks.texts if obj in marks.roles[i] and marks.variants[i]}
         needs: dict[str, set[str]] = {}
         for i in using:
             needs.update({f: acts for f, acts in marks.needed(i).items()
                           if acts and all(obj in marks.uses[a] for a in acts)})
-        total = sum(marks.text_duration[i] for i in using)
-        total += sum(d for _, d in marks.distinct(needs, marks.duration))
+        chosen = marks.distinct(needs, marks.duration)
+        landmarks = tuple((frozenset(acts), seconds,
+                           frozenset(i for i in using if any(a == acts for a in marks.needed(i).values())))
+                          for acts, seconds in chosen)
+        work = sum(marks.text_duration[i] for i in using) + sum(d for _, d in chosen)
         # the last of them is one no other of them must follow; what must follow it still takes time
         last = [i for i in using if not (reachable(i) & using)]
-        bounds[obj] = total + min((tail(i) for i in last), default=0)
-    return bounds
+        loads[obj] = ObjectLoad(frozenset(using), landmarks, work, min((tail(i) for i in last), default=0))
+    return loads

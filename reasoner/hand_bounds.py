@@ -24,10 +24,14 @@ a hand's reach where the scene has it is taken by that hand only once it has bee
 from __future__ import annotations
 
 import functools
+import time
 from collections import defaultdict
 from collections.abc import Collection, Iterable
+from importlib import resources
 
-from reasoner.bounds import Landmarks, problem_of, relaxed_times
+import clingo
+
+from reasoner.bounds import Landmarks, ObjectLoad, problem_of, relaxed_times
 from reasoner.search import GroundAtoms
 from reasoner.symbols import text
 
@@ -61,7 +65,7 @@ class Relaxation:
         unreachable = {text(a) for a, in ground.facts("unreachable", 1)}
         self.units = [label for label in problem.actions if label not in unreachable]
         self.origin: dict[str, str] = {text(o): text(x) for o, x in ground.facts("origin", 2)}
-        out_of_reach = {(text(h), text(o)) for h, o in ground.facts("out_of_reach", 2)}
+        self.out_of_reach = out_of_reach = {(text(h), text(o)) for h, o in ground.facts("out_of_reach", 2)}
         acting: dict[str, str] = {text(a): text(h) for (a, h), _ in ground("acting", 2)}
         self.acting = acting
         self.uses: dict[str, set[str]] = defaultdict(set)
@@ -132,8 +136,14 @@ class Relaxation:
             return self._runs[without][2]
         return self._run(without, until_done=True)[2]
 
-    def _run(self, without: frozenset[str], order: list[str] | None = None, until_done: bool = False
-             ) -> tuple[frozenset[str], frozenset[Key], bool]:
+    def can_run(self, units: Collection[str], without: frozenset[str]) -> set[str]:
+        """Those of ``units`` that can run without the units ``without``."""
+        if without in self._runs:
+            return set(units) & self._runs[without][0]
+        return set(units) & self._run(without, until_fired=frozenset(units))[0]
+
+    def _run(self, without: frozenset[str], order: list[str] | None = None, until_done: bool = False,
+             until_fired: frozenset[str] = frozenset()) -> tuple[frozenset[str], frozenset[Key], bool]:
         holds: set[Key] = set(self.initial)
         at: dict[str, set[str]] = defaultdict(set)
         for key in holds:
@@ -165,7 +175,7 @@ class Relaxation:
             return true
 
         changed = True
-        while changed and not (until_done and goals <= holds):
+        while changed and not (until_done and goals <= holds) and not (until_fired and until_fired <= fired):
             changed = False
             still: list[str] = []
             for label in waiting:
@@ -307,20 +317,163 @@ def tool_sequence(relax: Relaxation, marks: Landmarks, earliest_start, without: 
     return found
 
 
+def _one_hand_at_a_time(relax: Relaxation, fired: Collection[str]) -> bool:
+    """Whether a hand holds one object at a time: every unit that puts one in a hand needs it free."""
+    return all(("free", where) in relax.pre[label]
+               for label in fired for _, where in relax.moves(label) if where in relax.hands)
+
+
+def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, ObjectLoad], without: frozenset[str],
+                        hands_free_at_end: bool, enough: float = _INF, objects: int = 2,
+                        time_limit: float = 0.5) -> int:
+    """The least makespan of a plan that runs none of ``without``, from one hand's tool sessions
+    around one of the busiest objects (``reasoner/encoding/hand_sessions.lp``).
+
+    A hand that alone can hold the tools of some text units does them in sessions of one tool; the
+    object waits while the hand lets go of one tool, works elsewhere and takes up the next, unless
+    the other hand brings something to it meanwhile -- and what it brings must come before the
+    units that need it.  Each session beyond one per tool is a change of tools more for the hand.
+    "Peel the potato. Chop the potato. Peel the garlic.": the garlic is set on the board before the
+    first peel, and the board waits while the peeler is changed for the knife; or it is set there
+    meanwhile, and the hand changes back to the peeler.  No makespan from ``enough`` on is tried
+    (a bound that high is of no use).  Zero when nothing applies, or when clingo refutes no makespan
+    within ``time_limit`` seconds."""
+    fired, _, done = relax.run(without)
+    if not done or not _one_hand_at_a_time(relax, fired):
+        return 0
+    closed = _text_order(marks)
+    hand_work = forced_work(relax, marks, without, hands_free_at_end)
+    best = 0
+    busiest = sorted(loads, key=lambda o: -(loads[o].work + loads[o].tail))[:objects]
+    for hand in relax.hands:
+        units: dict[clingo.Symbol, tuple[str, int]] = {}
+        for index in marks.texts:
+            variants = [v for v in marks.variants.get(index, ()) if v in fired]
+            if not variants or not all(hand in relax.uses[v] for v in variants):
+                continue
+            held = set.intersection(*({k[1] for k in relax.pre[v] if k[0] == "at" and len(k) == 3 and k[2] == hand}
+                                      for v in variants))
+            if len(held) == 1:
+                units[index] = (held.pop(), min(marks.duration.get(v, 0) for v in variants))
+        tools = {tool for tool, _ in units.values()}
+        moving = [u for u in fired if any(o in tools for o, _ in relax.moves(u))]
+        if not units or any(u in relax.text_units for u in moving):
+            continue
+        take = {t: min((relax.duration.get(u, 0) for u in moving
+                        if any(o == t and w == hand for o, w in relax.moves(u))), default=None) for t in tools}
+        let_go = {t: min((relax.duration.get(u, 0) for u in moving if hand in relax.uses[u]
+                          and any(o == t and w != hand for o, w in relax.moves(u))), default=None) for t in tools}
+        if None in take.values() or None in let_go.values():
+            continue
+        names = {index: f"u{k}" for k, index in enumerate(units)}
+        common = [f"sessions({len(units)}).", *(["hands_free."] if hands_free_at_end else [])]
+        for index, (tool, seconds) in units.items():
+            common.append(f"unit({names[index]},{_term(tool)},{seconds},B) :- b({names[index]},B).")
+        common += [f"before({names[a]},{names[b]})." for a, b in closed if a in names and b in names]
+        common += [f"take({_term(t)},{take[t]}). let_go({_term(t)},{let_go[t]})." for t in tools]
+        starts_held = any(key[0] == "at" and key[1] in tools and key[2] == hand for key in relax.initial)
+        if hands_free_at_end and not starts_held:
+            # every plan takes up and lets go of each tool once (forced_work counts that much)
+            change = min(take.values()) + min(let_go.values())
+            common += [f"change({change}).", f"hand_base({int(hand_work[hand]) - len(tools) * change})."]
+        for obj in busiest:
+            load = loads[obj]
+            if not load.using & units.keys():
+                continue
+            facts = [*common, f"work({load.work}).", f"text_tail({load.tail})."]
+            facts += [f"b({names[index]},{int(index in load.using)})." for index in units]
+            late = 0  # the object's work that may come after the hand's last unit there, by the hand
+            for k, (acts, seconds, needed_by) in enumerate(load.landmarks):
+                # what the other hand brings first, before this hand brought it: its unit runs
+                # without this hand's units of the landmark
+                others = {a for a in acts if a in fired and hand not in relax.uses[a]}
+                alone = relax.can_run(others, without | {a for a in acts if hand in relax.uses[a]}) if others else ()
+                other = [relax.duration.get(a, 0) for a in alone]
+                if other:
+                    facts.append(f"filler(l{k},{min(other)}).")
+                    facts += [f"needs(l{k},{names[i]})." for i in needed_by if i in names]
+                elif not needed_by & units.keys():
+                    late += seconds
+            for k, index in enumerate(load.using - units.keys()):
+                variants = [v for v in marks.variants.get(index, ()) if v in fired]
+                other = [marks.duration.get(v, 0) for v in variants if hand not in relax.uses[v]]
+                if other:
+                    facts.append(f"filler(t{k},{min(other)}).")
+                elif variants:
+                    late += min(marks.duration.get(v, 0) for v in variants)
+            facts.append(f"late({late}).")
+            start = int(max(load.work + load.tail, hand_work[hand], best))
+            stop = int(min(start + 40, enough - 1))
+            if start <= stop:
+                best = max(best, _least_makespan(facts, start, stop, time_limit))
+    return best
+
+
+def _term(name: str) -> str:
+    """An object's name as a clingo term."""
+    return str(clingo.String(name)) if not name.isidentifier() or not name[0].islower() else name
+
+
+def _text_order(marks: Landmarks) -> set[tuple[clingo.Symbol, clingo.Symbol]]:
+    """The text's order between instructions (after/2), closed under transitivity."""
+    successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
+    for before, later in marks.after:
+        successors[before].add(later)
+    closed: set[tuple[clingo.Symbol, clingo.Symbol]] = set()
+    for start in list(successors):
+        stack, seen = [start], set()
+        while stack:
+            for nxt in successors[stack.pop()]:
+                if nxt not in seen:
+                    seen.add(nxt)
+                    stack.append(nxt)
+        closed |= {(start, j) for j in seen}
+    return closed
+
+
+def _least_makespan(facts: list[str], start: int, stop: int, time_limit: float) -> int:
+    """The least makespan from ``start`` to ``stop`` that hand_sessions.lp over ``facts`` does not
+    refute (``stop + 1`` when it refutes them all): each refuted one is proven so, and the search
+    stops, with what it proved, when ``time_limit`` seconds are spent."""
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], _sessions_program() + "\n".join(facts) + f"\nlimit({start}..{stop}).")
+    ctl.ground([("base", [])])
+    deadline = time.monotonic() + time_limit
+    for limit in range(start, stop + 1):
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return limit
+        at_most = clingo.Function("at_most", [clingo.Number(limit)])
+        ctl.assign_external(at_most, True)
+        with ctl.solve(async_=True) as handle:
+            if not handle.wait(left):
+                handle.cancel()
+                return limit
+            if handle.get().satisfiable:
+                return limit
+        ctl.assign_external(at_most, False)
+    return stop + 1
+
+
+@functools.cache
+def _sessions_program() -> str:
+    return (resources.files("reasoner") / "encoding" / "hand_sessions.lp").read_text(encoding="utf-8")
+
+
 def _two_hand_units(relax: Relaxation, fired: Collection[str]) -> set[str]:
     """Units the text does not ask for that keep every hand busy (a hand-over)."""
     return {u for u in fired if u not in relax.text_units and relax.hands <= relax.uses[u]}
 
 
-def _comes_in_pairs(relax: Relaxation, unit: str, both: set[str], fired: frozenset[str],
-                    reached_alone: frozenset, hands_free_at_end: bool, out_of_reach: set[tuple[str, str]]) -> bool:
+def _comes_in_pairs(relax: Relaxation, unit: str, both: frozenset[str], fired: frozenset[str],
+                    reached_alone: frozenset[Key], hands_free_at_end: bool) -> bool:
     """Whether every plan that runs this two-hand unit runs another: what it gives a hand, that hand
     can set down only by a two-hand unit (and must, at the end), or what it takes from a hand, that
     hand could hold only by one."""
     for obj, hand in relax.moves(unit):
         if hand not in relax.hands:
             continue
-        if not (hands_free_at_end or (hand, obj) in out_of_reach):
+        if not (hands_free_at_end or (hand, obj) in relax.out_of_reach):
             continue
         leaving = [v for v in fired if v != unit and any(o == obj and w != hand for o, w in relax.moves(v))
                    and ("loose", obj) not in relax.pre[v]
@@ -330,12 +483,13 @@ def _comes_in_pairs(relax: Relaxation, unit: str, both: set[str], fired: frozens
     return any(key[0] == "at" and key[2] in relax.hands and key not in reached_alone for key in relax.pre[unit])
 
 
-def hand_lower_bound(ground: GroundAtoms, marks: Landmarks, per_object: dict[str, int],
+def hand_lower_bound(ground: GroundAtoms, marks: Landmarks, loads: dict[str, ObjectLoad],
                      hands_free_at_end: bool) -> int:
     """The hand bound of two arms (module docstring): the larger of the work one hand does in every
-    plan, and the lesser of (a) the busiest hand when no two-hand unit runs and (b) the busiest
-    object's bound (``per_object``, :func:`reasoner.bounds.resource_lower_bounds`) plus the
-    two-hand units any plan that runs one must run.  Zero for other robots."""
+    plan, and the lesser of (a) when no two-hand unit runs, the busiest hand and the busiest
+    object's waits while a hand changes tools, and (b) the busiest object's bound (``loads``,
+    :func:`reasoner.bounds.object_loads`) plus the two-hand units any plan that runs one must run.
+    Zero for other robots."""
     relax = Relaxation(ground)
     if len(relax.hands) != 2:
         return 0
@@ -344,6 +498,19 @@ def hand_lower_bound(ground: GroundAtoms, marks: Landmarks, per_object: dict[str
         return 0
     every_plan = max(forced_work(relax, marks, frozenset(), hands_free_at_end).values())
     both = frozenset(_two_hand_units(relax, fired))
+    passing = _INF
+    if both:
+        # (b): the object waits while both hands pass something, if every unit needs a hand
+        if any(u not in relax.acting for u in fired):
+            return int(every_plan)
+        _, reached_alone, _ = relax.run(both)
+        least = min(relax.duration.get(u, 0) for u in both)
+        pairs = all(_comes_in_pairs(relax, u, both, fired, reached_alone, hands_free_at_end) for u in both)
+        waits = least * (2 if pairs else 1)
+        used_by_both = {o for u in both for o in relax.uses[u]}  # a hand-over of the knife keeps the knife busy
+        passing = max((load.work + load.tail for obj, load in loads.items() if obj not in used_by_both),
+                      default=0) + waits
+    # (a): no two-hand unit runs
     earliest, pre, _ = relaxed_times(ground)
 
     def earliest_start(unit: str) -> float:
@@ -351,17 +518,6 @@ def hand_lower_bound(ground: GroundAtoms, marks: Landmarks, per_object: dict[str
 
     alone = max(max(forced_work(relax, marks, both, hands_free_at_end).values()),
                 max(tool_sequence(relax, marks, earliest_start, both, hands_free_at_end).values()))
-    if not both:
-        return int(max(every_plan, alone))
-    # (b): the object waits while both hands pass something, if every unit needs a hand
-    if any(u not in relax.acting for u in fired):
-        return int(every_plan)
-    _, reached_alone, _ = relax.run(frozenset(both))
-    out_of_reach = {(text(h), text(o)) for h, o in ground.facts("out_of_reach", 2)}
-    least = min(relax.duration.get(u, 0) for u in both)
-    pairs = all(_comes_in_pairs(relax, u, both, fired, reached_alone, hands_free_at_end, out_of_reach) for u in both)
-    waits = least * (2 if pairs else 1)
-    used_by_both = {o for u in both for o in relax.uses[u]}  # a hand-over of the knife keeps the knife busy
-    busiest = max((span for obj, span in per_object.items() if obj not in used_by_both), default=0)
-    passing = busiest + waits
+    if alone < passing:
+        alone = max(alone, session_lower_bound(relax, marks, loads, both, hands_free_at_end, enough=passing))
     return int(max(every_plan, min(alone, passing)))

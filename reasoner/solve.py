@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from kb.model import PlanningError
-from reasoner.bounds import Landmarks, resource_lower_bounds, temporal_lower_bound, unit_lower_bound, work_lower_bound
+from reasoner.bounds import Landmarks, object_loads, temporal_lower_bound, unit_lower_bound, work_lower_bound
 from reasoner.hand_bounds import hand_lower_bound
 from reasoner.library import UnitLibrary
 from reasoner.reorder import improve_by_moves, plan_in_order
@@ -303,12 +303,13 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
             seconds[index] = min(seconds.get(index, duration.number), duration.number)
     main_work = sum(seconds.get(clingo.Number(i.index), 0) for i in instructions)
     marks = Landmarks(ground)
-    per_object = resource_lower_bounds(marks, options.hands_free_at_end)
+    loads = object_loads(marks, options.hands_free_at_end)
     # no plan ends sooner than any of these (reasoner.bounds, reasoner.hand_bounds); the plan's
     # statistics keep each, so that a gap can be traced to the bound that leaves it
-    bounds = {"temporal": temporal_lower_bound(ground), "object": max(per_object.values(), default=0),
+    bounds = {"temporal": temporal_lower_bound(ground),
+              "object": max((load.work + load.tail for load in loads.values()), default=0),
               "work": work_lower_bound(marks, hands),
-              "hand": hand_lower_bound(ground, marks, per_object, options.hands_free_at_end)}
+              "hand": hand_lower_bound(ground, marks, loads, options.hands_free_at_end)}
     relaxed_bound = max(bounds.values())
     min_duration = min(seconds.values(), default=1)
     n_objects = len(ground("object", 1))

@@ -7,8 +7,8 @@ from __future__ import annotations
 import clingo
 
 from reasoner import plan_recipe
-from reasoner.bounds import Landmarks, resource_lower_bounds
-from reasoner.hand_bounds import Relaxation, forced_work, hand_lower_bound, tool_sequence
+from reasoner.bounds import Landmarks, ObjectLoad, object_loads, resource_lower_bounds
+from reasoner.hand_bounds import Relaxation, _least_makespan, forced_work, hand_lower_bound, tool_sequence
 from reasoner.search import GroundAtoms
 from tests.reasoner.test_landmarks import _grounded, _problems
 
@@ -81,10 +81,13 @@ def test_without_a_hand_over_the_right_hand_does_both_cuts_and_takes_and_returns
 def test_a_hand_over_costs_the_busiest_object_both_ways() -> None:
     ground = _ground()
     marks = Landmarks(ground)
+    def board(seconds: int) -> dict[str, ObjectLoad]:
+        return {"board": ObjectLoad(frozenset(), (), seconds, 0)}
+
     # the left cannot put the knife back, so a knife handed over is handed back: 2 x 3 s
-    assert hand_lower_bound(ground, marks, {"board": 16}, True) == 22
-    assert hand_lower_bound(ground, marks, {"board": 20}, True) == 24  # the right does it all
-    assert hand_lower_bound(ground, marks, {"board": 4}, True) == 10
+    assert hand_lower_bound(ground, marks, board(16), True) == 22
+    assert hand_lower_bound(ground, marks, board(20), True) == 24  # the right does it all
+    assert hand_lower_bound(ground, marks, board(4), True) == 10
 
 
 def test_two_tools_in_one_hand_are_changed_between_their_units(monkeypatch) -> None:
@@ -100,7 +103,7 @@ def test_two_tools_in_one_hand_are_changed_between_their_units(monkeypatch) -> N
     ground = GroundAtoms(_grounded(library, facts, kwargs).ctl)
     marks = Landmarks(ground)
     per_object = resource_lower_bounds(marks, True)
-    bound = hand_lower_bound(ground, marks, per_object, True)
+    bound = hand_lower_bound(ground, marks, object_loads(marks, True), True)
     assert max(per_object.values()) < bound == plan.makespan
     assert plan.optimal and plan.lower_bound == plan.makespan == 34
     # the plan's statistics say which bound proved it
@@ -130,3 +133,41 @@ def test_the_hand_bound_never_exceeds_an_optimal_plan(monkeypatch) -> None:
             bounded = plan_recipe(text, "kitchen")
         assert found and found[0] <= unbounded.makespan, text
         assert bounded.makespan == unbounded.makespan, text
+
+
+_SESSIONS = [  # the right hand peels the potato, chops it and peels the garlic, on the board
+    "unit(peel_potato,peeler,10,1).", "unit(chop_potato,knife,10,1).", "unit(peel_garlic,peeler,10,1).",
+    "before(peel_potato,chop_potato).", "take(peeler,2). let_go(peeler,2).", "take(knife,2). let_go(knife,2).",
+    "sessions(3).", "hands_free.", "text_tail(2).", "late(0).",
+    # the left hand sets the garlic on the board, before its peel
+    "filler(garlic,4).", "needs(garlic,peel_garlic).",
+]
+
+
+def test_the_board_waits_while_the_hand_changes_tools_unless_the_other_hand_fills_the_change() -> None:
+    # board, potato, garlic (4 s each) and three 10 s units: 42 s of work.  Either the garlic comes
+    # first, and the board waits 4 s for the change to the knife; or it fills that change, and the
+    # hand changes back to the peeler for it -- 4 s again.  Then the knife is put back (2 s).
+    assert _least_makespan([*_SESSIONS, "work(42)."], 40, 60, 5.0) == 48
+    assert _least_makespan([*_SESSIONS, "work(42)."], 50, 60, 5.0) == 50  # nothing above 48 is refuted
+    # the peel of the garlic needs no garlic brought (it lies there): no change can be filled
+    facts = [f for f in _SESSIONS if not f.startswith(("filler", "needs"))]
+    assert _least_makespan([*facts, "work(38)."], 30, 60, 5.0) == 44
+    # a hand that must change tools once more than it has tools works 4 s more: 40 s of own work
+    # in every plan (one change per tool counted) is 48 s with a third session, 44 s with two
+    assert _least_makespan([*_SESSIONS, "work(42).", "change(4).", "hand_base(36)."], 40, 60, 5.0) == 48
+    assert _least_makespan([*_SESSIONS, "work(20).", "change(4).", "hand_base(36)."], 20, 60, 5.0) == 44
+    # all refuted up to the last tried: the bound is one more
+    assert _least_makespan([*_SESSIONS, "work(42)."], 40, 45, 5.0) == 46
+
+
+def test_a_change_of_tools_the_other_hand_cannot_fill_proves_a_plan_optimal() -> None:
+    # only the right hand takes the peeler and the knife, and only it reaches the cucumber: the
+    # board waits 4 s while it changes tools, whichever the order (the left hand has nothing to
+    # set on the board then that is not needed before); the one-object bound misses those 4 s
+    plan = plan_recipe("Peel the potato. Chop the potato. Peel the cucumber. Peel the garlic.", "kitchen")
+    bounds = plan.stats["bounds"]
+    assert bounds["hand"] == bounds["object"] + 4 == plan.makespan == 62
+    assert plan.optimal
+    changes = [u for u in plan.sub_units if u.motion.motion in ("Grasp", "Release") and u.hand == "right"]
+    assert len(changes) >= 4  # each tool taken up and put back
