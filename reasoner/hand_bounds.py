@@ -11,9 +11,10 @@ Two facts of the domain make a tighter bound than the one-object bound of :mod:`
   set from the relaxed problem and finding the text's instructions out of reach.
 * **A hand-over keeps both hands busy.**  No unit runs without a hand, so while the hands pass a
   knife the cutting board waits.  Either a plan passes nothing between the hands -- and each hand
-  does all the work only it can then do (the peels, if only the right hand can take the peeler) --
-  or it passes something, and the busiest object waits for the hand-over.  The bound is the lesser
-  of the two cases.
+  does all the work only it can then do (the peels, if only the right hand can take the peeler),
+  changing its tools while the board waits for what the other hand can bring it meanwhile
+  (:func:`session_lower_bound`, ``encoding/hand_sessions.lp``) -- or it passes something, and the
+  busiest object waits for the hand-over.  The bound is the lesser of the two cases.
 
 Both cases read one relaxation (:class:`Relaxation`): units fire once their input nodes have held
 at some time, effects never undo one another, a hand is always free.  The reach rule of
@@ -32,7 +33,7 @@ from importlib import resources
 import clingo
 
 from reasoner.bounds import Landmarks, ObjectLoad, problem_of, relaxed_times
-from reasoner.search import GroundAtoms
+from reasoner.search import GroundAtoms, free_on_reaper
 from reasoner.symbols import text
 
 __all__ = ["Relaxation", "hand_lower_bound"]
@@ -436,6 +437,13 @@ def _least_makespan(facts: list[str], start: int, stop: int, time_limit: float) 
     refute (``stop + 1`` when it refutes them all): each refuted one is proven so, and the search
     stops, with what it proved, when ``time_limit`` seconds are spent."""
     ctl = clingo.Control(["--warn=none"])
+    try:
+        return _first_not_refuted(ctl, facts, start, stop, time_limit)
+    finally:
+        free_on_reaper(ctl)  # the ground program is freed on the reaper's thread, as every other
+
+
+def _first_not_refuted(ctl: clingo.Control, facts: list[str], start: int, stop: int, time_limit: float) -> int:
     ctl.add("base", [], _sessions_program() + "\n".join(facts) + f"\nlimit({start}..{stop}).")
     ctl.ground([("base", [])])
     deadline = time.monotonic() + time_limit
