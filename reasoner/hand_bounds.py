@@ -273,6 +273,49 @@ def forced_work(relax: Relaxation, marks: Landmarks, without: frozenset[str], ha
     return work
 
 
+def _tool_units(relax: Relaxation, marks: Landmarks, fired: Collection[str], hand: str
+                ) -> dict[clingo.Symbol, tuple[str, int, list[str]]]:
+    """The text's units only ``hand`` can do (every variant that can run uses it) with one tool in
+    it: each with the tool, its least seconds and those variants."""
+    found: dict[clingo.Symbol, tuple[str, int, list[str]]] = {}
+    for index in marks.texts:
+        variants = [v for v in marks.variants.get(index, ()) if v in fired]
+        if not variants or not all(hand in relax.uses[v] for v in variants):
+            continue
+        held = set.intersection(*({k[1] for k in relax.pre[v] if k[0] == "at" and len(k) == 3 and k[2] == hand}
+                                  for v in variants))
+        if len(held) == 1:
+            found[index] = (held.pop(), min(marks.duration.get(v, 0) for v in variants), variants)
+    return found
+
+
+def _tool_hands(relax: Relaxation, marks: Landmarks, fired: Collection[str]):
+    """For each hand with text units only it can do with a tool (:func:`_tool_units`) and known
+    tool changes (:func:`_changes`): (hand, units, tools, take, let_go)."""
+    for hand in sorted(relax.hands):
+        units = _tool_units(relax, marks, fired, hand)
+        tools = {tool for tool, _, _ in units.values()}
+        changes = _changes(relax, fired, hand, tools) if tools else None
+        if changes is not None:
+            yield hand, units, tools, *changes
+
+
+def _changes(relax: Relaxation, fired: Collection[str], hand: str, tools: Collection[str]
+             ) -> tuple[dict[str, int], dict[str, int]] | None:
+    """The least seconds for ``hand`` to take up and to let go of each tool; None when one cannot be
+    done, or when a text unit moves a tool (its unit might be the grasp or the release)."""
+    moving = [u for u in fired if any(o in tools for o, _ in relax.moves(u))]
+    if any(u in relax.text_units for u in moving):
+        return None
+    take = {t: min((relax.duration.get(u, 0) for u in moving
+                    if any(o == t and w == hand for o, w in relax.moves(u))), default=None) for t in tools}
+    let_go = {t: min((relax.duration.get(u, 0) for u in moving if hand in relax.uses[u]
+                      and any(o == t and w != hand for o, w in relax.moves(u))), default=None) for t in tools}
+    if None in take.values() or None in let_go.values():
+        return None
+    return take, let_go
+
+
 def tool_sequence(relax: Relaxation, marks: Landmarks, earliest_start, without: frozenset[str],
                   hands_free_at_end: bool) -> dict[str, float]:
     """Each hand's work once it starts its first tool, in every plan that runs none of ``without``.
@@ -285,36 +328,14 @@ def tool_sequence(relax: Relaxation, marks: Landmarks, earliest_start, without: 
     """
     fired, _, done = relax.run(without)
     found = dict.fromkeys(relax.hands, 0.0)
-    if not done:
-        return found
-    for label in fired:
-        for _, where in relax.moves(label):
-            if where in relax.hands and ("free", where) not in relax.pre[label]:
-                return found  # a hand might hold two things: the argument does not hold
-    for hand in relax.hands:
-        tools: set[str] = set()
-        work, start = 0, _INF
-        for index in marks.texts:
-            variants = [v for v in marks.variants.get(index, ()) if v in fired]
-            if not variants or not all(hand in relax.uses[v] for v in variants):
-                continue
-            held = set.intersection(*({k[1] for k in relax.pre[v] if k[0] == "at" and len(k) == 3 and k[2] == hand}
-                                      for v in variants))
-            if len(held) != 1:
-                continue
-            tools |= held
-            work += min(marks.duration.get(v, 0) for v in variants)
-            start = min(start, min(earliest_start(v) for v in variants))
-        moving = [u for u in fired if any(o in tools for o, _ in relax.moves(u))]
-        if not tools or any(u in relax.text_units for u in moving):
-            continue  # the text itself moves a tool: its unit might be the grasp or the release
-        take = [relax.duration.get(u, 0) for u in moving if any(o in tools and w == hand for o, w in relax.moves(u))]
-        let_go = [relax.duration.get(u, 0) for u in moving
-                  if hand in relax.uses[u] and any(o in tools and w != hand for o, w in relax.moves(u))]
-        if not take or not let_go:
-            continue
+    if not done or not _one_hand_at_a_time(relax, fired):
+        return found  # a hand might hold two things: the argument does not hold
+    for hand, units, tools, take, let_go in _tool_hands(relax, marks, fired):
+        work = sum(seconds for _, seconds, _ in units.values())
+        start = min(earliest_start(v) for _, _, variants in units.values() for v in variants)
         switches = len(tools) - 1
-        found[hand] = start + work + switches * min(take) + (switches + hands_free_at_end) * min(let_go)
+        found[hand] = (start + work + switches * min(take.values())
+                       + (switches + hands_free_at_end) * min(let_go.values()))
     return found
 
 
@@ -346,29 +367,10 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
     hand_work = forced_work(relax, marks, without, hands_free_at_end)
     best = 0
     busiest = sorted(loads, key=lambda o: -(loads[o].work + loads[o].tail))[:objects]
-    for hand in relax.hands:
-        units: dict[clingo.Symbol, tuple[str, int]] = {}
-        for index in marks.texts:
-            variants = [v for v in marks.variants.get(index, ()) if v in fired]
-            if not variants or not all(hand in relax.uses[v] for v in variants):
-                continue
-            held = set.intersection(*({k[1] for k in relax.pre[v] if k[0] == "at" and len(k) == 3 and k[2] == hand}
-                                      for v in variants))
-            if len(held) == 1:
-                units[index] = (held.pop(), min(marks.duration.get(v, 0) for v in variants))
-        tools = {tool for tool, _ in units.values()}
-        moving = [u for u in fired if any(o in tools for o, _ in relax.moves(u))]
-        if not units or any(u in relax.text_units for u in moving):
-            continue
-        take = {t: min((relax.duration.get(u, 0) for u in moving
-                        if any(o == t and w == hand for o, w in relax.moves(u))), default=None) for t in tools}
-        let_go = {t: min((relax.duration.get(u, 0) for u in moving if hand in relax.uses[u]
-                          and any(o == t and w != hand for o, w in relax.moves(u))), default=None) for t in tools}
-        if None in take.values() or None in let_go.values():
-            continue
+    for hand, units, tools, take, let_go in _tool_hands(relax, marks, fired):
         names = {index: f"u{k}" for k, index in enumerate(units)}
         common = [f"sessions({len(units)}).", *(["hands_free."] if hands_free_at_end else [])]
-        for index, (tool, seconds) in units.items():
+        for index, (tool, seconds, _) in units.items():
             common.append(f"unit({names[index]},{_term(tool)},{seconds},B) :- b({names[index]},B).")
         common += [f"before({names[a]},{names[b]})." for a, b in closed if a in names and b in names]
         common += [f"take({_term(t)},{take[t]}). let_go({_term(t)},{let_go[t]})." for t in tools]
