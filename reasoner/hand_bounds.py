@@ -359,7 +359,8 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
     first peel, and the board waits while the peeler is changed for the knife; or it is set there
     meanwhile, and the hand changes back to the peeler.  No makespan from ``enough`` on is tried
     (a bound that high is of no use).  Zero when nothing applies, or when clingo refutes no makespan
-    within ``time_limit`` seconds."""
+    within ``time_limit`` seconds in all."""
+    deadline = time.monotonic() + time_limit
     fired, _, done = relax.run(without)
     if not done or not _one_hand_at_a_time(relax, fired):
         return 0
@@ -407,8 +408,9 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
             facts.append(f"late({late}).")
             start = int(max(load.work + load.tail, hand_work[hand], best))
             stop = int(min(start + 40, enough - 1))
-            if start <= stop:
-                best = max(best, _least_makespan(facts, start, stop, time_limit))
+            left = deadline - time.monotonic()
+            if start <= stop and left > 0:
+                best = max(best, _least_makespan(facts, start, stop, left))
     return best
 
 
