@@ -345,6 +345,25 @@ class Landmarks:
         self._adders_of: dict[str, set[str]] = {}
         self._needed: dict[clingo.Symbol, dict[str, set[str]]] = {}
         self._every_plans: list[tuple[set[str], int]] | None = None
+        self._later: dict[clingo.Symbol, frozenset[clingo.Symbol]] = {}
+
+    @functools.cached_property
+    def successors(self) -> dict[clingo.Symbol, set[clingo.Symbol]]:
+        """The text instructions each must come before (after/2 facts)."""
+        found: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
+        for before, later in self.after:
+            found[before].add(later)
+        return found
+
+    def later(self, i: clingo.Symbol) -> frozenset[clingo.Symbol]:
+        """Every text instruction that must come after i: after/2, closed under transitivity."""
+        found = self._later.get(i)
+        if found is None:
+            found = set()
+            for j in self.successors.get(i, ()):
+                found |= {j} | self.later(j)
+            found = self._later[i] = frozenset(found)
+        return found
 
     def adders_of(self, fluent: str) -> set[str]:
         """The units that can make a fluent true (an ``at_type`` or ``accessible`` fluent: those
@@ -452,16 +471,7 @@ class ObjectLoad:
 
 def object_loads(marks: Landmarks, hands_free_at_end: bool) -> dict[str, ObjectLoad]:
     """Each object's :class:`ObjectLoad`, for the objects the text's units name."""
-    successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
-    for before, later in marks.after:
-        successors[before].add(later)
-
-    @functools.cache
-    def reachable(i: clingo.Symbol) -> frozenset[clingo.Symbol]:
-        found: set[clingo.Symbol] = set()
-        for j in successors[i]:
-            found |= {j} | reachable(j)
-        return frozenset(found)
+    successors = marks.successors
 
     @functools.cache
     def tail(i: clingo.Symbol) -> int:
@@ -484,6 +494,6 @@ def object_loads(marks: Landmarks, hands_free_at_end: bool) -> dict[str, ObjectL
                           for acts, seconds in chosen)
         work = sum(marks.text_duration[i] for i in using) + sum(d for _, d in chosen)
         # the last of them is one no other of them must follow; what must follow it still takes time
-        last = [i for i in using if not (reachable(i) & using)]
+        last = [i for i in using if not (marks.later(i) & using)]
         loads[obj] = ObjectLoad(frozenset(using), landmarks, work, min((tail(i) for i in last), default=0))
     return loads

@@ -62,7 +62,6 @@ class Relaxation:
         self.objects = problem.objects
         self.place_type = problem.place_type
         self.texts = [text(i) for i in problem.texts]
-        kind = problem.kind
         unreachable = {text(a) for a, in ground.facts("unreachable", 1)}
         self.units = [label for label in problem.actions if label not in unreachable]
         self.origin: dict[str, str] = {text(o): text(x) for o, x in ground.facts("origin", 2)}
@@ -76,11 +75,11 @@ class Relaxation:
         for label, is_unit, seconds, _ in problem.duration:
             if is_unit and seconds is not None:
                 self.duration[label] = seconds
+        # the relaxed problem's input nodes (bounds.relaxed_times: a main unit's that depend on a
+        # role the solver still chooses are dropped; the text's order as done/1 nodes)
         self.pre: dict[str, list[Key]] = defaultdict(list)
-        for label, _, _, key, fact in problem.pre:
-            if kind.get(label) == "main" and not fact:
-                continue  # it depends on a role the solver still chooses: dropped, as in bounds.py
-            self.pre[label].append(key)
+        for label, fluents in relaxed_times(ground)[1].items():
+            self.pre[label] = [key for _, key in fluents]
         self.add: dict[str, list[Key]] = defaultdict(list)
         for label, _, key in problem.add:
             self.add[label].append(key)
@@ -88,12 +87,6 @@ class Relaxation:
         for label, _, index in problem.main_of:
             self.main_of[label] = index
             self.add[label].append(("done", index))
-        units_of: dict[str, list[str]] = defaultdict(list)
-        for label, index in self.main_of.items():
-            units_of[index].append(label)
-        for _, before, _, later in problem.after:
-            for label in units_of.get(later, ()):
-                self.pre[label].append(("done", before))
         # the reach rule: a hand takes an object beyond its reach from the scene only once the
         # object has been elsewhere -- and, if it takes it loose, somewhere that is not a hand
         for label in self.units:
@@ -110,6 +103,14 @@ class Relaxation:
         texts = set(self.texts)
         self.text_units = frozenset(u for u in self.units if self.main_of.get(u) in texts)
         self._runs: dict[frozenset[str], tuple[frozenset[str], frozenset[Key], bool]] = {}
+
+    def in_hand_at_first(self, objects: Collection[str]) -> bool:
+        """Whether one of ``objects`` is in a hand at first."""
+        return any(key[0] == "at" and key[1] in objects and key[2] in self.hands for key in self.initial)
+
+    def possible(self, marks: Landmarks, index: clingo.Symbol, fired: Collection[str]) -> list[str]:
+        """The variants of text instruction ``index`` (one per hand) among the units ``fired``."""
+        return [v for v in marks.variants.get(index, ()) if v in fired]
 
     def moves(self, label: str) -> Iterable[tuple[str, str]]:
         """(object, where) of every position the unit gives an object."""
@@ -236,8 +237,7 @@ def _landmark_sets(relax: Relaxation, without: frozenset[str], fired: frozenset[
         for obj, takers in into_hand.items():
             if not put.get(obj) or obj in by_text:
                 continue
-            starts_held = any(key[0] == "at" and key[1] == obj and key[2] in relax.hands for key in relax.initial)
-            if starts_held or not relax.solvable(without | takers):
+            if relax.in_hand_at_first({obj}) or not relax.solvable(without | takers):
                 found.append(put[obj])
     return found
 
@@ -253,7 +253,7 @@ def forced_work(relax: Relaxation, marks: Landmarks, without: frozenset[str], ha
         return {hand: _INF for hand in relax.hands}
     work = dict.fromkeys(relax.hands, 0.0)
     for index in marks.texts:
-        variants = [v for v in marks.variants.get(index, ()) if v in fired]
+        variants = relax.possible(marks, index, fired)
         if not variants:
             continue
         least = min(marks.duration.get(v, 0) for v in variants)
@@ -279,7 +279,7 @@ def _tool_units(relax: Relaxation, marks: Landmarks, fired: Collection[str], han
     it: each with the tool, its least seconds and those variants."""
     found: dict[clingo.Symbol, tuple[str, int, list[str]]] = {}
     for index in marks.texts:
-        variants = [v for v in marks.variants.get(index, ()) if v in fired]
+        variants = relax.possible(marks, index, fired)
         if not variants or not all(hand in relax.uses[v] for v in variants):
             continue
         held = set.intersection(*({k[1] for k in relax.pre[v] if k[0] == "at" and len(k) == 3 and k[2] == hand}
@@ -364,7 +364,6 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
     fired, _, done = relax.run(without)
     if not done or not _one_hand_at_a_time(relax, fired):
         return 0
-    closed = _text_order(marks)
     hand_work = forced_work(relax, marks, without, hands_free_at_end)
     best = 0
     busiest = sorted(loads, key=lambda o: -(loads[o].work + loads[o].tail))[:objects]
@@ -373,10 +372,9 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
         common = [f"sessions({len(units)}).", *(["hands_free."] if hands_free_at_end else [])]
         for index, (tool, seconds, _) in units.items():
             common.append(f"unit({names[index]},{_term(tool)},{seconds},B) :- b({names[index]},B).")
-        common += [f"before({names[a]},{names[b]})." for a, b in closed if a in names and b in names]
+        common += [f"before({names[a]},{names[b]})." for a in names for b in marks.later(a) if b in names]
         common += [f"take({_term(t)},{take[t]}). let_go({_term(t)},{let_go[t]})." for t in tools]
-        starts_held = any(key[0] == "at" and key[1] in tools and key[2] == hand for key in relax.initial)
-        if hands_free_at_end and not starts_held:
+        if hands_free_at_end and not relax.in_hand_at_first(tools):
             # every plan takes up and lets go of each tool once (forced_work counts that much)
             change = min(take.values()) + min(let_go.values())
             common += [f"change({change}).", f"hand_base({int(hand_work[hand]) - len(tools) * change})."]
@@ -399,7 +397,7 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
                 elif not needed_by & units.keys():
                     late += seconds
             for k, index in enumerate(load.using - units.keys()):
-                variants = [v for v in marks.variants.get(index, ()) if v in fired]
+                variants = relax.possible(marks, index, fired)
                 other = [marks.duration.get(v, 0) for v in variants if hand not in relax.uses[v]]
                 if other:
                     facts.append(f"filler(t{k},{min(other)}).")
@@ -417,23 +415,6 @@ def session_lower_bound(relax: Relaxation, marks: Landmarks, loads: dict[str, Ob
 def _term(name: str) -> str:
     """An object's name as a clingo term."""
     return str(clingo.String(name)) if not name.isidentifier() or not name[0].islower() else name
-
-
-def _text_order(marks: Landmarks) -> set[tuple[clingo.Symbol, clingo.Symbol]]:
-    """The text's order between instructions (after/2), closed under transitivity."""
-    successors: dict[clingo.Symbol, set[clingo.Symbol]] = defaultdict(set)
-    for before, later in marks.after:
-        successors[before].add(later)
-    closed: set[tuple[clingo.Symbol, clingo.Symbol]] = set()
-    for start in list(successors):
-        stack, seen = [start], set()
-        while stack:
-            for nxt in successors[stack.pop()]:
-                if nxt not in seen:
-                    seen.add(nxt)
-                    stack.append(nxt)
-        closed |= {(start, j) for j in seen}
-    return closed
 
 
 def _least_makespan(facts: list[str], start: int, stop: int, time_limit: float) -> int:
