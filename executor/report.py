@@ -109,9 +109,10 @@ class ExecutionReport:
             if u.error:
                 lines.append(f"       {u.error['type']}: {u.error['message']}")
         if self.failure:
-            lines.append(
-                f"  stopped: {self.failure['type']} in {self.failure.get('unit')}: {self.failure['message']}"
-            )
+            unit = self.failure.get("unit")
+            started = any(u.status != "pending" for u in self.units)
+            where = f"in {unit}" if unit else "while running" if started else "before any unit ran"
+            lines.append(f"  stopped: {self.failure['type']} {where}: {self.failure['message']}")
         if self.mismatches:
             for m in self.mismatches:
                 lines.append(

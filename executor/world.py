@@ -23,7 +23,7 @@ import pybullet as p
 import pybullet_data
 
 from executor.props import MARKER_BORDER, PropSpec, scene_props, write_ellipsoid_obj, write_quad_obj
-from kb.scene import Robot, Scene
+from kb.scene import Robot, Scene, SceneError, SceneObject
 
 __all__ = ["World", "ArmModel", "HOME", "TABLE_TOP", "ARM_JOINTS", "EE_LINK", "FINGERS", "HAND_LINK"]
 
@@ -35,6 +35,9 @@ EE_LINK = 11
 HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.9, 0.785)
 FINGER_OPEN = 0.04
 DT = 1.0 / 240.0
+# How deep two objects standing on the table may start inside each other: the solver pushes them a few
+# millimetres apart while the world settles; from a deeper start it throws them across the table.
+START_OVERLAP = 0.005
 
 Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 
@@ -136,7 +139,12 @@ class World:
         self.arms: dict[str, ArmModel] = {
             a.hand: self._build_arm(a.hand, a.base, a.model) for a in robot.arms
         }
-        self._build_objects(perturb)
+        nominal = self._build_objects(perturb)
+        try:
+            self._check_apart(nominal)
+        except SceneError:
+            self.close()
+            raise
         self.settle(0.5)
 
     # --- building -----------------------------------------------------------------------------------
@@ -371,9 +379,28 @@ class World:
         self.by_id[b.id] = name
         return b
 
-    def _build_objects(self, perturb: tuple[float, float] | None) -> None:
+    def _build_objects(self, perturb: tuple[float, float] | None) -> dict[str, Pose]:
+        """Build every object of the scene; returns the scene's own poses (before ``perturb``) of the
+        objects that stand in a place rather than in or on another object."""
         scene = self.scene
         placed: dict[str, tuple[tuple[float, float, float], float]] = {}
+        nominal: dict[str, Pose] = {}
+        fixed = [o for o in scene.objects if o.place in scene.places and self.specs[o.name].fixed]
+
+        def standing_z(obj: SceneObject, x: float, y: float) -> float:
+            """Where an object standing in a place starts: on the table, or on top of a fixed appliance
+            of that place whose footprint it stands in (a pan put on the stove: seed 000, Fig. 15)."""
+            for f in fixed:
+                if f.name == obj.name or f.place != obj.place:
+                    continue
+                fx, fy = f.at if f.at is not None else scene.places[f.place].center
+                c, s = math.cos(math.radians(-f.yaw)), math.sin(math.radians(-f.yaw))
+                lx, ly = c * (x - fx) - s * (y - fy), s * (x - fx) + c * (y - fy)  # in the appliance's frame
+                spec = self.specs[f.name]
+                x0, x1, y0, y1 = spec.footprint()
+                if x0 <= lx <= x1 and y0 <= ly <= y1:
+                    return TABLE_TOP + (spec.support[2] if spec.support else spec.height) + 0.001
+            return TABLE_TOP + 0.001
 
         def pose_of(name: str) -> tuple[tuple[float, float, float], float]:
             if name in placed:
@@ -382,12 +409,14 @@ class World:
             if obj.place in scene.places:
                 x, y = obj.at if obj.at is not None else scene.places[obj.place].center
                 yaw = obj.yaw
+                z = standing_z(obj, x, y)
+                nominal[name] = ((x, y, z), _yaw_quat(yaw))
                 if perturb is not None and not self.specs[name].fixed:
                     d, a = perturb
                     x += self.rng.uniform(-d, d)
                     y += self.rng.uniform(-d, d)
                     yaw += self.rng.uniform(-a, a)
-                placed[name] = ((x, y, TABLE_TOP + 0.001), yaw)
+                placed[name] = ((x, y, z), yaw)
             else:
                 (cx, cy, cz), cyaw = pose_of(obj.place)
                 holder = self.specs[obj.place]
@@ -413,6 +442,39 @@ class World:
                 self.fixed_poses[obj.name] = ((x, y, z), _yaw_quat(yaw))
             self.state.states[obj.name] = set(obj.state)
             self.state.temperature[obj.name] = 20.0
+        return nominal
+
+    def _check_apart(self, nominal: dict[str, Pose]) -> None:
+        """Raise SceneError when objects standing in places start inside each other at the scene's
+        own poses (seed 000, 4.1: every object starts apart in a storage space).
+
+        Checked on the planning twin (static copies of the same shapes), moved to those poses and back:
+        the simulation is not touched, and a random ``perturb`` of the start is not the scene's fault.
+        """
+        standing = [n for n in nominal if n in self.bodies and self.bodies[n].twin >= 0]
+        actual = {n: p.getBasePositionAndOrientation(self.bodies[n].twin, physicsClientId=self.plan)
+                  for n in standing}
+        for n in standing:
+            p.resetBasePositionAndOrientation(self.bodies[n].twin, *nominal[n], physicsClientId=self.plan)
+        overlaps: list[tuple[float, str, str]] = []
+        for k, a in enumerate(standing):
+            for b in standing[k + 1:]:
+                points = p.getClosestPoints(self.bodies[a].twin, self.bodies[b].twin, 0.0,
+                                            physicsClientId=self.plan)
+                depth = -min((q[8] for q in points), default=0.0)
+                if depth > START_OVERLAP:
+                    overlaps.append((depth, a, b))
+        for n in standing:
+            p.resetBasePositionAndOrientation(self.bodies[n].twin, *actual[n], physicsClientId=self.plan)
+        if overlaps:
+            overlaps.sort(key=lambda o: (-o[0], o[1], o[2]))
+            listed = ", ".join(f"{a} and {b} ({depth * 1000:.0f} mm)" for depth, a, b in overlaps[:6])
+            more = f" and {len(overlaps) - 6} more pairs" if len(overlaps) > 6 else ""
+            raise SceneError(
+                f"{self.scene.source or self.scene.name}: scene {self.scene.name} cannot be simulated: objects "
+                f"start inside each other: {listed}{more}. Give them `at` positions further apart (the props' "
+                "sizes are in kb/props.yaml), or choose a scene laid out for the simulation with --scene"
+            )
 
     def _build_particles(self, name: str, spec: PropSpec, at: tuple[float, float, float]) -> None:
         """A liquid as a few small spheres (seed 000's oil): pouring moves them physically."""

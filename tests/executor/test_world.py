@@ -1,0 +1,49 @@
+"""The simulated world refuses a scene whose objects start inside each other (seed 000, 4.1: every
+object starts apart in a storage space), naming the file and the objects, before anything runs."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pybullet as p
+import pytest
+
+from executor.run import execute
+from executor.world import World
+from kb.scene import SceneError, SceneObject, load_robot, load_scene
+from reasoner.plan import plan_recipe
+
+
+def test_objects_that_start_inside_each_other_are_named_with_the_scene_file() -> None:
+    scene = load_scene("paper-potato")  # the bowl stands at (0.45, 0.52)
+    crowded = replace(scene, objects=(*scene.objects, SceneObject("cup", "Cup", "right_storage", at=(0.47, 0.52))))
+    with pytest.raises(SceneError) as err:
+        World(crowded, load_robot("dual-panda"))
+    message = str(err.value)
+    assert message.startswith(f"{scene.source}: scene paper-potato cannot be simulated")
+    assert "bowl and cup (" in message and "cutting_board" not in message
+
+
+def test_what_stands_in_or_on_another_object_and_a_perturbed_start_are_not_overlaps() -> None:
+    # the potato lies on the board, the oil in its cup; the perturbation moves objects by up to 3 cm
+    scene = load_scene("paper-potato")
+    on_board = replace(scene, objects=tuple(replace(o, place="cutting_board", at=None) if o.name == "potato" else o
+                                            for o in scene.objects))
+    with World(on_board, load_robot("dual-panda"), seed=5, perturb=(0.03, 15.0)) as world:
+        # the twin the check moved is back where the simulation has each object
+        for name in ("cutting_board", "knife", "bowl"):
+            body = world.bodies[name]
+            sim = p.getBasePositionAndOrientation(body.id, physicsClientId=world.sim)[0]
+            twin = p.getBasePositionAndOrientation(body.twin, physicsClientId=world.plan)[0]
+            assert abs(sim[0] - twin[0]) < 0.02 and abs(sim[1] - twin[1]) < 0.02
+    World(load_scene("paper-fry"), load_robot("dual-panda")).close()  # oil in its cup, pork on its plate
+
+
+def test_cooking_in_the_crowded_default_kitchen_stops_before_any_unit_runs() -> None:
+    plan = plan_recipe("Cut a potato into half, and pour it into a bowl.", "kitchen")
+    scene = load_scene("kitchen")
+    report = execute(plan, scene, load_robot(scene.robot))
+    assert not report.success and report.failure["type"] == "SceneError"
+    assert "kitchen.yaml: scene kitchen cannot be simulated" in report.failure["message"]
+    assert all(u.status == "pending" for u in report.units)
+    assert "stopped: SceneError before any unit ran" in report.summary()
