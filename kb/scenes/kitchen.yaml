@@ -1,5 +1,6 @@
 # The default kitchen: the usual tools, containers and a pantry of ingredients, spread over both
-# storage spaces, so that most simple recipes plan without writing a scene.
+# storage spaces, so that most simple recipes plan without writing a scene.  It is a scene for planning:
+# its objects stand closer than their bodies allow, and the simulation refuses it (executor.world).
 name: kitchen
 robot: dual-panda
 places:
