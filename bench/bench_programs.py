@@ -22,6 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import machine  # noqa: E402  (bench/machine.py)
+import numpy as np  # noqa: E402
 
 from reasoner.program_compile import compile_program, generated_macro  # noqa: E402
 
@@ -36,6 +37,7 @@ TABLE_I = [
     ("lay table", 228, 721, 19.52),
 ]
 REPEAT = 10
+TARGET_MS = 20.0  # the target for the 228-node operator (Table I's last row)
 PHASE_REPEAT = 20
 ROBOTS = ("albert", "dual-panda")
 # Program.stats["seconds"] keys in pipeline order (seed 002, Fig. 2: IV.A, IV.B, IV.C, IV.D)
@@ -95,6 +97,7 @@ def main() -> None:
         head += f"{r + ' FP':>16}{'ms':>8}{'cpu':>7}"
     print(head)
     print("-" * len(head))
+    largest: dict[str, float] = {}
     for name, mo_nodes, fp_nodes, seconds in TABLE_I:
         objects = 6 if name == "lay table" and mo_nodes > 200 else 3 if name == "lay table" else None
         mo = generated_macro(name, mo_nodes, objects=objects)
@@ -102,16 +105,27 @@ def main() -> None:
         for r in ROBOTS:
             t, c, size = best(mo, r)
             row += f"{size:>16}{t * 1000:>8.1f}{c * 1000:>7.1f}"
+            largest[r] = t
         print(row)
+    print(f"target: the {TABLE_I[-1][1]}-node operator under {TARGET_MS:g} ms (paper: {TABLE_I[-1][3]:g} s): "
+          + ", ".join(f"{r} {t * 1000:.1f} ms {'met' if t * 1000 < TARGET_MS else 'MISSED'}"
+                      for r, t in largest.items()))
     phase_table(generated_macro("lay table", 228, objects=6))
     print("\nLinear growth: laying the table with N macro-operator nodes (dual-panda)")
     print(f"{'MO nodes':>9}{'objects':>9}{'FP nodes':>10}{'ms':>10}{'cpu ms':>10}{'us/MO node':>12}{'cpu us/node':>13}")
+    sizes, cpu_times = [], []
     for nodes in (228, 500, 1000, 2500, 5000, 10000):
         objects = max(6, nodes // 38)
         mo = generated_macro("lay table", nodes, objects=objects)
         t, c, size = best(mo, "dual-panda", repeat=REPEAT if nodes <= 1000 else 3)
         print(f"{mo.size:>9}{objects:>9}{size:>10}{t * 1000:>10.1f}{c * 1000:>10.1f}{t / mo.size * 1e6:>12.1f}"
               f"{c / mo.size * 1e6:>13.1f}")
+        if nodes >= 500:  # past the fixed cost of a compile (the clingo program's rules, ~3 ms)
+            sizes.append(mo.size)
+            cpu_times.append(c)
+    slope = float(np.polyfit(np.log(sizes), np.log(cpu_times), 1)[0])
+    print(f"growth: CPU time ~ nodes^{slope:.2f} from {sizes[0]} to {sizes[-1]} nodes (least squares on log-log; "
+          f"1 is linear): {'linear' if slope < 1.15 else 'NOT linear'}")
 
 
 if __name__ == "__main__":
