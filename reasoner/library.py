@@ -18,6 +18,8 @@ from pathlib import Path
 import clingo
 import clingo.ast
 
+from reasoner.clingo_messages import located
+
 __all__ = ["UnitFile", "UnitLibrary", "UnitLibraryError", "head_name", "load_library"]
 
 # Predicates the planning encoding owns; a unit file that defines them would change how planning
@@ -97,7 +99,7 @@ def _check_syntax(path: str, text: str) -> tuple[tuple[str, int], ...]:
     except RuntimeError:
         detail = next((m for m in messages if "error" in m), messages[0] if messages else "syntax error")
         # clingo says "<string>:LINE:COL-COL: error: ..."; put the real file name in front.
-        match = re.match(r"<string>:(\d+):(\d+)(?:-\d+)?:\s*(.*)", detail.splitlines()[0])
+        match = re.match(r"<\w+>:(\d+):(\d+)(?:-\d+)?:\s*(.*)", detail.splitlines()[0])
         if match:
             line, col, what = match.groups()
             raise UnitLibraryError(f"{path}:{line}:{col}: {what}") from None
@@ -117,7 +119,25 @@ def _read_unit(path: str, kind: str, text: str) -> UnitFile:
             f"{path}:1: a unit file starts with a comment block saying what motion it defines "
             "and documenting its roles and predicates")
     helpers = _check_syntax(path, text)
+    _check_safety(path, text)
     return UnitFile(path, kind, text, tuple(_MAIN_MOTION.findall(text)), helpers)
+
+
+def _check_safety(path: str, text: str) -> None:
+    """Raise UnitLibraryError for a rule with an unsafe variable (one no positive body literal binds).
+
+    clingo finds unsafe rules only when it grounds them, deep inside planning; the file is grounded
+    here on its own, without facts (safety is a property of each rule), so that the error names the
+    file and line when the library is loaded (all the shipped units: 15 ms, once a process).
+    """
+    messages: list[str] = []
+    ctl = clingo.Control(["--warn=none"], logger=lambda code, message: messages.append(message))
+    try:
+        ctl.add("base", [], text)
+        ctl.ground([("base", [])])
+    except RuntimeError:
+        first = messages[0].strip() if messages else "error"
+        raise UnitLibraryError(located(messages, path) or f"{path}: clingo cannot ground it ({first})") from None
 
 
 def _check_helpers(files: tuple[UnitFile, ...]) -> None:

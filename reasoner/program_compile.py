@@ -46,6 +46,7 @@ from kb.program import (
     operator_tree,
 )
 from kb.targets import Manipulator, MappingEntry, Target, load_target
+from reasoner.clingo_messages import located
 from reasoner.search import free_on_reaper
 
 __all__ = [
@@ -781,9 +782,6 @@ def _handover(facts: _NodeFacts) -> str:
     return "\n".join(rules)
 
 
-_LOCATION = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+)(-\d+(:\d+)?)?: (?P<msg>.*)$", re.S)
-
-
 def _check_rules(rule_files: dict[str, Path]) -> frozenset[str]:
     """Check the rule files' heads; returns the parameter keys the rules read."""
     keys: set[str] = set()
@@ -1435,12 +1433,8 @@ def apply_rules(root: _Node, target: Target, rule_files: dict[str, Path] | None 
 
 
 def _clingo_message(messages: list[str], exc: Exception) -> str:
-    for m in messages:
-        first = m.strip().splitlines()[0] if m.strip() else m
-        match = _LOCATION.match(first)
-        if match:
-            return f"{match['file']}:{match['line']}: {match['msg'].strip()}"
-    return f"rule files: {messages[0].strip() if messages else exc}"
+    """The first clingo message that names a rule file's line (:func:`reasoner.clingo_messages.located`)."""
+    return located(messages) or f"rule files: {messages[0].strip() if messages else exc}"
 
 
 def _dependency_order(rules: Sequence[str], deps: Sequence[tuple[str, str]]) -> tuple[str, ...]:

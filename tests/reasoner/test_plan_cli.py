@@ -129,6 +129,13 @@ def test_unreadable_scene_and_malformed_unit_file_name_file_and_line(capsys, tmp
     code, _, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
     assert code == 2 and "grate.lp:1: a unit file starts with a comment block" in err
 
+    # an unsafe rule parses; clingo finds it only when grounding, and the load reports it, not the planner
+    unsafe = "% Main motion Grate.\nmain_motion(grate).\nduration(I,3) :- instruction(J,grate).\n"
+    (units / "grate.lp").write_text(unsafe)
+    code, _, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
+    assert code == 2 and "Traceback" not in err
+    assert f"{units / 'grate.lp'}:3: error: unsafe variables ('I' is unsafe): every variable" in err
+
 
 def test_two_unit_files_may_not_share_a_helper_predicate(capsys, tmp_path: Path) -> None:
     """A unit's own predicates are its own: had a new unit named its helper as stir_fry.lp names
