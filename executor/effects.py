@@ -11,8 +11,8 @@ import math
 
 import pybullet as p
 
-from executor.props import PropSpec
 from executor.world import DT, World
+from kb.props import PropSpec
 
 __all__ = ["cut_in_half", "switch_stove", "update_heat", "in_container", "rim_height", "HOT", "FRY_TEMP"]
 
@@ -47,7 +47,7 @@ def cut_in_half(world: World, name: str, at: float = 0.0) -> list[str]:
             mesh = f"{half}{at:.4f}" if abs(at) >= 1e-4 else half
             world.build_body(piece, spec, where, orn, mesh_half=mesh, piece_of=name)  # type: ignore[arg-type]
         else:
-            from executor.props import Part
+            from kb.props import Part
 
             dims = (part.dims[0] / 2, part.dims[1], part.dims[2])
             half_part = Part(part.shape, dims, (part.at[0], part.at[1], part.at[2]), part.color)

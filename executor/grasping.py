@@ -44,8 +44,8 @@ from executor.motion import (
 )
 from executor.observe import support_of
 from executor.perception import perceive_object
-from executor.props import GraspPose
 from executor.world import HOME, Pose, World
+from kb.props import GraspPose
 
 #: ``marker`` of a perception record whose pose came from the scene (a fixed appliance, marker occluded)
 FROM_SCENE = -2

@@ -16,8 +16,8 @@ import cv2
 import numpy as np
 import pybullet as p
 
-from executor.props import PropSpec
 from executor.world import Pose, World
+from kb.props import PropSpec
 
 __all__ = ["Camera", "Detection", "default_cameras", "perceive", "perceive_object", "render"]
 

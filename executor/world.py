@@ -2,7 +2,7 @@
 
 Seed 000, 4.1 and Fig. 15: a dual-arm robot at a table with a left and a right storage space, a work
 space between them and a stove.  Two Franka Panda arms from ``pybullet_data`` stand on fixed bases;
-every prop is built from ``kb/props.yaml`` (see :mod:`executor.props`).  The world keeps two PyBullet
+every prop is built from ``kb/props.yaml`` (see :mod:`kb.props`).  The world keeps two PyBullet
 clients: ``sim`` runs the physics, ``plan`` is a static twin used only for collision checking by the
 motion planner, synchronised from ``sim`` before each query (so planning never disturbs physics).
 """
@@ -22,7 +22,8 @@ import numpy as np
 import pybullet as p
 import pybullet_data
 
-from executor.props import MARKER_BORDER, PropSpec, scene_props, write_ellipsoid_obj, write_quad_obj
+from executor.meshes import write_ellipsoid_obj, write_quad_obj
+from kb.props import MARKER_BORDER, PropSpec, scene_props
 from kb.scene import Robot, Scene, SceneError, SceneObject
 
 __all__ = ["World", "ArmModel", "HOME", "TABLE_TOP", "ARM_JOINTS", "EE_LINK", "FINGERS", "HAND_LINK"]

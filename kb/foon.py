@@ -1489,15 +1489,37 @@ _PLACES = {
 }
 
 
-def _grid(count: int, center: tuple[float, float], size: tuple[float, float]) -> list[tuple[float, float]]:
-    """``count`` distinct positions on a grid filling a place."""
-    if count == 0:
-        return []
-    cols = max(1, math.ceil(math.sqrt(count * size[0] / size[1])))
-    rows = math.ceil(count / cols)
-    x0, y0 = center[0] - size[0] / 2, center[1] - size[1] / 2
-    return [(round(x0 + (i % cols + 0.5) * size[0] / cols, 3),
-             round(y0 + (i // cols + 0.5) * size[1] / rows, 3)) for i in range(count)]
+def _laid_out(sides: dict[str, list[tuple[str, str]]], robot_name: str) -> tuple[dict[str, tuple[float, float]],
+                                                                                 dict[str, Any]]:
+    """Where each object of a place starts (:func:`kb.layout.arrange`), by the footprints of its props,
+    and the places grown to hold them: a storage space into the table beside it, within the reach of
+    the arm nearest it; the work space keeps its size.  ``sides``: place -> (name, class) of what
+    stands in it."""
+    from kb.layout import TABLE, arrange
+    from kb.props import prop_for
+    from kb.scene import Place, SceneObject, load_robot
+
+    robot = load_robot(robot_name)
+    (wx, _), (ww, _) = _PLACES["work_space"]
+    at: dict[str, tuple[float, float]] = {}
+    places: dict[str, Any] = {}
+    for side, items in sides.items():
+        center, size = _PLACES[side]
+        place = Place(side, center, size)
+        if not items:
+            places[side] = place
+            continue
+        arm = min(robot.arms, key=lambda a: math.hypot(a.base[0] - center[0], a.base[1] - center[1]))
+        if side == "work_space":
+            room = (center[0] - size[0] / 2, center[0] + size[0] / 2, center[1] - size[1] / 2, center[1] + size[1] / 2)
+        elif center[0] < wx:  # the table left of the work space
+            room = (TABLE[0] + 0.02, wx - ww / 2 - 0.03, TABLE[2] + 0.02, TABLE[3] - 0.02)
+        else:
+            room = (wx + ww / 2 + 0.03, TABLE[1] - 0.02, TABLE[2] + 0.02, TABLE[3] - 0.02)
+        footprints = [(name, prop_for(SceneObject(name, cls, side)).footprint()) for name, cls in items]
+        spots, places[side] = arrange(place, footprints, room=room, base=arm.base[:2], reach=arm.reach)
+        at.update(spots)
+    return at, {name: places.get(name) or Place(name, center, size) for name, (center, size) in _PLACES.items()}
 
 
 def _snake(label: str) -> str:
@@ -1512,12 +1534,13 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     container holds (``contains {...}``) without a node of its own, and any object an instruction
     names that nothing provides (:attr:`FoonTranslation.needed`).  An object that starts in or on
     another object of the scene stays there (cream in its carton); the others are placed
-    alternately in the left and right storage spaces at distinct positions.  A stove stands on the
+    alternately in the left and right storage spaces, apart by their props' footprints (the space
+    grown where they do not fit: :func:`kb.layout.arrange`).  A stove stands on the
     stove place (one is added, switched off, when the graph names none); the work space is free.
     ``translation`` is the graph's :func:`translate` under ``mapping`` when the caller has it (the
     one that is planned); the scene serves its instructions.
     """
-    from kb.scene import Place, Scene, SceneObject
+    from kb.scene import Scene, SceneObject
 
     mapping = _mapping(graph, mapping)
     if translation is None:
@@ -1615,13 +1638,14 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
         else:
             storage.append(label)
     sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter}
+    at, places = _laid_out({side: [(names[label], classes.get(label) or _class_of(mapping, label)) for label in labels]
+                            for side, labels in sides.items()}, "dual-panda")
     for side, labels in sides.items():
-        for label, at in zip(labels, _grid(len(labels), *_PLACES[side]), strict=True):
+        for label in labels:
             obj = firsts[label]
             cls = classes.get(label) or _class_of(mapping, label)
-            objects.append(SceneObject(names[label], cls, side, states_of(obj), at,
+            objects.append(SceneObject(names[label], cls, side, states_of(obj), at[names[label]],
                                        props={"foon_label": label}))
-    places = {n: Place(n, c, s) for n, (c, s) in _PLACES.items()}
     stem = Path(graph.source).stem if graph.source else "graph"
     return Scene(f"foon-{stem}", "dual-panda", places, tuple(objects), graph.source)
 

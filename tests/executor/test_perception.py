@@ -46,7 +46,7 @@ def test_occluded_fixed_appliance_keeps_its_scene_pose() -> None:
     from executor.failures import ObjectNotPerceived
     from executor.grasping import FROM_SCENE, Skills
     from executor.perception import perceive_object
-    from executor.props import Part, load_props
+    from kb.props import Part, load_props
 
     world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=3, perturb=(0.03, 15.0))
     try:

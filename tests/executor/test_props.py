@@ -8,8 +8,8 @@ import math
 from dataclasses import replace
 
 from executor.perception import perceive
-from executor.props import load_props, prop_for, scene_props
 from executor.world import World
+from kb.props import load_props, prop_for, scene_props
 from kb.scene import SceneObject, load_robot, load_scene
 
 

@@ -101,7 +101,7 @@ def test_grasp_falls_back_to_next_priority_when_blocked() -> None:
     from dataclasses import replace
 
     from executor.grasping import grasp_world_pose
-    from executor.props import Part, load_props
+    from kb.props import Part, load_props
 
     def block(world) -> None:
         bowl = world.bodies["bowl"].spec

@@ -1,20 +1,20 @@
 """Props: the physical description of every object, read from ``kb/props.yaml`` and the scene.
 
 Seed 000, 4.1: the paper's tools (cutting board, knife, spatula, stove) carry ArUco markers and have
-grasp poses with priorities (3.4, Fig. 14).  Here every prop is built from primitives or generated
-meshes (pybullet_data has no kitchen props); this module turns a class entry, overridden per object
-by the scene's extra keys, into a :class:`PropSpec`, and builds PyBullet bodies from it.
+grasp poses with priorities (3.4, Fig. 14).  Every prop is made of primitives (pybullet_data has no
+kitchen props); this module turns a class entry, overridden per object by the scene's extra keys,
+into a :class:`PropSpec`: its parts and their footprint, markers, grasp poses and support.  The
+executor builds the simulated bodies from it (:mod:`executor.world`); a generated scene lays its
+objects out by their footprints (:mod:`kb.layout`).
 """
 
 from __future__ import annotations
 
 import copy
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
-from pathlib import Path
 from typing import Any
 
 import yaml
@@ -303,55 +303,3 @@ def scene_props(scene: Scene, parents: Mapping[str, str] | None = None) -> dict[
                 **{**spec.__dict__, "marker": MarkerSpec(mid, spec.marker.size, spec.marker.at)}
             )
     return specs
-
-
-# --- generated meshes --------------------------------------------------------------------------------
-
-
-def write_ellipsoid_obj(
-    path: Path, axes: tuple[float, float, float], half: str = "", n_lat: int = 8, n_lon: int = 14
-) -> Path:
-    """A (half) ellipsoid as an OBJ mesh centred at the origin; ``half`` is '', '+x' or '-x'.
-
-    A half may name the cut plane's offset along x after the sign (``'+x0.004'``: the part with
-    x >= 0.004), for a cut that is not through the centre.
-    """
-    ax, ay, az = axes
-    cut = float(half[2:]) if len(half) > 2 else 0.0
-    half = half[:2]
-    verts: list[tuple[float, float, float]] = []
-    for i in range(n_lat + 1):
-        theta = math.pi * i / n_lat
-        for j in range(n_lon):
-            phi = 2 * math.pi * j / n_lon
-            x = ax * math.sin(theta) * math.cos(phi)
-            y = ay * math.sin(theta) * math.sin(phi)
-            z = az * math.cos(theta)
-            if half == "+x":
-                x = max(x, cut)
-            elif half == "-x":
-                x = min(x, cut)
-            verts.append((x, y, z))
-    faces = []
-    for i in range(n_lat):
-        for j in range(n_lon):
-            a = i * n_lon + j
-            b = i * n_lon + (j + 1) % n_lon
-            c = (i + 1) * n_lon + j
-            d = (i + 1) * n_lon + (j + 1) % n_lon
-            faces.append((a, c, d))
-            faces.append((a, d, b))
-    lines = [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in verts]
-    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
-    path.write_text("\n".join(lines) + "\n")
-    return path
-
-
-def write_quad_obj(path: Path) -> Path:
-    """A unit square in the xy plane facing +z, with texture coordinates (for a marker image)."""
-    path.write_text(
-        "v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\n"
-        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
-        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n"
-    )
-    return path

@@ -1,0 +1,61 @@
+"""A generated scene lays its objects out by their props' footprints (seed 000, 4.1: every object
+starts apart in a storage space, within reach of an arm)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from kb.foon import read_foon, scene_for
+from kb.layout import GAP, arrange
+from kb.props import prop_for
+from kb.scene import Place, load_robot
+
+FOON = Path(__file__).resolve().parents[2] / "../shared/data/foon" / "FOON-111"
+
+
+def _box(at: tuple[float, float], footprint: tuple[float, float, float, float]) -> tuple[float, ...]:
+    return (at[0] + footprint[0], at[0] + footprint[1], at[1] + footprint[2], at[1] + footprint[3])
+
+
+def _apart(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+    eps = 1e-9
+    return a[1] + GAP <= b[0] + eps or b[1] + GAP <= a[0] + eps or a[3] + GAP <= b[2] + eps or b[3] + GAP <= a[2] + eps
+
+
+def _holds(place: Place, box: tuple[float, ...]) -> bool:
+    (cx, cy), (w, d), eps = place.center, place.size, 1e-9
+    return cx - w / 2 - eps <= box[0] and box[1] <= cx + w / 2 + eps and cy - d / 2 - eps <= box[2] \
+        and box[3] <= cy + d / 2 + eps
+
+
+def test_objects_fill_their_place_from_its_centre_apart_and_the_place_grows_to_hold_what_does_not_fit() -> None:
+    place = Place("left_storage", (-0.5, 0.4), (0.3, 0.5))
+    pan = (-0.22, 0.15, -0.1, 0.1)  # a frying pan with its handle
+    cup = (-0.035, 0.035, -0.035, 0.035)
+    objects = [("pan", pan), *((f"cup{k}", cup) for k in range(12))]
+    at, grown = arrange(place, objects, room=(-0.83, -0.26, 0.03, 0.89), base=(-0.4, -0.1), reach=0.85)
+    assert at["pan"] == (-0.5, 0.4)  # the largest first, at the centre
+    boxes = {name: _box(at[name], fp) for name, fp in objects}
+    assert all(_apart(boxes[a], boxes[b]) for a in boxes for b in boxes if a < b)
+    assert all(_holds(grown, b) for b in boxes.values())
+    assert grown.size[0] * grown.size[1] > 0.3 * 0.5  # thirteen objects did not fit the place as it was
+    assert all(math.hypot(x + 0.4, y + 0.1) <= 0.85 for x, y in at.values())
+    assert arrange(place, objects, room=(-0.83, -0.26, 0.03, 0.89), base=(-0.4, -0.1), reach=0.85) == (at, grown)
+
+
+def test_a_foon_scene_starts_its_objects_apart_in_places_that_hold_them() -> None:
+    scene = scene_for(read_foon(FOON / "0002-bacon_macaroni_and_cheese.txt", strict=False))
+    robot = load_robot(scene.robot)
+    standing = [o for o in scene.objects if o.place in ("left_storage", "right_storage")]
+    assert len(standing) >= 12
+    boxes = {o.name: _box(o.at, prop_for(o).footprint()) for o in standing}
+    assert all(_apart(boxes[a], boxes[b]) for a in boxes for b in boxes if a < b)
+    for o in standing:
+        assert _holds(scene.places[o.place], boxes[o.name])
+        arm = robot.arm(o.place.split("_")[0])  # each storage space is worked by the arm on its side
+        assert math.hypot(o.at[0] - arm.base[0], o.at[1] - arm.base[1]) <= arm.reach
+    work = scene.places["work_space"]
+    for side in ("left_storage", "right_storage"):  # the storage spaces grew beside the work space, not into it
+        (cx, _), (w, _) = scene.places[side].center, scene.places[side].size
+        assert cx + w / 2 <= work.center[0] - work.size[0] / 2 or cx - w / 2 >= work.center[0] + work.size[0] / 2
