@@ -23,6 +23,7 @@ import pybullet as p
 import pybullet_data
 
 from executor.meshes import write_ellipsoid_obj, write_quad_obj
+from kb.layout import TABLE
 from kb.props import MARKER_BORDER, PropSpec, scene_props
 from kb.scene import Robot, Scene, SceneError, SceneObject
 
@@ -152,13 +153,15 @@ class World:
 
     def _build_table(self) -> tuple[int, int]:
         ids = []
+        x0, x1, y0, y1 = TABLE  # the table top the scenes' places lie on (kb.layout)
+        half = ((x1 - x0) / 2, (y1 - y0) / 2, 0.025)
         for c in (self.sim, self.plan):
-            half = (0.85, 0.45, 0.025)
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
             vis = p.createVisualShape(
                 p.GEOM_BOX, halfExtents=half, rgbaColor=(0.93, 0.93, 0.90, 1), physicsClientId=c
             )
-            ids.append(p.createMultiBody(0, col, vis, (0, 0.45 + 0.01, TABLE_TOP - 0.025), physicsClientId=c))
+            center = ((x0 + x1) / 2, (y0 + y1) / 2, TABLE_TOP - 0.025)
+            ids.append(p.createMultiBody(0, col, vis, center, physicsClientId=c))
             p.changeDynamics(ids[-1], -1, lateralFriction=0.6, physicsClientId=c)
         return ids[0], ids[1]
 
