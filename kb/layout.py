@@ -3,11 +3,11 @@
 Seed 000, 4.1 and Fig. 15: every object starts in a storage space, within reach of an arm.  A
 generated scene (:func:`kb.foon.scene_for`) knows which place an object starts in, not where.
 :func:`arrange` puts the objects in by their footprints (:mod:`kb.props`), the largest first, each at
-the free spot nearest the place's centre, ``GAP`` apart.  Objects that do not fit widen the place
-into the room around it that it may take (the table beside the work space), where the arm reaches
-comfortably (``COMFORT`` short of its reach), else anywhere it reaches; the place returned holds them
-all.  What fits nowhere
-is put where it overlaps least, and the simulation refuses the scene with the names of both objects
+the free spot nearest the place's centre, ``GAP`` apart (``MIN_GAP`` where that leaves no room).
+Objects that do not fit widen the place into the room around it that it may take (the table beside
+the work space), where the arm reaches comfortably (``COMFORT`` short of its reach), else anywhere
+it reaches; the place returned holds them all.  What fits nowhere is put where it overlaps least,
+and the simulation refuses the scene with the names of both objects
 (:meth:`executor.world.World._check_apart`).
 """
 
@@ -19,7 +19,7 @@ import numpy as np
 
 from kb.scene import Place
 
-__all__ = ["TABLE", "GAP", "COMFORT", "Box", "arrange"]
+__all__ = ["TABLE", "GAP", "MIN_GAP", "COMFORT", "Box", "arrange"]
 
 Box = tuple[float, float, float, float]
 """(xmin, xmax, ymin, ymax) in metres: a footprint in an object's frame, or a region of the table."""
@@ -27,8 +27,13 @@ Box = tuple[float, float, float, float]
 TABLE: Box = (-0.85, 0.85, 0.01, 0.91)
 """The table top (table frame) that :class:`executor.world.World` builds; the robot stands at y < 0."""
 
-GAP = 0.02
-"""Between two objects' footprints: fingers close around an object between its neighbours."""
+GAP = 0.05
+"""Between two objects' footprints where there is room: the open gripper's fingers reach 4.5 cm beyond
+the sides of a thin tool they close around."""
+
+MIN_GAP = 0.02
+"""Between two objects' footprints where there is no room for ``GAP``: they start apart, and a grasp
+from another side may still fit."""
 
 COMFORT = 0.1
 """How much nearer than its reach an arm's objects stand while there is room: near the reach, a grasp
@@ -54,26 +59,18 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
     from_base = np.hypot(spots[:, 0] - base[0], spots[:, 1] - base[1])
     spots, from_base = spots[from_base <= reach], from_base[from_base <= reach]
     # nearest the place's centre first (ties: by x, then y: the same layout on every machine)
-    order = np.lexsort((spots[:, 1], spots[:, 0], np.round(np.hypot(spots[:, 0] - cx, spots[:, 1] - cy), 6)))
-    spots, from_base = spots[order], from_base[order]
+    nearest = np.lexsort((spots[:, 1], spots[:, 0], np.round(np.hypot(spots[:, 0] - cx, spots[:, 1] - cy), 6)))
+    spots, from_base = spots[nearest], from_base[nearest]
     comfortable = from_base <= reach - COMFORT
-    placed = [np.asarray(b, dtype=float) for b in taken]
-    at: dict[str, tuple[float, float]] = {}
     order = sorted(objects, key=lambda o: (-(o[1][1] - o[1][0]) * (o[1][3] - o[1][2]), o[0]))
-    for name, footprint in order:
-        boxes = np.repeat(spots, 2, axis=1) + np.asarray(footprint)  # each spot's footprint on the table
-        clash = _overlap(boxes, np.array(placed).reshape(-1, 4))
-        free, in_room = clash == 0.0, _within(boxes, np.asarray(room))
-        k = _first(free & comfortable & _within(boxes, inside))
-        for allowed in (free & comfortable & in_room, free & in_room):
-            if k is None:
-                k = _first(allowed)
-        if k is None:  # nowhere free: where it overlaps least (the world names the pair)
-            k = int(np.argmin(np.where(in_room, clash, np.inf)))
-        at[name] = (float(spots[k, 0]), float(spots[k, 1]))
-        placed.append(boxes[k])
+    # room for the fingers first, then room for the bodies; where that crowds out a later object, the
+    # whole place with room for the bodies only
+    for gaps in ((GAP, MIN_GAP), (MIN_GAP,)):
+        at, placed, crowded = _fill(order, spots, comfortable, inside, np.asarray(room), taken, gaps)
+        if not crowded:
+            break
     grown = inside.copy()
-    for box in placed[len(taken):]:
+    for box in placed:
         grown = np.array([min(grown[0], box[0]), max(grown[1], box[1]), min(grown[2], box[2]), max(grown[3], box[3])])
     lo = np.floor(grown[[0, 2]] * 1000 + 1e-6) / 1000  # to the millimetre, outwards: the place holds them
     hi = np.ceil(grown[[1, 3]] * 1000 - 1e-6) / 1000
@@ -83,16 +80,42 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
             Place(place.name, center, size, place.type))
 
 
+def _fill(order: Sequence[tuple[str, Box]], spots: np.ndarray, comfortable: np.ndarray, inside: np.ndarray,
+          room: np.ndarray, taken: Sequence[Box], gaps: Sequence[float]
+          ) -> tuple[dict[str, tuple[float, float]], list[np.ndarray], bool]:
+    """Each object at the first free spot, in ``order``: the positions, the footprints placed and
+    whether some object found no free spot (it is where it overlaps least)."""
+    placed = [np.asarray(b, dtype=float) for b in taken]
+    at: dict[str, tuple[float, float]] = {}
+    crowded = False
+    for name, footprint in order:
+        boxes = np.repeat(spots, 2, axis=1) + np.asarray(footprint)  # each spot's footprint on the table
+        in_place, in_room = _within(boxes, inside), _within(boxes, room)
+        k = None
+        for gap in gaps:
+            free = _overlap(boxes, np.array(placed).reshape(-1, 4), gap) == 0.0
+            for allowed in (free & comfortable & in_place, free & comfortable & in_room, free & in_room):
+                if k is None:
+                    k = _first(allowed)
+        if k is None:  # nowhere free: where it overlaps least (the world names the pair)
+            crowded = True
+            clash = _overlap(boxes, np.array(placed).reshape(-1, 4), gaps[-1])
+            k = int(np.argmin(np.where(in_room, clash, np.inf)))
+        at[name] = (float(spots[k, 0]), float(spots[k, 1]))
+        placed.append(boxes[k])
+    return at, placed[len(taken):], crowded
+
+
 def _within(boxes: np.ndarray, region: np.ndarray) -> np.ndarray:
     return ((region[0] <= boxes[:, 0]) & (boxes[:, 1] <= region[1])
             & (region[2] <= boxes[:, 2]) & (boxes[:, 3] <= region[3]))
 
 
-def _overlap(boxes: np.ndarray, placed: np.ndarray) -> np.ndarray:
+def _overlap(boxes: np.ndarray, placed: np.ndarray, gap: float) -> np.ndarray:
     """For each box, the area it shares with the placed ones, every box widened by half the gap."""
     if not len(placed):
         return np.zeros(len(boxes))
-    g = GAP / 2
+    g = gap / 2
     dx = np.minimum(boxes[:, None, 1], placed[None, :, 1]) - np.maximum(boxes[:, None, 0], placed[None, :, 0]) + 2 * g
     dy = np.minimum(boxes[:, None, 3], placed[None, :, 3]) - np.maximum(boxes[:, None, 2], placed[None, :, 2]) + 2 * g
     return (np.clip(dx, 0.0, None) * np.clip(dy, 0.0, None)).sum(axis=1)

@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 
 from kb.foon import read_foon, scene_for
-from kb.layout import GAP, arrange
+from kb.layout import MIN_GAP, arrange
 from kb.props import prop_for
 from kb.scene import Place, load_robot
 
@@ -20,7 +20,8 @@ def _box(at: tuple[float, float], footprint: tuple[float, float, float, float]) 
 
 def _apart(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
     eps = 1e-9
-    return a[1] + GAP <= b[0] + eps or b[1] + GAP <= a[0] + eps or a[3] + GAP <= b[2] + eps or b[3] + GAP <= a[2] + eps
+    g = MIN_GAP
+    return a[1] + g <= b[0] + eps or b[1] + g <= a[0] + eps or a[3] + g <= b[2] + eps or b[3] + g <= a[2] + eps
 
 
 def _holds(place: Place, box: tuple[float, ...]) -> bool:
