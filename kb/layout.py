@@ -6,9 +6,9 @@ generated scene (:func:`kb.foon.scene_for`) knows which place an object starts i
 the free spot nearest the place's centre, ``GAP`` apart (``MIN_GAP`` where that leaves no room).
 Objects that do not fit widen the place into the room around it that it may take (the table beside
 the work space), where the arm reaches comfortably (``COMFORT`` short of its reach), else anywhere
-it reaches; the place returned holds them all.  What fits nowhere is put where it overlaps least,
-and the simulation refuses the scene with the names of both objects
-(:meth:`executor.world.World._check_apart`).
+it reaches, where the cameras see them (``VISIBLE``) while there is room; the place returned holds
+them all.  What fits nowhere is put where it overlaps least, and the simulation refuses the scene
+with the names of both objects (:meth:`executor.world.World._check_apart`).
 """
 
 from __future__ import annotations
@@ -19,13 +19,18 @@ import numpy as np
 
 from kb.scene import Place
 
-__all__ = ["TABLE", "GAP", "MIN_GAP", "COMFORT", "Box", "arrange"]
+__all__ = ["TABLE", "VISIBLE", "GAP", "MIN_GAP", "COMFORT", "Box", "arrange"]
 
 Box = tuple[float, float, float, float]
 """(xmin, xmax, ymin, ymax) in metres: a footprint in an object's frame, or a region of the table."""
 
 TABLE: Box = (-0.85, 0.85, 0.01, 0.91)
 """The table top (table frame) that :class:`executor.world.World` builds; the robot stands at y < 0."""
+
+VISIBLE = ((-0.77, 0.02), (0.77, 0.02), (0.54, 0.70), (-0.54, 0.70))
+"""The part of the table top the scene cameras see (:func:`executor.perception.default_cameras`, two
+cameras facing the robot across the table; checked in tests/executor/test_perception.py): a
+trapezoid, narrower towards the cameras.  Objects are laid out inside it, so that they are perceived."""
 
 GAP = 0.05
 """Between two objects' footprints where there is room: the open gripper's fingers reach 4.5 cm beyond
@@ -55,7 +60,7 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
     inside = np.array([cx - w / 2, cx + w / 2, cy - d / 2, cy + d / 2])
     xs = np.arange(room[0], room[1] + _STEP / 2, _STEP)
     ys = np.arange(room[2], room[3] + _STEP / 2, _STEP)
-    spots = np.array([(x, y) for x in xs for y in ys])
+    spots = np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1).reshape(-1, 2)
     from_base = np.hypot(spots[:, 0] - base[0], spots[:, 1] - base[1])
     spots, from_base = spots[from_base <= reach], from_base[from_base <= reach]
     # nearest the place's centre first (ties: by x, then y: the same layout on every machine)
@@ -63,17 +68,14 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
     spots, from_base = spots[nearest], from_base[nearest]
     comfortable = from_base <= reach - COMFORT
     order = sorted(objects, key=lambda o: (-(o[1][1] - o[1][0]) * (o[1][3] - o[1][2]), o[0]))
-    # room for the fingers first, then room for the bodies; where that crowds out a later object, the
-    # whole place with room for the bodies only
-    for gaps in ((GAP, MIN_GAP), (MIN_GAP,)):
-        at, placed, crowded = _fill(order, spots, comfortable, inside, np.asarray(room), taken, gaps)
-        if not crowded:
-            break
-    grown = inside.copy()
-    for box in placed:
-        grown = np.array([min(grown[0], box[0]), max(grown[1], box[1]), min(grown[2], box[2]), max(grown[3], box[3])])
-    lo = np.floor(grown[[0, 2]] * 1000 + 1e-6) / 1000  # to the millimetre, outwards: the place holds them
-    hi = np.ceil(grown[[1, 3]] * 1000 - 1e-6) / 1000
+    # room for the fingers first, then room for the bodies; where that crowds a later object out (into
+    # another, or out of sight), the whole place with room for the bodies only, if that crowds fewer
+    fills = [_fill(order, spots, comfortable, inside, np.asarray(room), taken, gaps)
+             for gaps in ((GAP, MIN_GAP), (MIN_GAP,))]
+    at, placed, _ = min(fills, key=lambda fill: fill[2])
+    boxes = np.array([inside, *placed])
+    lo = np.floor(boxes[:, [0, 2]].min(axis=0) * 1000 + 1e-6) / 1000  # to the millimetre, outwards: the
+    hi = np.ceil(boxes[:, [1, 3]].max(axis=0) * 1000 - 1e-6) / 1000  # place holds them all
     center = (round(float(lo[0] + hi[0]) / 2, 4), round(float(lo[1] + hi[1]) / 2, 4))
     size = (round(float(hi[0] - lo[0]), 3), round(float(hi[1] - lo[1]), 3))
     return ({name: (round(x, 3), round(y, 3)) for name, (x, y) in at.items()},
@@ -82,28 +84,41 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
 
 def _fill(order: Sequence[tuple[str, Box]], spots: np.ndarray, comfortable: np.ndarray, inside: np.ndarray,
           room: np.ndarray, taken: Sequence[Box], gaps: Sequence[float]
-          ) -> tuple[dict[str, tuple[float, float]], list[np.ndarray], bool]:
-    """Each object at the first free spot, in ``order``: the positions, the footprints placed and
-    whether some object found no free spot (it is where it overlaps least)."""
+          ) -> tuple[dict[str, tuple[float, float]], list[np.ndarray], tuple[int, int]]:
+    """Each object at the first free spot, in ``order``: the positions, the footprints placed, and how
+    many objects found no free spot (each is where it overlaps least) and how many no free spot in sight."""
     placed = [np.asarray(b, dtype=float) for b in taken]
     at: dict[str, tuple[float, float]] = {}
-    crowded = False
+    inside_others = out_of_sight = 0
     for name, footprint in order:
         boxes = np.repeat(spots, 2, axis=1) + np.asarray(footprint)  # each spot's footprint on the table
+        seen = _visible(boxes)
         in_place, in_room = _within(boxes, inside), _within(boxes, room)
         k = None
         for gap in gaps:
             free = _overlap(boxes, np.array(placed).reshape(-1, 4), gap) == 0.0
-            for allowed in (free & comfortable & in_place, free & comfortable & in_room, free & in_room):
+            for allowed in (free & comfortable & in_place & seen, free & comfortable & in_room & seen,
+                            free & in_room & seen):
                 if k is None:
                     k = _first(allowed)
+        if k is None:  # out of the cameras' sight rather than inside another object
+            k = _first((_overlap(boxes, np.array(placed).reshape(-1, 4), gaps[-1]) == 0.0) & in_room)
+            out_of_sight += k is not None
         if k is None:  # nowhere free: where it overlaps least (the world names the pair)
-            crowded = True
+            inside_others += 1
             clash = _overlap(boxes, np.array(placed).reshape(-1, 4), gaps[-1])
             k = int(np.argmin(np.where(in_room, clash, np.inf)))
         at[name] = (float(spots[k, 0]), float(spots[k, 1]))
         placed.append(boxes[k])
-    return at, placed[len(taken):], crowded
+    return at, placed[len(taken):], (inside_others, out_of_sight)
+
+
+def _visible(boxes: np.ndarray) -> np.ndarray:
+    """Which boxes lie in ``VISIBLE`` (a trapezoid symmetric about x = 0, narrowing with y)."""
+    (_, near), (half_near, _), (half_far, far), _ = VISIBLE
+    half_width = half_near - (half_near - half_far) * (boxes[:, 3] - near) / (far - near)  # at the box's back
+    return ((near <= boxes[:, 2]) & (boxes[:, 3] <= far)
+            & (np.maximum(np.abs(boxes[:, 0]), np.abs(boxes[:, 1])) <= half_width))
 
 
 def _within(boxes: np.ndarray, region: np.ndarray) -> np.ndarray:

@@ -74,3 +74,27 @@ def test_occluded_fixed_appliance_keeps_its_scene_pose() -> None:
             skills.perceive("oil_cup", "u2")
     finally:
         world.close()
+
+
+def test_the_cameras_see_the_table_top_that_generated_scenes_are_laid_out_in() -> None:
+    """kb.layout.VISIBLE (where generated scenes put their objects) lies in the scene cameras' view:
+    every point of its edge, a few centimetres up, projects into some camera's image, clear of the
+    border; the table's far corners, under the cameras, do not."""
+    import numpy as np
+
+    from executor.perception import default_cameras
+    from kb.layout import TABLE, VISIBLE
+
+    def seen(x: float, y: float, z: float = 0.03, margin: int = 20) -> bool:
+        for cam in default_cameras():
+            point = np.linalg.inv(cam.world_from_cv) @ np.array([x, y, z, 1.0])
+            if point[2] > 0:
+                u, v, _ = cam.intrinsics @ (point[:3] / point[2])
+                if margin <= u <= cam.width - margin and margin <= v <= cam.height - margin:
+                    return True
+        return False
+
+    edge = [(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
+            for a, b in zip(VISIBLE, (*VISIBLE[1:], VISIBLE[0]), strict=True) for t in np.linspace(0.0, 1.0, 11)]
+    assert all(seen(x, y) for x, y in edge)
+    assert not seen(TABLE[0] + 0.02, TABLE[3] - 0.02) and not seen(TABLE[1] - 0.02, TABLE[3] - 0.02)

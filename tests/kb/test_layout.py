@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 
 from kb.foon import read_foon, scene_for
-from kb.layout import MIN_GAP, arrange
+from kb.layout import MIN_GAP, VISIBLE, arrange
 from kb.props import prop_for
 from kb.scene import Place, load_robot
 
@@ -24,6 +24,14 @@ def _apart(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
     return a[1] + g <= b[0] + eps or b[1] + g <= a[0] + eps or a[3] + g <= b[2] + eps or b[3] + g <= a[2] + eps
 
 
+def _in_view(box: tuple[float, ...]) -> bool:
+    """All four corners of the box inside the VISIBLE polygon (convex, counter-clockwise)."""
+    corners = [(box[i], box[j]) for i in (0, 1) for j in (2, 3)]
+    edges = list(zip(VISIBLE, (*VISIBLE[1:], VISIBLE[0]), strict=True))
+    return all((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]) >= -1e-9
+               for x, y in corners for a, b in edges)
+
+
 def _holds(place: Place, box: tuple[float, ...]) -> bool:
     (cx, cy), (w, d), eps = place.center, place.size, 1e-9
     return cx - w / 2 - eps <= box[0] and box[1] <= cx + w / 2 + eps and cy - d / 2 - eps <= box[2] \
@@ -36,8 +44,11 @@ def test_objects_fill_their_place_from_its_centre_apart_and_the_place_grows_to_h
     cup = (-0.035, 0.035, -0.035, 0.035)
     objects = [("pan", pan), *((f"cup{k}", cup) for k in range(12))]
     at, grown = arrange(place, objects, room=(-0.83, -0.26, 0.03, 0.89), base=(-0.4, -0.1), reach=0.85)
-    assert at["pan"] == (-0.5, 0.4)  # the largest first, at the centre
     boxes = {name: _box(at[name], fp) for name, fp in objects}
+    # the largest first, near the centre: where the cameras see all of it (its handle, to the left of the
+    # centre, would not be; the view narrows towards the back of the table)
+    assert math.hypot(at["pan"][0] + 0.5, at["pan"][1] - 0.4) < 0.15 and at["pan"][0] > -0.5
+    assert all(_in_view(box) for box in boxes.values())
     assert all(_apart(boxes[a], boxes[b]) for a in boxes for b in boxes if a < b)
     assert all(_holds(grown, b) for b in boxes.values())
     assert grown.size[0] * grown.size[1] > 0.3 * 0.5  # thirteen objects did not fit the place as it was
