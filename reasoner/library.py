@@ -98,12 +98,7 @@ def _check_syntax(path: str, text: str) -> tuple[tuple[str, int], ...]:
         clingo.ast.parse_string(text, visit, logger=logger)
     except RuntimeError:
         detail = next((m for m in messages if "error" in m), messages[0] if messages else "syntax error")
-        # clingo says "<string>:LINE:COL-COL: error: ..."; put the real file name in front.
-        match = re.match(r"<\w+>:(\d+):(\d+)(?:-\d+)?:\s*(.*)", detail.splitlines()[0])
-        if match:
-            line, col, what = match.groups()
-            raise UnitLibraryError(f"{path}:{line}:{col}: {what}") from None
-        raise UnitLibraryError(f"{path}: {detail}") from None
+        raise UnitLibraryError(located([detail], path) or f"{path}: {detail}") from None
     for name, line in heads:
         raise UnitLibraryError(
             f"{path}:{line}: a unit may not define '{name}', which the planning encoding owns; "

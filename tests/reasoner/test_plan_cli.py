@@ -134,7 +134,7 @@ def test_unreadable_scene_and_malformed_unit_file_name_file_and_line(capsys, tmp
     (units / "grate.lp").write_text(unsafe)
     code, _, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
     assert code == 2 and "Traceback" not in err
-    assert f"{units / 'grate.lp'}:3: error: unsafe variables ('I' is unsafe): every variable" in err
+    assert f"{units / 'grate.lp'}:3:1: error: unsafe variables ('I' is unsafe): every variable" in err
 
 
 def test_two_unit_files_may_not_share_a_helper_predicate(capsys, tmp_path: Path) -> None:

@@ -126,14 +126,14 @@ def test_a_rule_file_with_an_error_names_file_and_line(tmp_path):
     good = "new_kind(say(N), say) :- activated(speech_comments, N)."
     broken.write_text(rule_file("speech_comments").read_text().replace(good, good.replace(", N)", " N)")))
     files["speech_comments"] = broken
-    with pytest.raises(RuleError, match=rf"{broken}:\d+: .*syntax error"):
+    with pytest.raises(RuleError, match=rf"{broken}:\d+:\d+: .*syntax error"):
         compile_program(generated_macro("approach", 5), target, rule_files=files)
     unsafe = tmp_path / "display_output.lp"  # a head variable the body does not bind: clingo's note names it
     unsafe.write_text(rule_file("display_output").read_text().replace(
         "activated(display_output, N) :- mo_root(N).", "activated(display_output, N) :- mo_root(M)."))
     files = {r: rule_file(r) for r in target.rules} | {"display_output": unsafe}
     line = 1 + unsafe.read_text().splitlines().index("activated(display_output, N) :- mo_root(M).")
-    said = rf"^{unsafe}:{line}: error: unsafe variables \('N' is unsafe\): every variable"
+    said = rf"^{unsafe}:{line}:1: error: unsafe variables \('N' is unsafe\): every variable"
     with pytest.raises(RuleError, match=said):
         compile_program(generated_macro("approach", 5), target, rule_files=files)
     sneaky = tmp_path / "resource_allocation.lp"
