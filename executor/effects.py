@@ -63,6 +63,20 @@ def cut_in_half(world: World, name: str, at: float = 0.0) -> list[str]:
     return pieces
 
 
+def crack(world: World, name: str) -> None:
+    """An egg cracked into the container it lies in (Crack): it is no longer whole.  The shell and its
+    contents stay one body, as the plan's egg node is one object."""
+    states = world.state.states.setdefault(name, set())
+    states.discard("whole")
+    states.add("cracked")
+
+
+def season(world: World, name: str) -> None:
+    """Food (or a dish) a shaker was shaken over (Season): it is seasoned.  The grains are not
+    simulated: the seasoning stays one object in its shaker, as the plan's seasoning node does."""
+    world.state.states.setdefault(name, set()).add("seasoned")
+
+
 def switch_stove(world: World, name: str, on: bool, level: str = "high") -> None:
     """Turn a stove on or off: its state and the burner's colour."""
     states = world.state.states.setdefault(name, set())

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-from executor.effects import cut_in_half, in_container, switch_stove
+from executor.effects import crack, cut_in_half, in_container, season, switch_stove
 from executor.failures import (
     EffectFailed,
     GraspFailed,
@@ -632,6 +632,59 @@ class Skills:
         spot, onto = self.spot_on(name, target, unit)
         yield from self.place_at(hand, spot, unit, onto=onto)
         self.world.reserved.pop(name, None)
+        yield from self.go_home(hand, unit)
+
+    def crack(self, hand: str, egg: str, target: str, unit: str) -> SkillGen:
+        """Crack (kb/units/main/crack.lp): take the egg, carry it over the target container and let it
+        in; once it lies in the target it is cracked (:func:`executor.effects.crack`).  The tap on the
+        rim that breaks the shell is not simulated: a shell and its contents stay one body."""
+        yield from self.pick_and_place(hand, egg, target, unit)
+        if not self._on_or_in(egg, target):
+            raise EffectFailed(f"{egg} did not land in {target}, so it was not cracked into it", unit=unit, obj=egg)
+        crack(self.world, egg)
+
+    def season(self, hand: str, shaker: str, target: str, unit: str, *, shakes: int = 3) -> SkillGen:
+        """Season (kb/units/main/season.lp): take the shaker, hold it upright above the food (or the
+        dish), shake it up and down, and put it back where it stood; the target is then seasoned
+        (:func:`executor.effects.season`) if the shaker was over it.  The grains are not simulated."""
+        w = self.world
+        start_pose = w.pose(shaker)
+        contents = [n for n in list(w.particles) + list(w.bodies) if n != shaker and self._on_or_in(n, shaker)]
+        if self.held(hand) != shaker:
+            yield from self.pick(hand, shaker, unit, lift=0.1)
+        tpose = self.perceive(target, unit)
+        top = tpose[0][2] + w.bodies[target].spec.height if target in w.bodies else tpose[0][2]
+        hold = w.holds[hand]
+        (_, _, sz), sorn = w.pose(shaker)
+        clear = top + 0.08  # the shaker's bottom this far above the target's top
+        over = ((tpose[0][0], tpose[0][1], clear), sorn)
+        goal = compose(over, invert(hold.in_ee))
+        checker = CollisionChecker(w, hand, held=shaker, allow=contents)
+        q_over = self._timed(unit, lambda: solve_ik(w, hand, goal, w.arm_q(hand), checker=checker, rng=self.rng,
+                                                     restarts=3))
+        if q_over is None:
+            raise IKUnsolvable(f"cannot hold {shaker} above {target} with the {hand} hand", unit=unit, obj=shaker)
+        yield from self.goto(hand, q_over, unit, allow=set(contents))
+        allow = set(contents) | {target}
+        for _ in range(shakes):
+            here = w.ee_pose(hand)
+            down = interpolate_poses(here, offset(here, dz=-0.025), 0.005)
+            yield from self.straight(hand, down, unit, allow=allow, speed=0.5)
+            yield from self.straight(hand, list(reversed(down)), unit, allow=allow, speed=0.5)
+        self.check_held(hand, shaker, unit)
+        (sx, sy, _), _ = w.pose(shaker)
+        if target in w.bodies:
+            x0, x1, y0, y1 = w.bodies[target].spec.footprint()
+            reach = max(x1 - x0, y1 - y0) / 2 + 0.02
+        else:
+            reach = 0.05
+        if math.hypot(sx - tpose[0][0], sy - tpose[0][1]) > reach:
+            raise EffectFailed(f"{shaker} was not shaken over {target}", unit=unit, obj=target)
+        season(w, target)
+        yaw0 = p.getEulerFromQuaternion(start_pose[1])[2]
+        back = ((start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
+                tuple(p.getQuaternionFromEuler((0, 0, yaw0))))
+        yield from self.place_at(hand, [Spot(back)], unit, onto=None)  # type: ignore[arg-type]
         yield from self.go_home(hand, unit)
 
     def grasp(self, hand: str, name: str, unit: str) -> SkillGen:

@@ -19,10 +19,11 @@ from kb.model import ObjectNode, Plan
 __all__ = ["observe", "support_of", "compare_final", "Mismatch", "STATE_FAMILIES"]
 
 STATE_FAMILIES: tuple[frozenset[str], ...] = (
-    frozenset({"whole", "cut_half", "sliced", "diced", "cut"}),
+    frozenset({"whole", "cut_half", "sliced", "diced", "cut", "cracked"}),
     frozenset({"raw", "fried", "cooked", "boiled"}),
     frozenset({"on", "off"}),
     frozenset({"hot"}),
+    frozenset({"seasoned"}),
 )
 """States the executor can observe; a planned state outside these families is reported unverified."""
 

@@ -287,8 +287,19 @@ class Executor:
             return _heat(skills, target, params.get("heat", "high"), u)
         if m in ("StirFry", "Fry", "Stir", "Mix"):
             return _stir_fry(skills, u, ins)
+        if m == "Crack":  # "crack the eggs into the bowl": one after the other
+            eggs = [n for n in moved if n.name in w.bodies]
+            if not eggs:
+                return _failing(UnsupportedMotion(f"{u.id}: Crack puts no egg into a container", unit=u.id))
+            return _in_turn(skills.crack(hand, egg.name, egg.place, u.id) for egg in eggs)
         if m == "Season":
-            return _failing(UnsupportedMotion(f"{u.id}: no skill for {m} yet", unit=u.id))
+            seasoned = [n.name for n in outs if "seasoned" in n.state and n.name in in_place
+                        and "seasoned" not in next(i.state for i in ins if i.name == n.name)]
+            shakers = [n.name for n in ins if n.name in w.bodies and any(c.place == n.name for c in ins)
+                       and n.name not in seasoned]
+            if not seasoned or not shakers:
+                return _failing(UnsupportedMotion(f"{u.id}: Season names no shaker or nothing it seasons", unit=u.id))
+            return _in_turn(skills.season(hand, shakers[0], name, u.id) for name in seasoned)
         return _failing(UnsupportedMotion(f"{u.id}: the executor has no skill for {m}", unit=u.id))
 
     # --- checking --------------------------------------------------------------------------------------

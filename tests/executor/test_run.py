@@ -525,3 +525,50 @@ def test_a_unit_that_puts_two_foods_in_a_bowl_moves_both() -> None:
     report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
     assert report.success, report.failure
     assert report.mismatches == []
+
+
+def test_an_egg_cracked_into_the_bowl_lands_in_it_cracked() -> None:
+    """Crack (kb/units/main/crack.lp): the left hand takes the egg over the bowl the right hand set out
+    and lets it in; the final state check finds it in the bowl and cracked (no longer whole)."""
+    from dataclasses import replace
+
+    from kb.scene import SceneObject
+    from reasoner import plan_recipe
+
+    scene = load_scene("paper-potato")
+    scene = replace(scene, objects=(*scene.objects,
+                                    SceneObject("egg", "Egg", "left_storage", ("whole",), (-0.36, 0.44))))
+    plan = plan_recipe("Crack the egg into the bowl.", scene)
+    [crack] = plan.main_units
+    assert crack.motion.motion == "Crack"
+    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
+    assert report.success, report.failure
+    assert report.mismatches == [] and not any(s.startswith("egg:") for s in report.unverified)
+    planned = next(n for n in plan.final if n.name == "egg")
+    seen = next(o for o in report.observed if o["name"] == "egg")
+    assert planned.place == seen["place"] == "bowl"
+    assert "cracked" in seen["state"] and "whole" not in seen["state"] and "cracked" in planned.state
+
+
+def test_seasoning_shakes_the_shaker_over_the_food_and_puts_it_back() -> None:
+    """Season (kb/units/main/season.lp): the right hand holds the salt shaker upright over the potato
+    the left hand set out, shakes it and puts it back; the potato is seasoned, the salt still in its
+    shaker, as the plan says."""
+    from dataclasses import replace
+
+    from kb.scene import SceneObject
+    from reasoner import plan_recipe
+
+    scene = load_scene("paper-potato")
+    scene = replace(scene, objects=(*scene.objects,
+                                    SceneObject("salt_shaker", "SaltShaker", "right_storage", (), (0.36, 0.42)),
+                                    SceneObject("salt", "Salt", "salt_shaker", ("raw",))))
+    plan = plan_recipe("Season the potato with salt.", scene)
+    [season] = plan.main_units
+    assert season.motion.motion == "Season"
+    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
+    assert report.success, report.failure
+    assert report.mismatches == [] and not any(s.startswith("potato:") for s in report.unverified)
+    seen = {o["name"]: o for o in report.observed}
+    assert "seasoned" in seen["potato"]["state"] and seen["salt"]["place"] == "salt_shaker"
+    assert seen["salt_shaker"]["place"] == "right_storage"
