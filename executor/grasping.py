@@ -655,7 +655,7 @@ class Skills:
         tpose = self.perceive(target, unit)
         top = tpose[0][2] + w.bodies[target].spec.height if target in w.bodies else tpose[0][2]
         hold = w.holds[hand]
-        (_, _, sz), sorn = w.pose(shaker)
+        sorn = w.pose(shaker)[1]
         clear = top + 0.08  # the shaker's bottom this far above the target's top
         over = ((tpose[0][0], tpose[0][1], clear), sorn)
         goal = compose(over, invert(hold.in_ee))
@@ -675,15 +675,22 @@ class Skills:
         (sx, sy, _), _ = w.pose(shaker)
         if target in w.bodies:
             x0, x1, y0, y1 = w.bodies[target].spec.footprint()
-            reach = max(x1 - x0, y1 - y0) / 2 + 0.02
+            within = max(x1 - x0, y1 - y0) / 2 + 0.02
         else:
-            reach = 0.05
-        if math.hypot(sx - tpose[0][0], sy - tpose[0][1]) > reach:
+            within = 0.05
+        if math.hypot(sx - tpose[0][0], sy - tpose[0][1]) > within:
             raise EffectFailed(f"{shaker} was not shaken over {target}", unit=unit, obj=target)
         season(w, target)
+        yield from self._put_back(hand, start_pose, unit)
+
+    def _put_back(self, hand: str, start_pose: Pose, unit: str) -> SkillGen:
+        """Set the held object down upright where it stood (``start_pose``, its yaw kept), and go home:
+        the end of a pour or a seasoning, whose source goes back to its place."""
         yaw0 = p.getEulerFromQuaternion(start_pose[1])[2]
-        back = ((start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
-                tuple(p.getQuaternionFromEuler((0, 0, yaw0))))
+        back = (
+            (start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
+            tuple(p.getQuaternionFromEuler((0, 0, yaw0))),
+        )
         yield from self.place_at(hand, [Spot(back)], unit, onto=None)  # type: ignore[arg-type]
         yield from self.go_home(hand, unit)
 
@@ -908,13 +915,7 @@ class Skills:
                 unit=unit,
                 obj=source,
             )
-        yaw0 = p.getEulerFromQuaternion(start_pose[1])[2]
-        back = (
-            (start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
-            tuple(p.getQuaternionFromEuler((0, 0, yaw0))),
-        )
-        yield from self.place_at(hand, [Spot(back)], unit, onto=None)  # type: ignore[arg-type]
-        yield from self.go_home(hand, unit)
+        yield from self._put_back(hand, start_pose, unit)
 
     def _finger_boxes(self, hand: str, source: str) -> list[tuple[np.ndarray, np.ndarray]]:
         """The bounding boxes of the hand's fingers in the held source's frame (they move with it)."""

@@ -9,9 +9,10 @@ from pathlib import Path
 
 from executor import execute
 from executor.cli import main
+from executor.report import ExecutionReport
 from executor.run import Executor
 from kb.model import FunctionalUnit, HandNode, MotionNode, ObjectNode, Plan
-from kb.scene import load_robot, load_scene
+from kb.scene import SceneObject, load_robot, load_scene
 
 from .conftest import FRY
 
@@ -508,21 +509,25 @@ def test_a_fixed_appliance_is_observed_where_it_stands_with_a_pan_on_it() -> Non
         world.close()
 
 
-def test_a_unit_that_puts_two_foods_in_a_bowl_moves_both() -> None:
-    """"Put the potato and the tomato in the bowl" is one Place unit of two objects: the hand puts
-    one in, then the other, and the final state check finds both in the bowl."""
+def _cooked_in_paper_potato(text: str, *extra: SceneObject) -> tuple[Plan, ExecutionReport]:
+    """Plan ``text`` in the paper-potato scene with ``extra`` objects added, run it, and return both."""
     from dataclasses import replace
 
-    from kb.scene import SceneObject
     from reasoner import plan_recipe
 
     scene = load_scene("paper-potato")
-    scene = replace(scene, objects=(*scene.objects,
-                                    SceneObject("tomato", "Tomato", "left_storage", ("whole",), (-0.36, 0.44))))
-    plan = plan_recipe("Put the potato and the tomato in the bowl.", scene)
+    scene = replace(scene, objects=(*scene.objects, *extra))
+    plan = plan_recipe(text, scene)
+    return plan, execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
+
+
+def test_a_unit_that_puts_two_foods_in_a_bowl_moves_both() -> None:
+    """"Put the potato and the tomato in the bowl" is one Place unit of two objects: the hand puts
+    one in, then the other, and the final state check finds both in the bowl."""
+    tomato = SceneObject("tomato", "Tomato", "left_storage", ("whole",), (-0.36, 0.44))
+    plan, report = _cooked_in_paper_potato("Put the potato and the tomato in the bowl.", tomato)
     [place] = plan.main_units
     assert place.motion.motion == "Place" and {"potato", "tomato"} <= set(place.objects)
-    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
     assert report.success, report.failure
     assert report.mismatches == []
 
@@ -530,18 +535,10 @@ def test_a_unit_that_puts_two_foods_in_a_bowl_moves_both() -> None:
 def test_an_egg_cracked_into_the_bowl_lands_in_it_cracked() -> None:
     """Crack (kb/units/main/crack.lp): the left hand takes the egg over the bowl the right hand set out
     and lets it in; the final state check finds it in the bowl and cracked (no longer whole)."""
-    from dataclasses import replace
-
-    from kb.scene import SceneObject
-    from reasoner import plan_recipe
-
-    scene = load_scene("paper-potato")
-    scene = replace(scene, objects=(*scene.objects,
-                                    SceneObject("egg", "Egg", "left_storage", ("whole",), (-0.36, 0.44))))
-    plan = plan_recipe("Crack the egg into the bowl.", scene)
+    egg = SceneObject("egg", "Egg", "left_storage", ("whole",), (-0.36, 0.44))
+    plan, report = _cooked_in_paper_potato("Crack the egg into the bowl.", egg)
     [crack] = plan.main_units
     assert crack.motion.motion == "Crack"
-    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
     assert report.success, report.failure
     assert report.mismatches == [] and not any(s.startswith("egg:") for s in report.unverified)
     planned = next(n for n in plan.final if n.name == "egg")
@@ -554,19 +551,11 @@ def test_seasoning_shakes_the_shaker_over_the_food_and_puts_it_back() -> None:
     """Season (kb/units/main/season.lp): the right hand holds the salt shaker upright over the potato
     the left hand set out, shakes it and puts it back; the potato is seasoned, the salt still in its
     shaker, as the plan says."""
-    from dataclasses import replace
-
-    from kb.scene import SceneObject
-    from reasoner import plan_recipe
-
-    scene = load_scene("paper-potato")
-    scene = replace(scene, objects=(*scene.objects,
-                                    SceneObject("salt_shaker", "SaltShaker", "right_storage", (), (0.36, 0.42)),
-                                    SceneObject("salt", "Salt", "salt_shaker", ("raw",))))
-    plan = plan_recipe("Season the potato with salt.", scene)
+    shaker = SceneObject("salt_shaker", "SaltShaker", "right_storage", (), (0.36, 0.42))
+    plan, report = _cooked_in_paper_potato("Season the potato with salt.", shaker,
+                                           SceneObject("salt", "Salt", "salt_shaker", ("raw",)))
     [season] = plan.main_units
     assert season.motion.motion == "Season"
-    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
     assert report.success, report.failure
     assert report.mismatches == [] and not any(s.startswith("potato:") for s in report.unverified)
     seen = {o["name"]: o for o in report.observed}
