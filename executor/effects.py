@@ -14,7 +14,8 @@ import pybullet as p
 from executor.world import DT, World
 from kb.props import PropSpec
 
-__all__ = ["cut_in_half", "switch_stove", "update_heat", "in_container", "rim_height", "HOT", "FRY_TEMP"]
+__all__ = ["cut_in_half", "crack", "season", "switch_stove", "update_heat", "in_container", "rim_height", "HOT",
+           "FRY_TEMP"]
 
 HOT = 120.0
 """Degrees C above which a pan (or what is in it) counts as ``hot``."""

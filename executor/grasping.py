@@ -649,7 +649,7 @@ class Skills:
         (:func:`executor.effects.season`) if the shaker was over it.  The grains are not simulated."""
         w = self.world
         start_pose = w.pose(shaker)
-        contents = [n for n in list(w.particles) + list(w.bodies) if n != shaker and self._on_or_in(n, shaker)]
+        contents = self._carried_in(shaker)
         if self.held(hand) != shaker:
             yield from self.pick(hand, shaker, unit, lift=0.1)
         tpose = self.perceive(target, unit)
@@ -789,11 +789,7 @@ class Skills:
     ) -> SkillGen:
         """Pour (seed 000, 4.2): tilt the source above the target so its contents fall in; put it back."""
         w = self.world
-        contents = [
-            n
-            for n in list(w.pieces) + list(w.particles) + list(w.bodies)
-            if n != source and self._on_or_in(n, source)
-        ]
+        contents = self._carried_in(source)
         start_pose = w.pose(source)
         if self.held(hand) != source:
             yield from self.pick(hand, source, unit, lift=0.1)
@@ -978,6 +974,13 @@ class Skills:
             src = ((over[0] - e[0], over[1] - e[1], over[2] - e[2]), tuple(orn))
             poses.append(compose(src, invert(hold.in_ee)))  # type: ignore[arg-type]
         return poses
+
+    def _carried_in(self, source: str) -> list[str]:
+        """What lies on or in a source that a hand carries (a cut food's pieces, a liquid's particles,
+        bodies): the motion planner lets them touch it."""
+        w = self.world
+        return [n for n in list(w.pieces) + list(w.particles) + list(w.bodies)
+                if n != source and self._on_or_in(n, source)]
 
     def _on_or_in(self, name: str, container: str) -> bool:
         w = self.world

@@ -293,8 +293,9 @@ class Executor:
                 return _failing(UnsupportedMotion(f"{u.id}: Crack puts no egg into a container", unit=u.id))
             return _in_turn(skills.crack(hand, egg.name, egg.place, u.id) for egg in eggs)
         if m == "Season":
-            seasoned = [n.name for n in outs if "seasoned" in n.state and n.name in in_place
-                        and "seasoned" not in next(i.state for i in ins if i.name == n.name)]
+            before = {n.name: n.state for n in ins}  # what the unit seasons: seasoned after it, not before
+            seasoned = [n.name for n in outs
+                        if "seasoned" in n.state and n.name in before and "seasoned" not in before[n.name]]
             shakers = [n.name for n in ins if n.name in w.bodies and any(c.place == n.name for c in ins)
                        and n.name not in seasoned]
             if not seasoned or not shakers:

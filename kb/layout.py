@@ -94,20 +94,21 @@ def _fill(order: Sequence[tuple[str, Box]], spots: np.ndarray, comfortable: np.n
         boxes = np.repeat(spots, 2, axis=1) + np.asarray(footprint)  # each spot's footprint on the table
         seen = _visible(boxes)
         in_place, in_room = _within(boxes, inside), _within(boxes, room)
+        others = np.array(placed).reshape(-1, 4)
+        clash = {gap: _overlap(boxes, others, gap) for gap in gaps}
         k = None
         for gap in gaps:
-            free = _overlap(boxes, np.array(placed).reshape(-1, 4), gap) == 0.0
+            free = clash[gap] == 0.0
             for allowed in (free & comfortable & in_place & seen, free & comfortable & in_room & seen,
                             free & in_room & seen):
                 if k is None:
                     k = _first(allowed)
         if k is None:  # out of the cameras' sight rather than inside another object
-            k = _first((_overlap(boxes, np.array(placed).reshape(-1, 4), gaps[-1]) == 0.0) & in_room)
+            k = _first((clash[gaps[-1]] == 0.0) & in_room)
             out_of_sight += k is not None
         if k is None:  # nowhere free: where it overlaps least (the world names the pair)
             inside_others += 1
-            clash = _overlap(boxes, np.array(placed).reshape(-1, 4), gaps[-1])
-            k = int(np.argmin(np.where(in_room, clash, np.inf)))
+            k = int(np.argmin(np.where(in_room, clash[gaps[-1]], np.inf)))
         at[name] = (float(spots[k, 0]), float(spots[k, 1]))
         placed.append(boxes[k])
     return at, placed[len(taken):], (inside_others, out_of_sight)
