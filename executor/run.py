@@ -159,17 +159,10 @@ class Executor:
                         fail(a, EffectFailed(f"{type(exc).__name__}: {exc}", unit=uid))
                         break
                     if isinstance(action, Move):
-                        for other in active.values():
-                            if other is a or not isinstance(other.action, Move):
-                                continue
-                            if (
-                                trajectories_conflict(
-                                    world, action.traj, world.time, other.action.traj, other.t0
-                                )
-                                is not None
-                            ):
-                                a.waiting_for = other.unit.id
-                                break
+                        a.waiting_for = _blocking_move(
+                            a, action, active.values(),
+                            lambda mine, theirs, t0: trajectories_conflict(world, mine, world.time, theirs, t0),
+                        )
                     a.action, a.t0 = action, world.time
                     if isinstance(action, Fingers):
                         world.set_fingers(action.hand, action.width, action.force)
@@ -332,6 +325,26 @@ class Executor:
             path, save_all=True, append_images=images[1:], duration=int(self.video_every * 1000), loop=0
         )
         return path
+
+
+def _blocking_move(a: _Active, move: Any, active: Iterable[_Active],
+                   conflict: Callable[[Any, Any, float], float | None]) -> str | None:
+    """The unit whose moving arm the new ``move`` of unit ``a`` must wait for, or None (seed 000,
+    3.3: the two arms' synchronised trajectories must not collide).
+
+    It waits for a move under way that its trajectory comes too near (``conflict(mine, theirs,
+    their start)`` gives the first time, or None).  A move that is itself waiting stands still, and
+    ``move`` was planned around that arm where it stands: waiting for it would keep both arms
+    waiting for each other for ever."""
+    from executor.grasping import Move
+
+    for other in active:
+        theirs = other.action
+        if other is a or other.waiting_for is not None or not isinstance(theirs, Move):
+            continue
+        if conflict(move.traj, theirs.traj, other.t0) is not None:
+            return other.unit.id
+    return None
 
 
 def _in_turn(skills: Iterable[Any]) -> Any:
