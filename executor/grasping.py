@@ -103,6 +103,7 @@ def choose_grasp(
     passed over are appended to ``rejected`` with the reason (``bowl:g0(p5): pre-grasp: arm touches x``).
     """
     rejected = rejected if rejected is not None else []
+    first = len(rejected)
     spec = world.bodies[name].spec
     support = support_of(world, world.bodies[name].id)
     allow = {name} | ({support} if support else set()) | {"table"}
@@ -135,8 +136,9 @@ def choose_grasp(
             continue
         return g, q_pre, q_grasp, pose
     if any_ik:
+        why = "; ".join(r.removeprefix(f"{name}:") for r in rejected[first:])
         raise NoCollisionFreeGrasp(
-            f"every grasp pose of {name} for the {hand} hand is in collision", unit=unit, obj=name
+            f"every grasp pose of {name} for the {hand} hand is in collision ({why})", unit=unit, obj=name
         )
     raise IKUnsolvable(f"no grasp pose of {name} is reachable by the {hand} hand", unit=unit, obj=name)
 

@@ -561,3 +561,54 @@ def test_seasoning_shakes_the_shaker_over_the_food_and_puts_it_back() -> None:
     seen = {o["name"]: o for o in report.observed}
     assert "seasoned" in seen["potato"]["state"] and seen["salt"]["place"] == "salt_shaker"
     assert seen["salt_shaker"]["place"] == "right_storage"
+
+
+def test_a_move_does_not_wait_for_an_arm_that_is_waiting_itself() -> None:
+    """Seed 000, 3.3: a move waits for the other arm's move when their trajectories come too near.
+    A move that is waiting stands still, and the new move was planned around it: waiting for it in
+    turn kept both arms still for ever (400 s of simulated time, in a crowded kitchen)."""
+    from executor.grasping import Fingers, Move
+    from executor.run import _Active, _blocking_move
+
+    def unit(uid: str, hand: str) -> FunctionalUnit:
+        return FunctionalUnit(uid, MotionNode("PickAndPlace"), "sub", hand, 0.0, 4.0, (), ())
+
+    def conflict(mine, theirs, start):  # every pair of trajectories comes too near
+        return 0.0
+
+    left = _Active(unit("u1", "left"), None, ("left",), action=Move(traj="left path"))
+    right = _Active(unit("u2", "right"), None, ("right",))
+    new = Move(traj="right path")
+    assert _blocking_move(right, new, [left, right], conflict) == "u1"  # the left arm is moving
+    assert _blocking_move(right, new, [left, right], lambda *_: None) is None  # apart
+    left.waiting_for = "u2"  # the left arm waits for the right one
+    assert _blocking_move(right, new, [left, right], conflict) is None
+    left.waiting_for, left.action = None, Fingers("left", 0.08)
+    assert _blocking_move(right, new, [left, right], conflict) is None  # fingers move no arm
+
+
+def test_a_grasp_failure_says_why_each_grasp_pose_was_passed_over() -> None:
+    """Seed 000, 3.4: with an obstacle standing over the knife's one grasp pose, the pick fails with
+    NoCollisionFreeGrasp, and its message gives the pose and the reason."""
+    from dataclasses import replace
+
+    import numpy as np
+    import pytest
+
+    from executor.failures import NoCollisionFreeGrasp
+    from executor.grasping import choose_grasp, grasp_world_pose
+    from executor.world import World
+    from kb.props import Part, load_props
+
+    world = World(load_scene("paper-potato"), load_robot("dual-panda"), seed=0)
+    try:
+        grasp = world.bodies["knife"].spec.grasps_by_priority()[0]
+        (x, y, z), _ = grasp_world_pose(world.pose("knife"), grasp)
+        spec = replace(load_props()["_tool"], type="Obstacle", fixed=True, grasps=(), marker=None,
+                       parts=(Part("box", (0.04, 0.04, 0.04), (0.0, 0.0, 0.02)),))
+        world.build_body("obstacle", spec, (x, y, z + 0.05), (0, 0, 0, 1))
+        with pytest.raises(NoCollisionFreeGrasp) as failed:
+            choose_grasp(world, "right", "knife", world.pose("knife"), rng=np.random.default_rng(0))
+        assert re.search(r"knife for the right hand is in collision \(g0\(p1\): \S", str(failed.value))
+    finally:
+        world.close()
