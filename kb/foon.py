@@ -25,7 +25,6 @@ the same records and are written back in the dialect they came in.
 from __future__ import annotations
 
 import functools
-import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -1489,39 +1488,6 @@ _PLACES = {
 }
 
 
-def _laid_out(sides: dict[str, list[tuple[str, str]]], robot_name: str) -> tuple[dict[str, tuple[float, float]],
-                                                                                 dict[str, Any]]:
-    """Where each object of a place starts (:func:`kb.layout.arrange`), by the footprints of its props,
-    and the places grown to hold them: a storage space into the table beside it, within the reach of
-    the arm nearest it; the work space keeps its size.  ``sides``: place -> (name, class) of what
-    stands in it."""
-    from kb.layout import TABLE, arrange
-    from kb.props import prop_for
-    from kb.scene import Place, SceneObject, load_robot
-
-    robot = load_robot(robot_name)
-    (wx, _), (ww, _) = _PLACES["work_space"]
-    at: dict[str, tuple[float, float]] = {}
-    places: dict[str, Any] = {}
-    for side, items in sides.items():
-        center, size = _PLACES[side]
-        place = Place(side, center, size)
-        if not items:
-            places[side] = place
-            continue
-        arm = min(robot.arms, key=lambda a: math.hypot(a.base[0] - center[0], a.base[1] - center[1]))
-        if side == "work_space":
-            room = (center[0] - size[0] / 2, center[0] + size[0] / 2, center[1] - size[1] / 2, center[1] + size[1] / 2)
-        elif center[0] < wx:  # the table left of the work space
-            room = (TABLE[0] + 0.02, wx - ww / 2 - 0.03, TABLE[2] + 0.02, TABLE[3] - 0.02)
-        else:
-            room = (wx + ww / 2 + 0.03, TABLE[1] - 0.02, TABLE[2] + 0.02, TABLE[3] - 0.02)
-        footprints = [(name, prop_for(SceneObject(name, cls, side)).footprint()) for name, cls in items]
-        spots, places[side] = arrange(place, footprints, room=room, base=arm.base[:2], reach=arm.reach)
-        at.update(spots)
-    return at, {name: places.get(name) or Place(name, center, size) for name, (center, size) in _PLACES.items()}
-
-
 def _snake(label: str) -> str:
     return re.sub(r"[^0-9a-z]+", "_", label.lower()).strip("_") or "object"
 
@@ -1540,7 +1506,8 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     ``translation`` is the graph's :func:`translate` under ``mapping`` when the caller has it (the
     one that is planned); the scene serves its instructions.
     """
-    from kb.scene import Scene, SceneObject
+    from kb.layout import lay_out
+    from kb.scene import Place, Scene, SceneObject, load_robot
 
     mapping = _mapping(graph, mapping)
     if translation is None:
@@ -1638,8 +1605,12 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
         else:
             storage.append(label)
     sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter}
-    at, places = _laid_out({side: [(names[label], classes.get(label) or _class_of(mapping, label)) for label in labels]
-                            for side, labels in sides.items()}, "dual-panda")
+    at, places = lay_out(
+        {name: Place(name, center, size) for name, (center, size) in _PLACES.items()},
+        {side: [SceneObject(names[label], classes.get(label) or _class_of(mapping, label), side) for label in labels]
+         for side, labels in sides.items()},
+        load_robot("dual-panda"),
+    )
     for side, labels in sides.items():
         for label in labels:
             obj = firsts[label]

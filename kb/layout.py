@@ -1,25 +1,27 @@
-"""Laying out a generated scene: where in its place each object starts, its body apart from the others.
+"""Laying out a scene: where in its place each object starts, its body apart from the others.
 
 Seed 000, 4.1 and Fig. 15: every object starts in a storage space, within reach of an arm.  A
-generated scene (:func:`kb.foon.scene_for`) knows which place an object starts in, not where.
+generated scene (:func:`kb.foon.scene_for`) knows which place an object starts in, not where
+(:func:`lay_out`).
 :func:`arrange` puts the objects in by their footprints (:mod:`kb.props`), the largest first, each at
-the free spot nearest the place's centre, ``GAP`` apart (``MIN_GAP`` where that leaves no room).
-Objects that do not fit widen the place into the room around it that it may take (the table beside
-the work space), where the arm reaches comfortably (``COMFORT`` short of its reach), else anywhere
-it reaches, where the cameras see them (``VISIBLE``) while there is room; the place returned holds
-them all.  What fits nowhere is put where it overlaps least, and the simulation refuses the scene
+the free spot nearest the place's centre, ``GAP`` apart (``MIN_GAP`` where that leaves no room), with
+room for the open gripper's fingers at each object's first grasp pose.  Objects that do not fit widen
+the place into the room around it that it may take (the table beside the work space), where the arm
+reaches comfortably (``COMFORT`` short of its reach and not nearer its base than ``NEAR``), else
+anywhere it reaches, where the cameras see them (``VISIBLE``) while there is room; the place returned
+holds them all.  What fits nowhere is put where it overlaps least, and the simulation refuses the scene
 with the names of both objects (:meth:`executor.world.World._check_apart`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from kb.scene import Place
+from kb.scene import Place, Robot, SceneObject
 
-__all__ = ["TABLE", "VISIBLE", "GAP", "MIN_GAP", "COMFORT", "Box", "arrange"]
+__all__ = ["TABLE", "VISIBLE", "GAP", "MIN_GAP", "COMFORT", "NEAR", "Box", "arrange", "lay_out"]
 
 Box = tuple[float, float, float, float]
 """(xmin, xmax, ymin, ymax) in metres: a footprint in an object's frame, or a region of the table."""
@@ -44,17 +46,25 @@ COMFORT = 0.1
 """How much nearer than its reach an arm's objects stand while there is room: near the reach, a grasp
 from above leaves the wrist little freedom."""
 
+NEAR = 0.38
+"""How near an arm's base (in the table plane) its objects stand at the nearest while there is room:
+nearer, the wrist folds back over the arm to grasp from above and the lift straight up leaves its
+range (the shipped scenes' objects stand 0.40 m from the base or further)."""
+
 _STEP = 0.01  # the spots tried: a centimetre grid
 
 
 def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base: tuple[float, float],
-            reach: float, taken: Sequence[Box] = ()) -> tuple[dict[str, tuple[float, float]], Place]:
+            reach: float, taken: Sequence[Box] = (), fingers: Mapping[str, Box] | None = None
+            ) -> tuple[dict[str, tuple[float, float]], Place]:
     """Positions (x, y) for ``objects`` (name, footprint at yaw 0) in ``place``, and the place grown to
     hold them.
 
     room: the region the place may grow into (it contains the place); base, reach: the arm that works
     the place and how far from its base (in the table plane) it reaches; taken: footprints
-    already on the table (in table coordinates), kept clear.
+    already on the table (in table coordinates), kept clear; fingers: for an object, the room the
+    open gripper's fingers take at its first grasp (:meth:`kb.props.PropSpec.finger_room`, object
+    frame), kept clear of the other objects' footprints whatever the gap between them.
     """
     (cx, cy), (w, d) = place.center, place.size
     inside = np.array([cx - w / 2, cx + w / 2, cy - d / 2, cy + d / 2])
@@ -66,11 +76,11 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
     # nearest the place's centre first (ties: by x, then y: the same layout on every machine)
     nearest = np.lexsort((spots[:, 1], spots[:, 0], np.round(np.hypot(spots[:, 0] - cx, spots[:, 1] - cy), 6)))
     spots, from_base = spots[nearest], from_base[nearest]
-    comfortable = from_base <= reach - COMFORT
+    comfortable = (NEAR <= from_base) & (from_base <= reach - COMFORT)
     order = sorted(objects, key=lambda o: (-(o[1][1] - o[1][0]) * (o[1][3] - o[1][2]), o[0]))
     # room for the fingers first, then room for the bodies; where that crowds a later object out (into
     # another, or out of sight), the whole place with room for the bodies only, if that crowds fewer
-    fills = [_fill(order, spots, comfortable, inside, np.asarray(room), taken, gaps)
+    fills = [_fill(order, fingers or {}, spots, comfortable, inside, np.asarray(room), taken, gaps)
              for gaps in ((GAP, MIN_GAP), (MIN_GAP,))]
     at, placed, _ = min(fills, key=lambda fill: fill[2])
     boxes = np.array([inside, *placed])
@@ -82,27 +92,35 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
             Place(place.name, center, size, place.type))
 
 
-def _fill(order: Sequence[tuple[str, Box]], spots: np.ndarray, comfortable: np.ndarray, inside: np.ndarray,
-          room: np.ndarray, taken: Sequence[Box], gaps: Sequence[float]
+def _fill(order: Sequence[tuple[str, Box]], fingers: Mapping[str, Box], spots: np.ndarray, comfortable: np.ndarray,
+          inside: np.ndarray, room: np.ndarray, taken: Sequence[Box], gaps: Sequence[float]
           ) -> tuple[dict[str, tuple[float, float]], list[np.ndarray], tuple[int, int]]:
     """Each object at the first free spot, in ``order``: the positions, the footprints placed, and how
-    many objects found no free spot (each is where it overlaps least) and how many no free spot in sight."""
+    many objects found no free spot (each is where it overlaps least) and how many no free spot in sight.
+    A spot is free when the footprint keeps the gap to the footprints placed, and its finger room
+    and theirs (``fingers``) stay out of the other footprints."""
     placed = [np.asarray(b, dtype=float) for b in taken]
+    rooms: list[np.ndarray] = []  # the finger rooms placed (table coordinates)
     at: dict[str, tuple[float, float]] = {}
     inside_others = out_of_sight = 0
     for name, footprint in order:
-        boxes = np.repeat(spots, 2, axis=1) + np.asarray(footprint)  # each spot's footprint on the table
+        spread = np.repeat(spots, 2, axis=1)
+        boxes = spread + np.asarray(footprint)  # each spot's footprint on the table
         seen = _visible(boxes)
         in_place, in_room = _within(boxes, inside), _within(boxes, room)
         others = np.array(placed).reshape(-1, 4)
-        clash = {gap: _overlap(boxes, others, gap) for gap in gaps}
+        room_here = spread + np.asarray(fingers[name]) if name in fingers else None
+        fingers_clash = _overlap(boxes, np.array(rooms).reshape(-1, 4), 0.0)  # into others' finger rooms
+        if room_here is not None:
+            fingers_clash = fingers_clash + _overlap(room_here, others, 0.0)  # its fingers into others
+        clash = {gap: _overlap(boxes, others, gap) + fingers_clash for gap in gaps}
         k = None
-        for gap in gaps:
-            free = clash[gap] == 0.0
-            for allowed in (free & comfortable & in_place & seen, free & comfortable & in_room & seen,
-                            free & in_room & seen):
+        # in its place, else beside it, where the arm reaches comfortably, else where it reaches;
+        # at each of these the wider gap first
+        for where in (comfortable & in_place & seen, comfortable & in_room & seen, in_room & seen):
+            for gap in gaps:
                 if k is None:
-                    k = _first(allowed)
+                    k = _first(where & (clash[gap] == 0.0))
         if k is None:  # out of the cameras' sight rather than inside another object
             k = _first((clash[gaps[-1]] == 0.0) & in_room)
             out_of_sight += k is not None
@@ -111,6 +129,8 @@ def _fill(order: Sequence[tuple[str, Box]], spots: np.ndarray, comfortable: np.n
             k = int(np.argmin(np.where(in_room, clash[gaps[-1]], np.inf)))
         at[name] = (float(spots[k, 0]), float(spots[k, 1]))
         placed.append(boxes[k])
+        if room_here is not None:
+            rooms.append(room_here[k])
     return at, placed[len(taken):], (inside_others, out_of_sight)
 
 
@@ -140,3 +160,39 @@ def _overlap(boxes: np.ndarray, placed: np.ndarray, gap: float) -> np.ndarray:
 def _first(mask: np.ndarray) -> int | None:
     hits = np.flatnonzero(mask)
     return int(hits[0]) if len(hits) else None
+
+
+def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneObject]], robot: Robot
+            ) -> tuple[dict[str, tuple[float, float]], dict[str, Place]]:
+    """Where each object standing in a place starts (:func:`arrange`, by its prop's footprint and
+    finger room), and the places grown to hold them.
+
+    standing: place -> the objects that stand in it.  A place beside the ``work_space`` (a storage
+    space) grows into the table on its side of it, within the reach of the arm nearest it; the work
+    space keeps its size.  Places without objects, and all places when there is no work space to
+    grow beside, keep theirs."""
+    from kb.props import prop_for
+
+    work = places.get("work_space")
+    at: dict[str, tuple[float, float]] = {}
+    grown = dict(places)
+    for name, objects in standing.items():
+        place = places[name]
+        if not objects:
+            continue
+        center, size = place.center, place.size
+        arm = min(robot.arms, key=lambda a: float(np.hypot(a.base[0] - center[0], a.base[1] - center[1])))
+        own = (center[0] - size[0] / 2, center[0] + size[0] / 2, center[1] - size[1] / 2, center[1] + size[1] / 2)
+        if work is None or name == work.name:
+            room = own
+        elif center[0] < work.center[0]:  # the table left of the work space
+            room = (TABLE[0] + 0.02, work.center[0] - work.size[0] / 2 - 0.03, TABLE[2] + 0.02, TABLE[3] - 0.02)
+        else:
+            room = (work.center[0] + work.size[0] / 2 + 0.03, TABLE[1] - 0.02, TABLE[2] + 0.02, TABLE[3] - 0.02)
+        props = {o.name: prop_for(o) for o in objects}
+        fingers = {n: box for n, spec in props.items() if (box := spec.finger_room()) is not None}
+        spots, grown[name] = arrange(place, [(n, spec.footprint()) for n, spec in props.items()], room=room,
+                                     base=arm.base[:2], reach=arm.reach, fingers=fingers)
+        at.update(spots)
+    return at, grown
+

@@ -11,6 +11,7 @@ objects out by their footprints (:mod:`kb.layout`).
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -32,6 +33,15 @@ __all__ = [
     "scene_props",
     "marker_ids",
 ]
+
+FINGERS_OPEN = 0.08
+"""How far apart the gripper's fingers open before a grasp (the Panda hand's full opening)."""
+
+FINGER_THICKNESS = 0.02
+"""How far a finger reaches beyond its pad, along the closing direction (the Panda finger, low part)."""
+
+FINGER_WIDTH = 0.021
+"""A finger's width across the closing direction (the Panda finger)."""
 
 MARKER_BORDER = 0.25
 """White quiet zone around a marker, as a fraction of its edge on every side."""
@@ -130,6 +140,22 @@ class PropSpec:
     def grasps_by_priority(self) -> list[GraspPose]:
         """Grasp poses, highest priority first (seed 000, 3.4)."""
         return sorted(self.grasps, key=lambda g: (-g.priority, g.index))
+
+    def finger_room(self) -> tuple[float, float, float, float] | None:
+        """(xmin, xmax, ymin, ymax) in the object frame that the open gripper's fingers take at the
+        highest-priority grasp pose (seed 000, 3.4: the grasp the executor tries first), None for a
+        prop without grasp poses.  A grasp from above (roll 180) closes the fingers along the
+        object's y turned by the grasp's yaw; the box bounds the two fingers, open to
+        ``FINGERS_OPEN``, each ``FINGER_THICKNESS`` thick and ``FINGER_WIDTH`` wide."""
+        if not self.grasps:
+            return None
+        g = self.grasps_by_priority()[0]
+        yaw = math.radians(g.rpy[2])
+        along, across = FINGERS_OPEN / 2 + FINGER_THICKNESS, FINGER_WIDTH / 2
+        # the rectangle's half extents, turned by the yaw (closing along y at yaw 0)
+        hx = abs(across * math.cos(yaw)) + abs(along * math.sin(yaw))
+        hy = abs(across * math.sin(yaw)) + abs(along * math.cos(yaw))
+        return (g.at[0] - hx, g.at[0] + hx, g.at[1] - hy, g.at[1] + hy)
 
 
 def _floats(value: Any, n: int | None, where: str) -> tuple[float, ...]:

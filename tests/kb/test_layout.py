@@ -71,3 +71,44 @@ def test_a_foon_scene_starts_its_objects_apart_in_places_that_hold_them() -> Non
     for side in ("left_storage", "right_storage"):  # the storage spaces grew beside the work space, not into it
         (cx, _), (w, _) = scene.places[side].center, scene.places[side].size
         assert cx + w / 2 <= work.center[0] - work.size[0] / 2 or cx - w / 2 >= work.center[0] + work.size[0] / 2
+
+
+def _overlaps(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+    return min(a[1], b[1]) > max(a[0], b[0]) and min(a[3], b[3]) > max(a[2], b[2])
+
+
+def test_the_open_fingers_at_an_objects_first_grasp_stay_clear_of_the_others() -> None:
+    """Seed 000, 3.4: a knife has one grasp pose, on its handle, the fingers closing across it. Crowded
+    in among spoons, bodies 2 cm apart, its fingers' room (6 cm to each side of the handle) stays
+    free, and no spoon's fingers close on the knife either."""
+    from kb.scene import SceneObject
+
+    knife = prop_for(SceneObject("knife", "Knife", "right_storage"))
+    spoon = prop_for(SceneObject("spoon", "Spoon", "right_storage"))
+    fingers = knife.finger_room()
+    grasp = knife.grasps_by_priority()[0]
+    assert fingers is not None and fingers[0] < grasp.at[0] < fingers[1]
+    assert fingers[3] - fingers[2] > knife.footprint()[3] - knife.footprint()[2] + 0.05  # wider than the knife
+    place = Place("right_storage", (0.5, 0.4), (0.3, 0.3))
+    objects = [("knife", knife.footprint()), *((f"spoon{k}", spoon.footprint()) for k in range(6))]
+    rooms = {"knife": fingers, **{f"spoon{k}": spoon.finger_room() for k in range(6)}}
+    kwargs = {"room": (0.3, 0.83, 0.03, 0.89), "base": (0.4, -0.1), "reach": 0.85}
+    at, _ = arrange(place, objects, fingers=rooms, **kwargs)
+    boxes = {name: _box(at[name], fp) for name, fp in objects}
+    for name in boxes:
+        room = _box(at[name], rooms[name])
+        assert not any(_overlaps(room, boxes[other]) for other in boxes if other != name), name
+    # without the finger rooms the same crowd leaves some spoon in the way of the knife's fingers
+    at, _ = arrange(place, objects, **kwargs)
+    room = _box(at["knife"], fingers)
+    assert any(_overlaps(room, _box(at[n], fp)) for n, fp in objects if n != "knife")
+
+
+def test_objects_stand_no_nearer_the_arm_than_it_grasps_from_above_while_there_is_room() -> None:
+    from kb.layout import NEAR
+
+    place = Place("right_storage", (0.5, 0.3), (0.3, 0.5))  # reaching down to 5 cm from the table's front
+    cup = (-0.035, 0.035, -0.035, 0.035)
+    objects = [(f"cup{k}", cup) for k in range(10)]
+    at, _ = arrange(place, objects, room=(0.26, 0.83, 0.03, 0.89), base=(0.4, -0.1), reach=0.85)
+    assert all(math.hypot(x - 0.4, y + 0.1) >= NEAR for x, y in at.values())
