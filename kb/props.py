@@ -241,7 +241,7 @@ def load_props() -> dict[str, PropSpec]:
     return {cls: _parse(cls, raw, f"kb/props.yaml: {cls}") for cls, raw in _raw_props().items()}
 
 
-_LIQUID_FOODS = {"Milk", "Cream", "Broth", "Juice", "Wine", "Vinegar"}
+_LIQUID_FOODS = {"Milk", "Cream", "Broth", "Juice", "Wine", "Vinegar", "EggWhite", "EggYolk"}
 """Foods the ontology files under Food that pour like a seasoning (as particles, the Oil entry)."""
 
 
@@ -269,11 +269,13 @@ def _default_class(type_: str, parents: Mapping[str, str] | None = None) -> str:
     the generic container and tool carry an ArUco marker like the classes' own."""
     raw = _raw_props()
     chain = _lineage(type_, parents or {})
-    for cls in chain[1:]:
-        if cls in raw:
+    for k, cls in enumerate(chain):
+        if cls in _LIQUID_FOODS:  # before a solid ancestor's entry: an egg yolk pours, an egg does not
+            return "Oil"
+        if k and cls in raw:
             return cls
     kinds = set(chain)
-    if "Seasoning" in kinds or kinds & _LIQUID_FOODS:
+    if "Seasoning" in kinds:
         return "Oil"
     if "Food" in kinds:
         return "_food"

@@ -24,6 +24,9 @@ def test_a_class_without_props_takes_its_nearest_superclass_or_its_kind() -> Non
     assert _spec("Cream").kind == "liquid"  # a dairy food that pours
     # the classes a FOON import adds, by the parents the plan records for them
     assert _spec("RefinedSugar", {"RefinedSugar": "Sugar"}).kind == "liquid"
+    # a yolk pours, an egg does not
+    assert _spec("Egg").kind == "food"
+    assert _spec("EggWhiteAndYolk", {"EggWhiteAndYolk": "EggYolk"}).kind == "liquid"
     carton = _spec("Carton", {"Carton": "Container"})
     assert carton.kind == "container" and carton.marker is not None
     assert _spec("Carton").kind == "tool"  # without the plan's word, nothing says it is a container
