@@ -612,3 +612,37 @@ def test_a_grasp_failure_says_why_each_grasp_pose_was_passed_over() -> None:
         assert re.search(r"knife for the right hand is in collision \(g0\(p1\): \S", str(failed.value))
     finally:
         world.close()
+
+
+def test_two_arms_fetching_into_the_work_space_at_once_both_get_there() -> None:
+    """Seed 000, 3.3: the board (left hand) and the bowl (right hand) go to the work space at once.
+    From these starting poses each arm's move came too near the other's while that one waited, and
+    both waited for ever (the run stopped at its time limit); now both units finish."""
+    from kb.scene import Place, Scene
+
+    places = {"left_storage": Place("left_storage", (-0.48, 0.3675), (0.44, 0.635)),
+              "work_space": Place("work_space", (0.0, 0.3), (0.45, 0.25)),
+              "stove": Place("stove", (0.0, 0.6), (0.4, 0.2)),
+              "right_storage": Place("right_storage", (0.545, 0.3975), (0.56, 0.695))}
+    objects = (SceneObject("cutting_board", "CuttingBoard", "left_storage", at=(-0.49, 0.13)),
+               SceneObject("bowl", "Bowl", "right_storage", at=(0.495, 0.21)),
+               SceneObject("frying_pan", "FryingPan", "left_storage", at=(-0.41, 0.33)),
+               SceneObject("spatula", "Spatula", "right_storage", ("clean",), at=(0.495, 0.08)))
+    scene = Scene("two-fetches", "dual-panda", places, objects)
+
+    def fetch(uid: str, name: str, cls: str, hand: str, source: str):
+        before, after = ObjectNode(name, cls, source), ObjectNode(name, cls, "work_space")
+        unit = FunctionalUnit(uid, MotionNode("PickAndPlace"), "sub", hand, 0.0, 4.0,
+                              (before, HandNode(hand)), (after, HandNode(hand)))
+        return unit, before, after
+
+    bowl, bowl_before, bowl_after = fetch("u1", "bowl", "Bowl", "right", "right_storage")
+    board, board_before, board_after = fetch("u2", "cutting_board", "CuttingBoard", "left", "left_storage")
+    plan = Plan((bowl, board), ("left", "right"), 4.0, True, 4.0, initial=(bowl_before, board_before),
+                final=(bowl_after, board_after), scene=scene.name)
+    executor = Executor(scene, load_robot("dual-panda"), seed=0)
+    executor.max_sim_time = 60.0
+    report = executor.execute(plan)
+    assert report.success, report.summary()
+    assert [u.status for u in report.units] == ["done", "done"]
+    assert report.sim_time < 30.0
