@@ -232,6 +232,14 @@ class Executor:
         ]
         hand = u.hand
         w = skills.world
+        poured = [n for n in moved if n.name in w.particles and in_place[n.name] in w.bodies]
+        if poured and (m in ("PickAndPlace", "Place") or (m in TRANSFERS and params.get("foon") == "moves")):
+            # a liquid goes from its container to the target as the container is poured (seed 000, 4.2)
+            return _in_turn(skills.pour(hand, in_place[n.name], n.place, u.id) for n in poured)
+        holding = any(isinstance(n, HandNode) and n.hand == hand and n.holding for n in u.inputs)
+        if m in TRANSFERS and params.get("foon") == "moves" and moved and not holding:
+            # the hand takes the food to the target (scoop it, take it, spread it on)
+            return _in_turn(skills.pick_and_place(hand, obj.name, obj.place, u.id) for obj in moved)
         if m == "PickAndPlace" or m == "Place":
             if not moved:
                 raise_later = UnsupportedMotion(
@@ -325,6 +333,12 @@ class Executor:
             path, save_all=True, append_images=images[1:], duration=int(self.video_every * 1000), loop=0
         )
         return path
+
+
+TRANSFERS = frozenset({"Scoop", "Remove", "Take", "Drain", "Fill", "Spread", "Coat"})
+"""FOON's motions that move food with a tool or the hand (``kb/foon_units/main/foon_transfer.lp``): with
+``foon: moves`` the food lands in the target.  A liquid is poured there from its container, a solid
+food carried there by a free hand; with a tool, the food is not simulated on it (UnsupportedMotion)."""
 
 
 def _blocking_move(a: _Active, move: Any, active: Iterable[_Active],

@@ -1499,14 +1499,18 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     The starting objects are the inputs no unit produces, one per label, plus what a starting
     container holds (``contains {...}``) without a node of its own, and any object an instruction
     names that nothing provides (:attr:`FoonTranslation.needed`).  An object that starts in or on
-    another object of the scene stays there (cream in its carton); the others are placed
-    alternately in the left and right storage spaces, apart by their props' footprints (the space
-    grown where they do not fit: :func:`kb.layout.arrange`).  A stove stands on the
+    another object of the scene stays there (cream in its carton); a liquid or a seasoning that FOON
+    puts in nothing starts in a cup of its own (``<name>_cup``, without a FOON label), which pours it.
+    The others, and the cups, stand alternately in the left and right storage spaces, apart by their
+    props' footprints (the space grown where they do not fit: :func:`kb.layout.lay_out`).  A stove stands on the
     stove place (one is added, switched off, when the graph names none); the work space is free.
     ``translation`` is the graph's :func:`translate` under ``mapping`` when the caller has it (the
     one that is planned); the scene serves its instructions.
     """
+    from dataclasses import replace
+
     from kb.layout import lay_out
+    from kb.props import prop_for
     from kb.scene import Place, Scene, SceneObject, load_robot
 
     mapping = _mapping(graph, mapping)
@@ -1592,6 +1596,8 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     storage: list[str] = []
     counter: list[str] = []
     objects: list[SceneObject] = []
+    cups: dict[str, str] = {}  # label -> the cup that holds it
+    parents = {e.name: e.parent for e in mapping.added if e.kind != "state"}
     for label, obj in firsts.items():
         cls = classes.get(label) or _class_of(mapping, label)
         if label in inside:
@@ -1602,21 +1608,28 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
                                        props={"foon_label": label}))
         elif vocabulary.is_a(cls, "Appliance"):  # too heavy to fetch: it stands on the counter
             counter.append(label)
+        elif prop_for(SceneObject(names[label], cls, "left_storage"), parents).kind == "liquid":
+            # milk or sugar that FOON puts in no container: in a cup of its own, that pours it
+            cup = f"{names[label]}_cup"
+            while cup in names.values() or cup in cups.values() or cup in _PLACES:
+                cup += "_"
+            cups[label] = cup
+            objects.append(SceneObject(names[label], cls, cup, states_of(obj), props={"foon_label": label}))
+            storage.append(label)
         else:
             storage.append(label)
     sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter}
-    at, places = lay_out(
-        {name: Place(name, center, size) for name, (center, size) in _PLACES.items()},
-        {side: [SceneObject(names[label], classes.get(label) or _class_of(mapping, label), side) for label in labels]
-         for side, labels in sides.items()},
-        load_robot("dual-panda"),
-    )
-    for side, labels in sides.items():
-        for label in labels:
-            obj = firsts[label]
-            cls = classes.get(label) or _class_of(mapping, label)
-            objects.append(SceneObject(names[label], cls, side, states_of(obj), at[names[label]],
-                                       props={"foon_label": label}))
+    def standing(label: str, side: str) -> SceneObject:
+        """What stands in the place for ``label``: the object, or the cup that holds it."""
+        if label in cups:
+            return SceneObject(cups[label], "Cup", side)
+        return SceneObject(names[label], classes.get(label) or _class_of(mapping, label), side,
+                           states_of(firsts[label]), props={"foon_label": label})
+
+    laid = {side: [standing(label, side) for label in labels] for side, labels in sides.items()}
+    at, places = lay_out({name: Place(name, center, size) for name, (center, size) in _PLACES.items()}, laid,
+                         load_robot("dual-panda"), parents)
+    objects += [replace(o, at=at[o.name]) for items in laid.values() for o in items]
     stem = Path(graph.source).stem if graph.source else "graph"
     return Scene(f"foon-{stem}", "dual-panda", places, tuple(objects), graph.source)
 

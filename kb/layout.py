@@ -162,15 +162,16 @@ def _first(mask: np.ndarray) -> int | None:
     return int(hits[0]) if len(hits) else None
 
 
-def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneObject]], robot: Robot
-            ) -> tuple[dict[str, tuple[float, float]], dict[str, Place]]:
+def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneObject]], robot: Robot,
+            parents: Mapping[str, str] | None = None) -> tuple[dict[str, tuple[float, float]], dict[str, Place]]:
     """Where each object standing in a place starts (:func:`arrange`, by its prop's footprint and
     finger room), and the places grown to hold them.
 
     standing: place -> the objects that stand in it.  A place beside the ``work_space`` (a storage
     space) grows into the table on its side of it, within the reach of the arm nearest it; the work
     space keeps its size.  Places without objects, and all places when there is no work space to
-    grow beside, keep theirs."""
+    grow beside, keep theirs.  ``parents``: the parent class of each class the ontology lacks (a FOON
+    import's), for the props (:func:`kb.props.prop_for`)."""
     from kb.props import prop_for
 
     work = places.get("work_space")
@@ -189,7 +190,7 @@ def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneOb
             room = (TABLE[0] + 0.02, work.center[0] - work.size[0] / 2 - 0.03, TABLE[2] + 0.02, TABLE[3] - 0.02)
         else:
             room = (work.center[0] + work.size[0] / 2 + 0.03, TABLE[1] - 0.02, TABLE[2] + 0.02, TABLE[3] - 0.02)
-        props = {o.name: prop_for(o) for o in objects}
+        props = {o.name: prop_for(o, parents) for o in objects}
         fingers = {n: box for n, spec in props.items() if (box := spec.finger_room()) is not None}
         spots, grown[name] = arrange(place, [(n, spec.footprint()) for n, spec in props.items()], room=room,
                                      base=arm.base[:2], reach=arm.reach, fingers=fingers)

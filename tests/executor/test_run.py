@@ -646,3 +646,24 @@ def test_two_arms_fetching_into_the_work_space_at_once_both_get_there() -> None:
     assert report.success, report.summary()
     assert [u.status for u in report.units] == ["done", "done"]
     assert report.sim_time < 30.0
+
+
+def test_a_foon_transfer_of_a_liquid_pours_its_container_into_the_target() -> None:
+    """FOON's transfers (kb/foon_units/main/foon_transfer.lp) with ``foon: moves``: the oil lands in
+    the pan. A liquid is not carried by hand: its cup is poured (seed 000, 4.2) and put back."""
+    pan_before = ObjectNode("frying_pan", "FryingPan", "left_storage")
+    pan = ObjectNode("frying_pan", "FryingPan", "stove")
+    oil_before, oil = ObjectNode("oil", "Oil", "oil_cup", ("raw",)), ObjectNode("oil", "Oil", "frying_pan", ("raw",))
+    cup = ObjectNode("oil_cup", "Cup", "left_storage")
+    units = (
+        FunctionalUnit("u1", MotionNode("PickAndPlace"), "sub", "left", 0.0, 4.0,
+                       (pan_before, HandNode("left")), (pan, HandNode("left"))),
+        FunctionalUnit("u2", MotionNode("Fill", (("foon", "moves"),)), "main", "left", 4.0, 9.0,
+                       (oil_before, cup, pan, HandNode("left")), (oil, cup, pan, HandNode("left"))),
+    )
+    plan = Plan(units, ("left", "right"), 9.0, True, 9.0, initial=(pan_before, oil_before, cup),
+                final=(pan, oil, cup), scene="paper-fry")
+    report = execute(plan, load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
+    assert report.success, report.summary()
+    observed = {n["name"]: n["place"] for n in report.observed}
+    assert observed["oil"] == "frying_pan" and observed["oil_cup"] == "left_storage"

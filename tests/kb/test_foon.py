@@ -309,18 +309,18 @@ def test_scene_for_places_starting_objects() -> None:
     scene = scene_for(graph)
     vocabulary = map_to_ontology(graph).vocabulary  # the ontology's classes and the import's
     labels = {o.label for o in graph.starting_objects}
-    assert labels <= {o.props["foon_label"] for o in scene.objects}
-    extra = {o.props["foon_label"]: o.type for o in scene.objects} .items() - {(lb, None) for lb in labels}
+    assert labels <= {o.props.get("foon_label") for o in scene.objects}
+    extra = {o.props.get("foon_label"): o.type for o in scene.objects} .items() - {(lb, None) for lb in labels}
     assert ("whisk", "Whisk") in extra and ("stove", "Stove") in extra  # mix's default tool, a stove
     assert {"left_storage", "right_storage", "work_space", "stove"} <= set(scene.places)
     stored = [o for o in scene.objects if o.place in ("left_storage", "right_storage")]
     assert len({o.at for o in stored}) == len(stored)
     sides = [o.place for o in stored]
     assert abs(sides.count("left_storage") - sides.count("right_storage")) <= 1
-    cream = next(o for o in scene.objects if o.props["foon_label"] == "heavy cream")
-    assert cream.place == next(o.name for o in scene.objects if o.props["foon_label"] == "carton")
+    cream = next(o for o in scene.objects if o.props.get("foon_label") == "heavy cream")
+    assert cream.place == next(o.name for o in scene.objects if o.props.get("foon_label") == "carton")
     # refined sugar, a label the ontology lacks, is of its own class, a kind of sugar
-    sugar = next(o for o in scene.objects if o.props["foon_label"] == "refined sugar")
+    sugar = next(o for o in scene.objects if o.props.get("foon_label") == "refined sugar")
     assert sugar.type == "RefinedSugar" and vocabulary.superclasses("RefinedSugar")[0] == "Sugar"
     for obj in scene.objects:
         assert vocabulary.is_a(obj.type, "PhysicalObject"), obj
@@ -340,9 +340,9 @@ def test_scene_for_serves_the_translation_that_is_planned() -> None:
     planned = translate(graph, mapping)
     assert scene_for(graph, mapping, planned).objects == scene_for(graph).objects
     needing = replace(planned, needed=(*planned.needed, FoonObject("strainer")))
-    held = {o.props["foon_label"]: o.type for o in scene_for(graph, mapping, needing).objects}
+    held = {o.props.get("foon_label"): o.type for o in scene_for(graph, mapping, needing).objects}
     assert held["strainer"] == "Sieve" and "strainer" not in {
-        o.props["foon_label"] for o in scene_for(graph).objects}
+        o.props.get("foon_label") for o in scene_for(graph).objects}
 
 
 def test_foon_hand_is_the_robots_own_hand() -> None:
@@ -358,3 +358,18 @@ def test_foon_hand_is_the_robots_own_hand() -> None:
     # closing, a kind of covering, acts on what FOON closes
     assert [m.text for m in close.objects] == ["jar"]
     assert "hand" not in {o.name for o in scene_for(graph).objects}
+
+
+def test_a_liquid_foon_puts_in_no_container_starts_in_a_cup_of_its_own() -> None:
+    """FOON's bread toast names milk and sugar in no container: each starts in a cup that stands in a
+    storage space (a liquid on the bare table could not be poured)."""
+    _need_data()
+    graph = read_foon(DATA / "FOON-111" / "0077-bread_toast.txt")
+    scene = scene_for(graph)
+    for food in ("milk", "sugar"):
+        obj = next(o for o in scene.objects if o.props.get("foon_label") == food)
+        cup = scene.object(obj.place)
+        assert (cup.name, cup.type, cup.at is None) == (f"{obj.name}_cup", "Cup", False)
+        assert cup.place in ("left_storage", "right_storage") and obj.at is None
+    bread = next(o for o in scene.objects if o.props.get("foon_label") == "bread")
+    assert bread.place not in [o.name for o in scene.objects if o.type == "Cup"]  # a solid food is not

@@ -491,7 +491,7 @@ def test_an_object_the_ontology_lacks_is_of_its_own_class_not_any_of_its_parent(
     from reasoner.foon_plan import plan_foon
 
     graph = _graph("0047-seasoned_green_beans.txt")
-    sheet = next(o for o in scene_for(graph).objects if o.props["foon_label"] == "sheet")
+    sheet = next(o for o in scene_for(graph).objects if o.props.get("foon_label") == "sheet")
     assert sheet.type == "Sheet"
     plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=2.5))
     onto = [u for u in plan.main_units if u.source is not None and "sheet" in u.source.text]
