@@ -1053,7 +1053,8 @@ class Skills:
         yield from self.go_home(hand, unit)
 
     def stir(self, hand: str, pan: str, unit: str, *, loops: int = 2) -> SkillGen:
-        """StirFry / Stir (seed 000, 4.2): move the held spatula's blade around inside the pan."""
+        """StirFry / Stir (seed 000, 4.2): move the held spatula's blade around inside the pan, then
+        lift it out and take it home in the hand."""
         w = self.world
         tool = self.held(hand)
         if tool is None:
@@ -1105,3 +1106,8 @@ class Skills:
         q, path, pts = yield from self._until_free(hand, unit, plan_stir)
         yield from self.goto(hand, q, unit)
         yield from self.straight(hand, path, unit, allow=allow, speed=0.2, check=False)
+        # the tool out of the vessel and the arm home, the tool still in the hand: an arm left over
+        # the vessel keeps the other hand from it until its next unit
+        up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.12), 0.02)
+        yield from self.straight(hand, up, unit, allow=allow, check=False)
+        yield from self.go_home(hand, unit)

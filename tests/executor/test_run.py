@@ -667,3 +667,39 @@ def test_a_foon_transfer_of_a_liquid_pours_its_container_into_the_target() -> No
     assert report.success, report.summary()
     observed = {n["name"]: n["place"] for n in report.observed}
     assert observed["oil"] == "frying_pan" and observed["oil_cup"] == "left_storage"
+
+
+def test_after_stirring_the_arm_takes_the_tool_out_and_home() -> None:
+    """Seed 000, 4.2: the right hand stirs in the pan the left hand put in the work space; then it lifts
+    the spatula out and goes home holding it, and the left hand takes the pan back. (An arm left
+    over the vessel kept the other hand from it: FOON's scrambled eggs stopped there.)"""
+    import numpy as np
+
+    from executor.world import HOME
+
+    pan_stored = ObjectNode("frying_pan", "FryingPan", "left_storage")
+    pan_out = ObjectNode("frying_pan", "FryingPan", "work_space")
+    spatula, held = ObjectNode("spatula", "Spatula", "right_storage", ("clean",)), \
+        ObjectNode("spatula", "Spatula", "right_hand", ("clean",))
+    units = (
+        FunctionalUnit("u1", MotionNode("PickAndPlace"), "sub", "left", 0.0, 4.0,
+                       (pan_stored, HandNode("left")), (pan_out, HandNode("left"))),
+        FunctionalUnit("u2", MotionNode("Grasp"), "sub", "right", 0.0, 2.0,
+                       (spatula, HandNode("right")), (held, HandNode("right", "spatula"))),
+        FunctionalUnit("u3", MotionNode("Stir"), "main", "right", 4.0, 10.0,
+                       (pan_out, HandNode("right", "spatula")), (pan_out, HandNode("right", "spatula"))),
+        FunctionalUnit("u4", MotionNode("PickAndPlace"), "sub", "left", 10.0, 14.0,
+                       (pan_out, HandNode("left")), (pan_stored, HandNode("left"))),
+    )
+    plan = Plan(units, ("left", "right"), 14.0, True, 14.0, initial=(pan_stored, spatula),
+                final=(pan_stored, held), scene="paper-fry")
+    arm: list[tuple[float, tuple[float, ...]]] = []
+    executor = Executor(load_scene("paper-fry"), load_robot("dual-panda"), seed=0,
+                        on_step=lambda world: arm.append((world.time, world.arm_q("right"))))
+    report = executor.execute(plan)
+    assert report.success, report.summary()
+    stirred = next(u for u in report.units if u.id == "u3")
+    at_end = min(arm, key=lambda s: abs(s[0] - stirred.actual_end))[1]
+    assert float(np.max(np.abs(np.subtract(at_end, HOME)))) < 0.1
+    observed = {n["name"]: n["place"] for n in report.observed}
+    assert observed["frying_pan"] == "left_storage" and observed["spatula"] == "right_hand"
