@@ -599,10 +599,15 @@ class FoonMapping:
         subclass of its parent (:meth:`ontology.vocabulary.Vocabulary.with_subclasses`)."""
         return self.extend(_terms().vocabulary)
 
+    @property
+    def parents(self) -> dict[str, str]:
+        """The parent class of each class this import added (what :func:`kb.props.prop_for` reads)."""
+        return {e.name: e.parent for e in self.added if e.kind != "state"}
+
     def extend(self, vocabulary: Any) -> Any:
         """``vocabulary`` (the ontology's, or one with a domain expert's classes) with the classes
         this import added."""
-        return vocabulary.with_subclasses({e.name: e.parent for e in self.added if e.kind != "state"})
+        return vocabulary.with_subclasses(self.parents)
 
     def plan_terms(self, types: Iterable[str], states: Iterable[str]) -> tuple[tuple[str, str, str], ...]:
         """The added classes among a plan's object ``types`` and the added states among its
@@ -1597,7 +1602,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     counter: list[str] = []
     objects: list[SceneObject] = []
     cups: dict[str, str] = {}  # label -> the cup that holds it
-    parents = {e.name: e.parent for e in mapping.added if e.kind != "state"}
+    parents = mapping.parents
     for label, obj in firsts.items():
         cls = classes.get(label) or _class_of(mapping, label)
         if label in inside:

@@ -78,8 +78,9 @@ def arrange(place: Place, objects: Sequence[tuple[str, Box]], *, room: Box, base
     spots, from_base = spots[nearest], from_base[nearest]
     comfortable = (NEAR <= from_base) & (from_base <= reach - COMFORT)
     order = sorted(objects, key=lambda o: (-(o[1][1] - o[1][0]) * (o[1][3] - o[1][2]), o[0]))
-    # room for the fingers first, then room for the bodies; where that crowds a later object out (into
-    # another, or out of sight), the whole place with room for the bodies only, if that crowds fewer
+    # room for every grasp's fingers first (GAP), then for the bodies and the first grasp's fingers
+    # (MIN_GAP); where that crowds a later object out (into another, or out of sight), the whole place
+    # at MIN_GAP, if that crowds fewer
     fills = [_fill(order, fingers or {}, spots, comfortable, inside, np.asarray(room), taken, gaps)
              for gaps in ((GAP, MIN_GAP), (MIN_GAP,))]
     at, placed, _ = min(fills, key=lambda fill: fill[2])

@@ -52,10 +52,13 @@ def test_cooking_in_the_crowded_default_kitchen_stops_before_any_unit_runs() -> 
 def test_a_generated_foon_scene_starts_in_the_simulation_with_every_object_apart() -> None:
     from pathlib import Path
 
-    from kb.foon import read_foon, scene_for
+    from kb.foon import map_to_ontology, read_foon, scene_for
 
     foon = Path(__file__).resolve().parents[2] / "../shared/data/foon/FOON-111/0002-bacon_macaroni_and_cheese.txt"
-    scene = scene_for(read_foon(foon, strict=False))  # 21 objects in the storage spaces
-    with World(scene, load_robot(scene.robot)) as world:  # no SceneError: they start apart
+    graph = read_foon(foon, strict=False)
+    mapping = map_to_ontology(graph)
+    scene = scene_for(graph, mapping)  # 21 objects in the storage spaces
+    # the classes the import adds are built as their parents are, as a run of the plan builds them
+    with World(scene, load_robot(scene.robot), parents=mapping.parents) as world:  # no SceneError
         stored = {o.name for o in scene.objects if o.place.endswith("storage")}
         assert len(stored) == 21 and stored <= set(world.bodies) | set(world.particles)

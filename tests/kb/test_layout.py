@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from kb.foon import read_foon, scene_for
+from kb.foon import map_to_ontology, read_foon, scene_for
 from kb.layout import MIN_GAP, VISIBLE, arrange
 from kb.props import prop_for
 from kb.scene import Place, load_robot
@@ -57,11 +57,14 @@ def test_objects_fill_their_place_from_its_centre_apart_and_the_place_grows_to_h
 
 
 def test_a_foon_scene_starts_its_objects_apart_in_places_that_hold_them() -> None:
-    scene = scene_for(read_foon(FOON / "0002-bacon_macaroni_and_cheese.txt", strict=False))
+    graph = read_foon(FOON / "0002-bacon_macaroni_and_cheese.txt", strict=False)
+    mapping = map_to_ontology(graph)
+    scene = scene_for(graph, mapping)
     robot = load_robot(scene.robot)
     standing = [o for o in scene.objects if o.place in ("left_storage", "right_storage")]
     assert len(standing) >= 12
-    boxes = {o.name: _box(o.at, prop_for(o).footprint()) for o in standing}
+    # the props of the classes the import adds are their parents' (as the simulation builds them)
+    boxes = {o.name: _box(o.at, prop_for(o, mapping.parents).footprint()) for o in standing}
     assert all(_apart(boxes[a], boxes[b]) for a in boxes for b in boxes if a < b)
     for o in standing:
         assert _holds(scene.places[o.place], boxes[o.name])
