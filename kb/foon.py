@@ -1508,7 +1508,8 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     puts in nothing starts in a cup of its own (``<name>_cup``, without a FOON label), which pours it.
     The others, and the cups, stand alternately in the left and right storage spaces, apart by their
     props' footprints (the space grown where they do not fit: :func:`kb.layout.lay_out`).  A stove stands on the
-    stove place (one is added, switched off, when the graph names none); the work space is free.
+    stove place (one is added, switched off, when the graph names none), and any other cooker (an oven,
+    a grill) on it, side by side; the work space is free.
     ``translation`` is the graph's :func:`translate` under ``mapping`` when the caller has it (the
     one that is planned); the scene serves its instructions.
     """
@@ -1602,6 +1603,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     counter: list[str] = []
     objects: list[SceneObject] = []
     cups: dict[str, str] = {}  # label -> the cup that holds it
+    cookers: list[str] = []
     parents = mapping.parents
     for label, obj in firsts.items():
         cls = classes.get(label) or _class_of(mapping, label)
@@ -1609,8 +1611,11 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
             objects.append(SceneObject(names[label], cls, names[inside[label]], states_of(obj),
                                        props={"foon_label": label}))
         elif any(vocabulary.is_a(cls, c) for c in _COOKERS):
-            objects.append(SceneObject(names[label], cls, "stove", states_of(obj), _PLACES["stove"][0],
-                                       props={"foon_label": label}))
+            if prop_for(SceneObject(names[label], cls, "stove"), parents).fixed:  # the stove itself
+                objects.append(SceneObject(names[label], cls, "stove", states_of(obj), _PLACES["stove"][0],
+                                           props={"foon_label": label}))
+            else:  # an oven, a grill, a toaster: on the stove's top, side by side
+                cookers.append(label)
         elif vocabulary.is_a(cls, "Appliance"):  # too heavy to fetch: it stands on the counter
             counter.append(label)
         elif prop_for(SceneObject(names[label], cls, "left_storage"), parents).kind == "liquid":
@@ -1623,7 +1628,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
             storage.append(label)
         else:
             storage.append(label)
-    sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter}
+    sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter, "stove": cookers}
     def standing(label: str, side: str) -> SceneObject:
         """What stands in the place for ``label``: the object, or the cup that holds it."""
         if label in cups:

@@ -170,9 +170,9 @@ def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneOb
 
     standing: place -> the objects that stand in it.  A place beside the ``work_space`` (a storage
     space) grows into the table on its side of it, within the reach of the arm nearest it; the work
-    space keeps its size.  Places without objects, and all places when there is no work space to
-    grow beside, keep theirs.  ``parents``: the parent class of each class the ontology lacks (a FOON
-    import's), for the props (:func:`kb.props.prop_for`)."""
+    space, a place in line with it (the stove behind it), places without objects, and all places
+    when there is no work space to grow beside keep their size.  ``parents``: the parent class of
+    each class the ontology lacks (a FOON import's), for the props (:func:`kb.props.prop_for`)."""
     from kb.props import prop_for
 
     work = places.get("work_space")
@@ -185,7 +185,7 @@ def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneOb
         center, size = place.center, place.size
         arm = min(robot.arms, key=lambda a: float(np.hypot(a.base[0] - center[0], a.base[1] - center[1])))
         own = (center[0] - size[0] / 2, center[0] + size[0] / 2, center[1] - size[1] / 2, center[1] + size[1] / 2)
-        if work is None or name == work.name:
+        if work is None or abs(center[0] - work.center[0]) < work.size[0] / 2:  # the work space, the stove
             room = own
         elif center[0] < work.center[0]:  # the table left of the work space
             room = (TABLE[0] + 0.02, work.center[0] - work.size[0] / 2 - 0.03, TABLE[2] + 0.02, TABLE[3] - 0.02)

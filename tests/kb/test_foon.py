@@ -373,3 +373,24 @@ def test_a_liquid_foon_puts_in_no_container_starts_in_a_cup_of_its_own() -> None
         assert cup.place in ("left_storage", "right_storage") and obj.at is None
     bread = next(o for o in scene.objects if o.props.get("foon_label") == "bread")
     assert bread.place not in [o.name for o in scene.objects if o.type == "Cup"]  # a solid food is not
+
+
+def test_cookers_beside_the_stove_stand_on_it_side_by_side() -> None:
+    """FOON's grilled ribs names an oven and a grill: with the stove (added) they stand on the stove
+    place, the stove at its centre and the two on its top apart (they were both at the centre)."""
+    _need_data()
+    from kb.props import prop_for
+
+    graph = read_foon(DATA / "FOON-111" / "0003-grilled_barbecued_ribs.txt")
+    mapping = map_to_ontology(graph)
+    scene = scene_for(graph, mapping)
+    on_stove = {o.type: o for o in scene.objects if o.place == "stove"}
+    assert set(on_stove) == {"Stove", "Oven", "BarbecueGrill"}
+    assert on_stove["Stove"].at == scene.places["stove"].center
+    boxes = []
+    for cls in ("Oven", "BarbecueGrill"):
+        o = on_stove[cls]
+        x0, x1, y0, y1 = prop_for(o, mapping.parents).footprint()
+        boxes.append((o.at[0] + x0, o.at[0] + x1, o.at[1] + y0, o.at[1] + y1))
+    (a, b) = boxes
+    assert min(a[1], b[1]) <= max(a[0], b[0]) or min(a[3], b[3]) <= max(a[2], b[2])  # apart
