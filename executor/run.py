@@ -232,12 +232,13 @@ class Executor:
         ]
         hand = u.hand
         w = skills.world
+        transfer = m in TRANSFERS and params.get("foon") == "moves"
         poured = [n for n in moved if n.name in w.particles and in_place[n.name] in w.bodies]
-        if poured and (m in ("PickAndPlace", "Place") or (m in TRANSFERS and params.get("foon") == "moves")):
+        if poured and (m in ("PickAndPlace", "Place") or transfer):
             # a liquid goes from its container to the target as the container is poured (seed 000, 4.2)
             return _in_turn(skills.pour(hand, in_place[n.name], n.place, u.id) for n in poured)
         holding = any(isinstance(n, HandNode) and n.hand == hand and n.holding for n in u.inputs)
-        if m in TRANSFERS and params.get("foon") == "moves" and moved and not holding:
+        if transfer and moved and not holding:
             # the hand takes the food to the target (scoop it, take it, spread it on)
             return _in_turn(skills.pick_and_place(hand, obj.name, obj.place, u.id) for obj in moved)
         if m == "PickAndPlace" or m == "Place":

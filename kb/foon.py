@@ -1507,9 +1507,9 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     another object of the scene stays there (cream in its carton); a liquid or a seasoning that FOON
     puts in nothing starts in a cup of its own (``<name>_cup``, without a FOON label), which pours it.
     The others, and the cups, stand alternately in the left and right storage spaces, apart by their
-    props' footprints (the space grown where they do not fit: :func:`kb.layout.lay_out`).  A stove stands on the
-    stove place (one is added, switched off, when the graph names none), and any other cooker (an oven,
-    a grill) on it, side by side; the work space is free.
+    props' footprints (the space grown where they do not fit: :func:`kb.layout.lay_out`).  A stove
+    stands on the stove place (one is added, switched off, when the graph names none), and any other
+    cooker (an oven, a grill) on it, side by side; the work space is free.
     ``translation`` is the graph's :func:`translate` under ``mapping`` when the caller has it (the
     one that is planned); the scene serves its instructions.
     """
@@ -1620,15 +1620,16 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
             counter.append(label)
         elif prop_for(SceneObject(names[label], cls, "left_storage"), parents).kind == "liquid":
             # milk or sugar that FOON puts in no container: in a cup of its own, that pours it
-            cup = f"{names[label]}_cup"
+            cup, k = f"{names[label]}_cup", 2
             while cup in names.values() or cup in cups.values() or cup in _PLACES:
-                cup += "_"
+                cup, k = f"{names[label]}_cup_{k}", k + 1
             cups[label] = cup
             objects.append(SceneObject(names[label], cls, cup, states_of(obj), props={"foon_label": label}))
             storage.append(label)
         else:
             storage.append(label)
     sides = {"left_storage": storage[0::2], "right_storage": storage[1::2], "work_space": counter, "stove": cookers}
+
     def standing(label: str, side: str) -> SceneObject:
         """What stands in the place for ``label``: the object, or the cup that holds it."""
         if label in cups:

@@ -144,8 +144,8 @@ class PropSpec:
     def finger_room(self) -> tuple[float, float, float, float] | None:
         """(xmin, xmax, ymin, ymax) in the object frame that the open gripper's fingers take at the
         highest-priority grasp pose (seed 000, 3.4: the grasp the executor tries first), None for a
-        prop without grasp poses.  A grasp from above (roll 180) closes the fingers along the
-        object's y turned by the grasp's yaw; the box bounds the two fingers, open to
+        prop without grasp poses.  A grasp from above (roll 180) or from the side (pitch 90) closes
+        the fingers along the object's y turned by the grasp's yaw; the box bounds the two fingers, open to
         ``FINGERS_OPEN``, each ``FINGER_THICKNESS`` thick and ``FINGER_WIDTH`` wide."""
         if not self.grasps:
             return None
