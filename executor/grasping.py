@@ -631,7 +631,12 @@ class Skills:
         """PickAndPlace (seed 000, 4.2): pick an object and put it on a place or into/onto an object."""
         if self.held(hand) != name:
             yield from self.pick(hand, name, unit)
-        spot, onto = self.spot_on(name, target, unit)
+        try:
+            spot, onto = self.spot_on(name, target, unit)
+        except ObjectNotPerceived:
+            # the arm and what it carries can hide the target from the cameras: home, and look again
+            yield from self.go_home(hand, unit)
+            spot, onto = self.spot_on(name, target, unit)
         yield from self.place_at(hand, spot, unit, onto=onto)
         self.world.reserved.pop(name, None)
         yield from self.go_home(hand, unit)

@@ -707,16 +707,16 @@ def test_after_stirring_the_arm_takes_the_tool_out_and_home() -> None:
 
 def test_a_foon_transfer_of_a_solid_food_by_a_free_hand_is_a_pick_and_place() -> None:
     """FOON's ``take`` with ``foon: moves`` and nothing in the hand: the hand carries the potato onto
-    the cutting board (in the work space, as the potato recipe puts it)."""
+    the cutting board beside it. Held up over the board, the arm and the potato hide its marker from
+    the cameras; the arm goes home with the potato and looks again."""
     before = ObjectNode("potato", "Potato", "left_storage", ("whole",))
     after = ObjectNode("potato", "Potato", "cutting_board", ("whole",))
-    stored, board = (ObjectNode("cutting_board", "CuttingBoard", place) for place in ("left_storage", "work_space"))
-    fetch = FunctionalUnit("u1", MotionNode("PickAndPlace"), "sub", "left", 0.0, 4.0,
-                           (stored, HandNode("left")), (board, HandNode("left")))
-    take = FunctionalUnit("u2", MotionNode("Take", (("foon", "moves"),)), "main", "left", 4.0, 9.0,
+    board = ObjectNode("cutting_board", "CuttingBoard", "left_storage")
+    take = FunctionalUnit("u1", MotionNode("Take", (("foon", "moves"),)), "main", "left", 0.0, 5.0,
                           (before, board, HandNode("left")), (after, board, HandNode("left")))
-    plan = Plan((fetch, take), ("left", "right"), 9.0, True, 9.0, initial=(before, stored),
-                final=(after, board), scene="paper-potato")
+    plan = Plan((take,), ("left", "right"), 5.0, True, 5.0, initial=(before, board), final=(after, board),
+                scene="paper-potato")
     report = execute(plan, load_scene("paper-potato"), load_robot("dual-panda"), seed=0)
     assert report.success, report.summary()
     assert {n["name"]: n["place"] for n in report.observed}["potato"] == "cutting_board"
+    assert report.perception["u1:cutting_board"]["marker"] == 1  # seen, the second time
