@@ -85,12 +85,16 @@ def test_readme_api_example_runs(capsys) -> None:
     assert "bowl:g" in out
 
 
+def _moved(uid: str, hand: str, before: ObjectNode, after: ObjectNode, start: float = 0.0,
+           end: float = 4.0) -> FunctionalUnit:
+    """A PickAndPlace unit of ``hand`` taking an object from ``before`` to ``after``."""
+    return FunctionalUnit(uid, MotionNode("PickAndPlace"), "sub", hand, start, end,
+                          (before, HandNode(hand)), (after, HandNode(hand)))
+
+
 def _bowl_plan(extra: bool = False) -> Plan:
     a, b = ObjectNode("bowl", "Bowl", "right_storage"), ObjectNode("bowl", "Bowl", "work_space")
-    unit = FunctionalUnit(
-        "u1", MotionNode("PickAndPlace"), "sub", "right", 0.0, 10.0, (a, HandNode("right")), (b, HandNode("right"))
-    )
-    units = (unit,)
+    units = (_moved("u1", "right", a, b, 0.0, 10.0),)
     if extra:
         units += (FunctionalUnit("u2", MotionNode("Season"), "main", "right", 10.0, 12.0, (b,), (b,)),)
     return Plan(units, ("left", "right"), 12.0, True, 12.0, initial=(a,), final=(b,), scene="paper-potato")
@@ -632,9 +636,7 @@ def test_two_arms_fetching_into_the_work_space_at_once_both_get_there() -> None:
 
     def fetch(uid: str, name: str, cls: str, hand: str, source: str):
         before, after = ObjectNode(name, cls, source), ObjectNode(name, cls, "work_space")
-        unit = FunctionalUnit(uid, MotionNode("PickAndPlace"), "sub", hand, 0.0, 4.0,
-                              (before, HandNode(hand)), (after, HandNode(hand)))
-        return unit, before, after
+        return _moved(uid, hand, before, after), before, after
 
     bowl, bowl_before, bowl_after = fetch("u1", "bowl", "Bowl", "right", "right_storage")
     board, board_before, board_after = fetch("u2", "cutting_board", "CuttingBoard", "left", "left_storage")
@@ -656,8 +658,7 @@ def test_a_foon_transfer_of_a_liquid_pours_its_container_into_the_target() -> No
     oil_before, oil = ObjectNode("oil", "Oil", "oil_cup", ("raw",)), ObjectNode("oil", "Oil", "frying_pan", ("raw",))
     cup = ObjectNode("oil_cup", "Cup", "left_storage")
     units = (
-        FunctionalUnit("u1", MotionNode("PickAndPlace"), "sub", "left", 0.0, 4.0,
-                       (pan_before, HandNode("left")), (pan, HandNode("left"))),
+        _moved("u1", "left", pan_before, pan),
         FunctionalUnit("u2", MotionNode("Fill", (("foon", "moves"),)), "main", "left", 4.0, 9.0,
                        (oil_before, cup, pan, HandNode("left")), (oil, cup, pan, HandNode("left"))),
     )
@@ -682,14 +683,12 @@ def test_after_stirring_the_arm_takes_the_tool_out_and_home() -> None:
     spatula, held = ObjectNode("spatula", "Spatula", "right_storage", ("clean",)), \
         ObjectNode("spatula", "Spatula", "right_hand", ("clean",))
     units = (
-        FunctionalUnit("u1", MotionNode("PickAndPlace"), "sub", "left", 0.0, 4.0,
-                       (pan_stored, HandNode("left")), (pan_out, HandNode("left"))),
+        _moved("u1", "left", pan_stored, pan_out),
         FunctionalUnit("u2", MotionNode("Grasp"), "sub", "right", 0.0, 2.0,
                        (spatula, HandNode("right")), (held, HandNode("right", "spatula"))),
         FunctionalUnit("u3", MotionNode("Stir"), "main", "right", 4.0, 10.0,
                        (pan_out, HandNode("right", "spatula")), (pan_out, HandNode("right", "spatula"))),
-        FunctionalUnit("u4", MotionNode("PickAndPlace"), "sub", "left", 10.0, 14.0,
-                       (pan_out, HandNode("left")), (pan_stored, HandNode("left"))),
+        _moved("u4", "left", pan_out, pan_stored, 10.0, 14.0),
     )
     plan = Plan(units, ("left", "right"), 14.0, True, 14.0, initial=(pan_stored, spatula),
                 final=(pan_stored, held), scene="paper-fry")
