@@ -25,6 +25,7 @@ from executor.failures import (
     EffectFailed,
     GraspFailed,
     IKUnsolvable,
+    MotionPlanningFailed,
     NoCollisionFreeGrasp,
     ObjectDropped,
     ObjectNotPerceived,
@@ -49,6 +50,8 @@ from kb.props import GraspPose
 
 #: ``marker`` of a perception record whose pose came from the scene (a fixed appliance, marker occluded)
 FROM_SCENE = -2
+#: degrees a container carried with something in it may tilt on the way (:meth:`Skills.goto`)
+UPRIGHT = 30.0
 
 __all__ = ["FROM_SCENE", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
 
@@ -121,15 +124,13 @@ def choose_grasp(
             rejected.append(f"{name}:{g.label}: pre-grasp: {why}")
             continue
         any_ik = True
-        q_grasp = solve_ik(world, hand, pose, q_pre, checker=touch, restarts=2, rng=rng)
-        if q_grasp is None or float(np.max(np.abs(np.subtract(q_grasp, q_pre)))) > 0.8:
-            # IK from the pre-grasp may land on another branch: the straight descent the pick makes
-            # (IK step by step from the pre-grasp) is what counts
-            try:
-                q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
-            except IKUnsolvable:
-                rejected.append(f"{name}:{g.label}: grasp: no collision-free IK near the pre-grasp")
-                continue
+        # the straight descent the pick makes (IK step by step from the pre-grasp) decides: IK of the
+        # grasp pose alone may land on another branch of the arm, or on one the descent cannot follow
+        try:
+            q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
+        except IKUnsolvable:
+            rejected.append(f"{name}:{g.label}: grasp: no collision-free straight descent from the pre-grasp")
+            continue
         hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow)
         if hit:
             rejected.append(f"{name}:{g.label}: approach: {hit}")
@@ -226,6 +227,8 @@ class Skills:
         self.rng = np.random.default_rng(self.seed)
         self.queries = 0
         self.known: dict[str, tuple[float, float, float]] = {}
+        # object -> where it stood when it was last picked up, as perceived
+        self.picked: dict[str, Pose] = {}
 
     # --- primitives ---------------------------------------------------------------------------------
 
@@ -277,13 +280,28 @@ class Skills:
     def goto(
         self, hand: str, q_goal: tuple[float, ...], unit: str, *, allow: set[str] | None = None
     ) -> SkillGen:
-        """RRT-Connect to a configuration with whatever the hand holds (seed 000, 3.4)."""
+        """RRT-Connect to a configuration with whatever the hand holds (seed 000, 3.4).
+
+        A held container with something in it (a liquid's particles, cut pieces) is kept within
+        UPRIGHT degrees of upright all the way, when the start and the goal have it so and such a
+        path is found; a joint-space path is otherwise free to tip it over and spill it on the way."""
         held = self.held(hand)
+        upright = UPRIGHT if held is not None and self._carried_in(held) else None
 
         def plan() -> Trajectory:
+            if upright is not None:
+                try:
+                    return _plan(upright)
+                except MotionPlanningFailed:
+                    pass
+            return _plan(None)
+
+        def _plan(tilt: float | None) -> Trajectory:
             self.queries += 1
-            checker = CollisionChecker(self.world, hand, held=held, allow=allow or ())
+            checker = CollisionChecker(self.world, hand, held=held, allow=allow or (), upright=tilt)
             start = self.world.arm_q(hand)
+            if tilt is not None and not (checker.valid(start) and checker.valid(q_goal)):
+                raise MotionPlanningFailed("the start or the goal is not upright", unit=unit)
             prefix = self._back_off(hand, held, checker, start, unit) if not checker.valid(start) else []
             path = plan_path(
                 checker,
@@ -366,7 +384,33 @@ class Skills:
         yield Move(self._timed(unit, plan))
 
     def go_home(self, hand: str, unit: str) -> SkillGen:
-        yield from self.goto(hand, HOME, unit)
+        """To HOME; holding a container with something in it, to where HOME holds the hand, the
+        container kept upright (at HOME the fingers point down: a cup held from the side would
+        lie on its side there and spill)."""
+        yield from self.goto(hand, self._home_holding(hand), unit)
+
+    def _home_holding(self, hand: str) -> tuple[float, ...]:
+        held = self.held(hand)
+        if held is None or not self._carried_in(held):
+            return HOME
+        w = self.world
+        checker = CollisionChecker(w, hand, held=held, upright=UPRIGHT)
+        if checker.valid(HOME):
+            return HOME
+        checker.set_q(hand, HOME)
+        at_home = (checker.ee()[0], w.ee_pose(hand)[1])  # the hand's orientation now: the container upright
+        q = solve_ik(w, hand, at_home, HOME, checker=checker, rng=self.rng)
+        return q if q is not None else HOME
+
+    def look_again_from_home(self, hand: str, unit: str, look: Callable[[], Any]) -> Generator[Any, Any, Any]:
+        """``look()`` (a perception), and if no camera sees the object, again with the arm home:
+        the arm and what it carries can hide an object from the cameras (seed 000, 3.4: poses from
+        the markers, so a hidden marker is no pose)."""
+        try:
+            return look()
+        except ObjectNotPerceived:
+            yield from self.go_home(hand, unit)
+            return look()
 
     def check_held(self, hand: str, name: str, unit: str) -> None:
         """Detect a dropped object: the fingers must still touch it and it must be near the hand."""
@@ -425,6 +469,7 @@ class Skills:
             ),
         )
         self.grasps.setdefault(unit, {})[hand] = f"{name}:{grasp.label}"
+        self.picked[name] = pose
         self.rejected.setdefault(unit, []).extend(rejected)
         yield Fingers(hand, 0.08, 0.3)
         yield from self.goto(hand, q_pre, unit)
@@ -631,12 +676,7 @@ class Skills:
         """PickAndPlace (seed 000, 4.2): pick an object and put it on a place or into/onto an object."""
         if self.held(hand) != name:
             yield from self.pick(hand, name, unit)
-        try:
-            spot, onto = self.spot_on(name, target, unit)
-        except ObjectNotPerceived:
-            # the arm and what it carries can hide the target from the cameras: home, and look again
-            yield from self.go_home(hand, unit)
-            spot, onto = self.spot_on(name, target, unit)
+        spot, onto = yield from self.look_again_from_home(hand, unit, lambda: self.spot_on(name, target, unit))
         yield from self.place_at(hand, spot, unit, onto=onto)
         self.world.reserved.pop(name, None)
         yield from self.go_home(hand, unit)
@@ -655,11 +695,10 @@ class Skills:
         dish), shake it up and down, and put it back where it stood; the target is then seasoned
         (:func:`executor.effects.season`) if the shaker was over it.  The grains are not simulated."""
         w = self.world
-        start_pose = w.pose(shaker)
         contents = self._carried_in(shaker)
         if self.held(hand) != shaker:
             yield from self.pick(hand, shaker, unit, lift=0.1)
-        tpose = self.perceive(target, unit)
+        tpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(target, unit))
         top = tpose[0][2] + w.bodies[target].spec.height if target in w.bodies else tpose[0][2]
         hold = w.holds[hand]
         sorn = w.pose(shaker)[1]
@@ -688,17 +727,19 @@ class Skills:
         if math.hypot(sx - tpose[0][0], sy - tpose[0][1]) > within:
             raise EffectFailed(f"{shaker} was not shaken over {target}", unit=unit, obj=target)
         season(w, target)
-        yield from self._put_back(hand, start_pose, unit)
+        yield from self._put_back(hand, unit)
 
-    def _put_back(self, hand: str, start_pose: Pose, unit: str) -> SkillGen:
-        """Set the held object down upright where it stood (``start_pose``, its yaw kept), and go home:
-        the end of a pour or a seasoning, whose source goes back to its place."""
-        yaw0 = p.getEulerFromQuaternion(start_pose[1])[2]
-        back = (
-            (start_pose[0][0], start_pose[0][1], start_pose[0][2] + 0.002),
-            tuple(p.getQuaternionFromEuler((0, 0, yaw0))),
-        )
-        yield from self.place_at(hand, [Spot(back)], unit, onto=None)  # type: ignore[arg-type]
+    def _put_back(self, hand: str, unit: str) -> SkillGen:
+        """Set the held object down where it stood and go home: the end of a pour or a seasoning,
+        whose source goes back to its place.
+
+        The pick is undone: the object goes to the pose it was perceived in when the hand took it
+        (the robot's own knowledge, not the simulator's), so the hand comes down to where it closed,
+        with the perceived pose's small tilt: at the edge of the arm's reach a degree decides
+        whether the pose is reachable."""
+        stood = self.picked[self.world.holds[hand].name]
+        back = ((stood[0][0], stood[0][1], stood[0][2] + 0.002), stood[1])
+        yield from self.place_at(hand, [Spot(back)], unit, onto=None)
         yield from self.go_home(hand, unit)
 
     def grasp(self, hand: str, name: str, unit: str) -> SkillGen:
@@ -724,7 +765,7 @@ class Skills:
         knife = self.held(hand)
         if knife is None:
             raise EffectFailed(f"the {hand} hand holds no knife to cut {food}", unit=unit, obj=food)
-        fpose = self.perceive(food, unit)
+        fpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(food, unit))
         fyaw = p.getEulerFromQuaternion(fpose[1])[2]
         spec = w.bodies[knife].spec
         blade = spec.extra.get("blade", {"at": [0.065, 0, 0.0]})
@@ -797,10 +838,9 @@ class Skills:
         """Pour (seed 000, 4.2): tilt the source above the target so its contents fall in; put it back."""
         w = self.world
         contents = self._carried_in(source)
-        start_pose = w.pose(source)
         if self.held(hand) != source:
             yield from self.pick(hand, source, unit, lift=0.1)
-        tpose = self.perceive(target, unit)
+        tpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(target, unit))
         tspec = w.bodies[target].spec
         sspec = w.bodies[source].spec
         rim = tpose[0][2] + tspec.height
@@ -863,25 +903,12 @@ class Skills:
                 for deg in angles:
                     tried += 1
                     poses = self._tilt_poses(hand, over, edge, level, axis, deg)
-                    q_level = self._timed(
-                        unit,
-                        lambda poses=poses: solve_ik(
-                            w, hand, poses[0], HOME, checker=checker, rng=self.rng, restarts=3
-                        ),
-                    )
-                    if q_level is None:
+                    got = self._timed(unit, lambda poses=poses: self._tilt_path(hand, poses, checker, unit))
+                    if got is None:
                         break  # the level pose is out of reach: a smaller tilt will not help
-                    try:
-                        tilt = self._timed(
-                            unit,
-                            lambda q=q_level, poses=poses: cartesian_path(
-                                w, hand, q, poses[1:], checker=checker, unit=unit
-                            ),
-                        )
-                    except IKUnsolvable:
-                        continue
-                    found = (q_level, tilt)
-                    break
+                    if got:
+                        found = got
+                        break
                 if found is not None:
                     break
             if found is not None:
@@ -918,7 +945,39 @@ class Skills:
                 unit=unit,
                 obj=source,
             )
-        yield from self._put_back(hand, start_pose, unit)
+        yield from self._put_back(hand, unit)
+
+    def _tilt_path(
+        self, hand: str, poses: list[Pose], checker: CollisionChecker, unit: str
+    ) -> tuple[tuple[float, ...], list[tuple[float, ...]]] | tuple[()] | None:
+        """The level configuration and the joint path tilting the source through ``poses``; None
+        when the level pose is out of reach, ``()`` when no tilt from it is.
+
+        Seed 000, 4.2 (Pour): a seven-joint arm holds the level source in many ways (its elbow
+        swings about the shoulder-wrist line), and whether the wrist can still turn through the
+        whole tilt depends on which.  The level configurations tried are IK solutions from HOME,
+        from the arm's own configuration and from the configurations that hold the source fully
+        tilted (the end the wrist's joint limits decide), each followed forward, step by step."""
+        w = self.world
+        arm = w.arms[hand]
+        q_level = solve_ik(w, hand, poses[0], HOME, checker=checker, rng=self.rng, restarts=3)
+        if q_level is None:
+            return None
+        seeds: list[tuple[float, ...]] = [q_level]
+        for _ in range(3):
+            seed = tuple(self.rng.uniform(arm.lower, arm.upper))
+            q_end = solve_ik(w, hand, poses[-1], seed, checker=checker, restarts=0)
+            if q_end is None:
+                continue
+            q = solve_ik(w, hand, poses[0], q_end, checker=checker, restarts=0)
+            if q is not None and all(float(np.max(np.abs(np.subtract(q, s)))) > 0.2 for s in seeds):
+                seeds.append(q)
+        for q in seeds:
+            try:
+                return q, cartesian_path(w, hand, q, poses[1:], checker=checker, unit=unit)
+            except IKUnsolvable:
+                continue
+        return ()
 
     def _finger_boxes(self, hand: str, source: str) -> list[tuple[np.ndarray, np.ndarray]]:
         """The bounding boxes of the hand's fingers in the held source's frame (they move with it)."""
@@ -1064,7 +1123,7 @@ class Skills:
         tool = self.held(hand)
         if tool is None:
             raise EffectFailed(f"the {hand} hand holds no spatula to stir {pan}", unit=unit, obj=pan)
-        ppose = self.perceive(pan, unit)
+        ppose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(pan, unit))
         bottom = ppose[0][2] + (w.bodies[pan].spec.support or (0, 0, 0.006))[2]
         blade = w.bodies[tool].spec.extra.get("blade", {"at": [0.095, 0, 0]})["at"]
         arm_base = w.arms[hand].base

@@ -100,6 +100,8 @@ class CollisionChecker:
     Checks the arm against itself, the other arm (at its current configuration), the table and every
     prop, and the held object (carried at its grasp) against all of those.  ``allow`` names objects the
     arm and the held object may touch (the object being grasped, the surface being placed on).
+    ``upright``: the most the held object may tilt, in degrees (a container carried with its
+    contents: what is in it stays in); None for no bound.
     """
 
     def __init__(
@@ -111,6 +113,7 @@ class CollisionChecker:
         allow: Iterable[str] = (),
         margin: float = 0.004,
         other_q: dict[str, tuple[float, ...]] | None = None,
+        upright: float | None = None,
     ) -> None:
         self.world = world
         self.c = world.plan
@@ -121,6 +124,9 @@ class CollisionChecker:
         for h, q in (other_q or {}).items():
             self.set_q(h, q)
         self.held = held
+        # the least z component of the held object's up axis (cos of the greatest tilt)
+        self.up_z = math.cos(math.radians(upright)) if upright is not None else None
+        self.upright = upright
         self.held_rel: Pose | None = None
         if held is not None and hand in world.holds:
             self.held_rel = world.holds[hand].in_ee
@@ -195,6 +201,9 @@ class CollisionChecker:
         held = self.held_twin
         if held >= 0 and self.held_rel is not None:
             pos, orn = compose(self.ee(), self.held_rel)
+            if self.up_z is not None and 1.0 - 2.0 * (orn[0] ** 2 + orn[1] ** 2) < self.up_z:
+                self._last = f"held {self.held} tilts more than {self.upright:g} degrees"
+                return False
             p.resetBasePositionAndOrientation(held, pos, orn, physicsClientId=c)
         boxes = {-1: self.base_box}
         for link in range(_ARM_LINKS):

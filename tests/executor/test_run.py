@@ -12,7 +12,7 @@ from executor.cli import main
 from executor.report import ExecutionReport
 from executor.run import Executor
 from kb.model import FunctionalUnit, HandNode, MotionNode, ObjectNode, Plan
-from kb.scene import SceneObject, load_robot, load_scene
+from kb.scene import Scene, SceneObject, load_robot, load_scene
 
 from .conftest import FRY
 
@@ -470,6 +470,7 @@ def test_a_grasp_is_reached_by_the_straight_descent_the_pick_makes() -> None:
     import pybullet as p
 
     from executor.grasping import choose_grasp
+    from executor.motion import cartesian_path, interpolate_poses, offset
     from executor.world import ARM_JOINTS, EE_LINK, World
 
     scene = load_scene("paper-potato")
@@ -481,13 +482,19 @@ def test_a_grasp_is_reached_by_the_straight_descent_the_pick_makes() -> None:
         rejected: list[str] = []
         grasp, q_pre, q_grasp, pose = choose_grasp(world, "right", "bowl", seen, unit="u1",
                                                    rng=np.random.default_rng(0), rejected=rejected)
-        assert grasp.label == "g2(p3)" and all("g2" not in r for r in rejected)
-        # the grasp configuration puts the grasp point at the grasp pose
-        for j, v in zip(ARM_JOINTS, q_grasp, strict=True):
-            p.resetJointState(world.arms["right"].twin, j, v, physicsClientId=world.plan)
-        at = p.getLinkState(world.arms["right"].twin, EE_LINK, computeForwardKinematics=True,
-                            physicsClientId=world.plan)[4]
-        assert math.dist(at, pose[0]) < 0.005
+        # the highest-priority grasp whose descent exists (g2 had none when the IK of the grasp pose decided)
+        order = [g.label for g in world.bodies["bowl"].spec.grasps_by_priority()]
+        assert grasp.label in order[: order.index("g2(p3)") + 1]
+        assert {r.split(":")[1] for r in rejected} == set(order[: order.index(grasp.label)])
+        # the straight descent the pick makes reaches the grasp pose, and the grasp configuration puts
+        # the grasp point there
+        descent = cartesian_path(world, "right", q_pre, interpolate_poses(offset(pose, dz=0.1), pose, 0.01))
+        for q in (descent[-1], q_grasp):
+            for j, v in zip(ARM_JOINTS, q, strict=True):
+                p.resetJointState(world.arms["right"].twin, j, v, physicsClientId=world.plan)
+            at = p.getLinkState(world.arms["right"].twin, EE_LINK, computeForwardKinematics=True,
+                                physicsClientId=world.plan)[4]
+            assert math.dist(at, pose[0]) < 0.005
     finally:
         world.close()
 
@@ -719,3 +726,91 @@ def test_a_foon_transfer_of_a_solid_food_by_a_free_hand_is_a_pick_and_place() ->
     assert report.success, report.summary()
     assert {n["name"]: n["place"] for n in report.observed}["potato"] == "cutting_board"
     assert report.perception["u1:cutting_board"]["marker"] == 1  # seen, the second time
+
+
+def _pour_scene(cup: SceneObject, content: SceneObject, pan_at: tuple[float, float]) -> Scene:
+    """The paper-potato table with only a cup of something and a frying pan in the work space."""
+    places = load_scene("paper-potato").places
+    pan = SceneObject("frying_pan", "FryingPan", "work_space", (), pan_at)
+    return Scene("pour", "dual-panda", places, (cup, content, pan))
+
+
+def _pour_plan(hand: str, cup: SceneObject, content: SceneObject) -> Plan:
+    before = ObjectNode(content.name, content.type, cup.name)
+    after = ObjectNode(content.name, content.type, "frying_pan")
+    source, pan = ObjectNode(cup.name, cup.type, cup.place), ObjectNode("frying_pan", "FryingPan", "work_space")
+    unit = FunctionalUnit("u1", MotionNode("Pour"), "main", hand, 0.0, 5.0, (before, source, pan, HandNode(hand)),
+                          (after, source, pan, HandNode(hand)))
+    return Plan((unit,), ("left", "right"), 5.0, True, 5.0, initial=(before, source, pan), final=(after, source, pan),
+                scene="pour")
+
+
+def test_a_cup_at_the_far_corner_of_its_storage_is_poured_and_put_back() -> None:
+    """Seed 000, 4.2 (Pour): the wrist can tilt the cup through the whole pour from some of the many
+    ways a seven-joint arm holds it level; the cup 0.69 m from the left arm's base was held in one
+    that could not ("the wrist cannot tilt").  The sugar lands in the pan and the cup goes back."""
+    cup = SceneObject("sugar_cup", "Cup", "left_storage", (), (-0.5, 0.58))
+    sugar = SceneObject("sugar", "Sugar", "sugar_cup")
+    scene = _pour_scene(cup, sugar, (0.12, 0.30))
+    report = execute(_pour_plan("left", cup, sugar), scene, load_robot("dual-panda"), seed=0)
+    assert report.success, report.summary()
+    observed = {n["name"]: n["place"] for n in report.observed}
+    assert observed["sugar"] == "frying_pan" and observed["sugar_cup"] == "left_storage"
+    assert observed["frying_pan"] == "work_space"
+
+
+def test_a_cup_of_milk_that_hides_the_pan_is_carried_home_upright_and_poured() -> None:
+    """The arm lifting the milk cup in the far corner of the right storage hides the pan from
+    every camera: it takes the cup home to look again (seed 000, 3.4), the cup upright all the way
+    (HOME points the fingers down: a cup held from the side would lie on its side there), and the
+    milk lands in the pan."""
+    cup = SceneObject("milk_cup", "Cup", "right_storage", (), (0.495, 0.53))
+    milk = SceneObject("milk", "Milk", "milk_cup")
+    scene = _pour_scene(cup, milk, (0.111, 0.299))
+    report = execute(_pour_plan("right", cup, milk), scene, load_robot("dual-panda"), seed=0)
+    assert report.success, report.summary()
+    observed = {n["name"]: n["place"] for n in report.observed}
+    assert observed["milk"] == "frying_pan" and observed["milk_cup"] == "right_storage"
+
+
+def test_a_container_with_contents_is_kept_upright_on_the_way_home() -> None:
+    """The bound on the held object's tilt (CollisionChecker ``upright``): at HOME a cup held from
+    the side lies on its side; the configuration the arm takes home instead holds it upright where
+    HOME holds the hand."""
+    import math
+
+    import numpy as np
+    import pybullet as p
+
+    from executor.grasping import UPRIGHT, Skills, grasp_world_pose
+    from executor.motion import CollisionChecker, offset, solve_ik
+    from executor.world import ARM_JOINTS, EE_LINK, HOME, World
+
+    cup = SceneObject("milk_cup", "Cup", "right_storage", (), (0.45, 0.3))
+    scene = _pour_scene(cup, SceneObject("milk", "Milk", "milk_cup"), (0.111, 0.299))
+    world = World(scene, load_robot("dual-panda"), seed=0)
+    try:
+        side = world.bodies["milk_cup"].spec.grasps_by_priority()[0]  # from the side
+        q = solve_ik(world, "right", grasp_world_pose(world.pose("milk_cup"), side), HOME,
+                     rng=np.random.default_rng(0))
+        assert q is not None
+        for j, v in zip(ARM_JOINTS, q, strict=True):
+            p.resetJointState(world.arms["right"].body, j, v, physicsClientId=world.sim)
+        world.attach("right", "milk_cup", side.label)
+        skills = Skills(world, seed=0)
+
+        checker = CollisionChecker(world, "right", held="milk_cup", upright=UPRIGHT)
+        lifted = solve_ik(world, "right", offset(grasp_world_pose(world.pose("milk_cup"), side), dz=0.15), q)
+        assert lifted is not None and checker.valid(lifted), checker.why(lifted)
+        assert not checker.valid(HOME) and "tilts more than 30 degrees" in checker.why(HOME)
+        home = skills._home_holding("right")
+        assert home != HOME and checker.valid(home)
+
+        def ee_at(config: tuple[float, ...]) -> tuple[float, ...]:
+            checker.set_q("right", config)
+            return p.getLinkState(world.arms["right"].twin, EE_LINK, computeForwardKinematics=True,
+                                  physicsClientId=world.plan)[4]
+
+        assert math.dist(ee_at(home), ee_at(HOME)) < 0.01
+    finally:
+        world.close()
