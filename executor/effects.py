@@ -78,6 +78,12 @@ def season(world: World, name: str) -> None:
     world.state.states.setdefault(name, set()).add("seasoned")
 
 
+def peel(world: World, name: str) -> None:
+    """Food a peeler's blade ran along (Peel): it is peeled.  The skin is not simulated: the food
+    stays one body, whole."""
+    world.state.states.setdefault(name, set()).add("peeled")
+
+
 def switch_stove(world: World, name: str, on: bool, level: str = "high") -> None:
     """Turn a stove on or off: its state and the burner's colour."""
     states = world.state.states.setdefault(name, set())

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-from executor.effects import crack, cut_in_half, in_container, season, switch_stove
+from executor.effects import crack, cut_in_half, in_container, peel, season, switch_stove
 from executor.failures import (
     EffectFailed,
     GraspFailed,
@@ -52,6 +52,10 @@ from kb.props import GraspPose
 FROM_SCENE = -2
 #: degrees a container carried with something in it may tilt on the way (:meth:`Skills.goto`)
 UPRIGHT = 30.0
+#: radians the peeler's blade is tilted down (its handle raised behind it) while it runs along a food
+PEEL_PITCH = math.radians(30.0)
+#: metres the peeler's blade runs below the top of the food (the skin it takes off)
+PEEL_DEPTH = 0.002
 
 __all__ = ["FROM_SCENE", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
 
@@ -623,11 +627,13 @@ class Skills:
             return spots, None
         raise EffectFailed(f"{target!r} is neither an object nor a place of the scene", unit=unit, obj=name)
 
-    def free_spots(self, name: str, place: str, yaw: float, count: int = 10) -> list[Spot]:
+    def free_spots(
+        self, name: str, place: str, yaw: float, count: int = 10, side: str | None = None
+    ) -> list[Spot]:
         """Free spots of a place for an object, up to ``count``: the nearest to the place's centre on
-        the acting side first, as the object lies (``yaw``), and, taking turns with the further
-        ones, the nearest with the object turned a quarter or half round -- where the arm cannot
-        come down with its grasp, a turn of the object often lets it."""
+        the acting side (``side``'s, else the holding hand's) first, as the object lies (``yaw``), and,
+        taking turns with the further ones, the nearest with the object turned a quarter or half
+        round -- where the arm cannot come down with its grasp, a turn of the object often lets it."""
         w = self.world
         region = w.scene.places[place]
         footprint = w.bodies[name].spec.footprint()
@@ -640,8 +646,7 @@ class Skills:
             boxes.append((ox + dx, oy + dy, ohx, ohy))
         boxes += [box for other, box in w.reserved.items() if other != name]
         (cx, cy), (sw, sd) = region.center, region.size
-        side = -1.0 if w.holder_of(name) == "left" else 1.0
-        prefer = (cx + side * sw / 4, cy)
+        prefer = (cx + (-1.0 if (side or w.holder_of(name)) == "left" else 1.0) * sw / 4, cy)
         found: list[tuple[int, int, Spot]] = []
         for order, (turn, later) in enumerate(((0.0, 0), (math.pi / 2, 1), (-math.pi / 2, 1), (math.pi, 2))):
             at_yaw = yaw + turn
@@ -680,6 +685,22 @@ class Skills:
         yield from self.place_at(hand, spot, unit, onto=onto)
         self.world.reserved.pop(name, None)
         yield from self.go_home(hand, unit)
+
+    def hand_over(self, giver: str, receiver: str, name: str, unit: str) -> SkillGen:
+        """HandOver (kb/units/sub/hand_over.lp): the giver's tool goes to the receiving hand, through
+        the work space between the arms: the giver sets it down on the receiver's side and goes home,
+        the receiver picks it up and holds it ready (as Grasp does).  A handover in the air needs a
+        second grasp pose on the handle that the giver's fingers leave free; the props give most
+        tools one (seed 000, 4.1: one grasp pose for the knife)."""
+        w = self.world
+        if self.held(giver) == name:
+            yaw = p.getEulerFromQuaternion(w.pose(name)[1])[2]
+            between = "work_space" if "work_space" in w.scene.places else w.scene.object(name).place
+            spots = self.free_spots(name, between, yaw, side=receiver)
+            yield from self.place_at(giver, spots, unit, onto=None)
+            w.reserved.pop(name, None)
+            yield from self.go_home(giver, unit)
+        yield from self.grasp(receiver, name, unit)
 
     def crack(self, hand: str, egg: str, target: str, unit: str) -> SkillGen:
         """Crack (kb/units/main/crack.lp): take the egg, carry it over the target container and let it
@@ -831,6 +852,75 @@ class Skills:
             w.pair_collisions(knife, food, True)
         yield Wait(0.05)  # contacts (the fingers' on the knife) are found again at the next steps
         self.check_held(hand, knife, unit)
+
+    def peel(self, hand: str, food: str, unit: str, *, strokes: int = 2) -> SkillGen:
+        """Peel (kb/units/main/peel.lp): run the held peeler's blade along the top of the food, from
+        end to end of its long axis, ``strokes`` times side by side, the handle raised behind the
+        blade (PEEL_PITCH); the food is then peeled (:func:`executor.effects.peel`) if the blade
+        ran the whole way and the food stayed where it lay."""
+        w = self.world
+        peeler = self.held(hand)
+        if peeler is None:
+            raise EffectFailed(f"the {hand} hand holds no peeler to peel {food}", unit=unit, obj=food)
+        fpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(food, unit))
+        fspec = w.bodies[food].spec
+        x0, x1, y0, y1 = fspec.footprint()
+        top = fpose[0][2] + fspec.height
+        edge = tuple(w.bodies[peeler].spec.extra.get("blade", {"at": [0.05, 0.0, 0.0]})["at"])
+        fyaw = p.getEulerFromQuaternion(fpose[1])[2]
+        checker = CollisionChecker(w, hand, held=peeler)
+        board = support_of(w, w.bodies[food].id)
+        allow = {food, "table"} | ({board} if board else set())
+
+        def blade_at(x: float, y: float, yaw: float, dz: float = 0.0) -> Pose:
+            """The hand's pose with the blade's edge at (x, y) of the food's frame, on its top."""
+            c, s = math.cos(fyaw), math.sin(fyaw)
+            at = (fpose[0][0] + c * x - s * y, fpose[0][1] + s * x + c * y, top + dz)
+            orn = p.getQuaternionFromEuler((0.0, PEEL_PITCH, yaw))
+            tool = compose((at, tuple(orn)), invert(((edge[0], edge[1], edge[2]), (0, 0, 0, 1))))
+            return compose(tool, invert(w.holds[hand].in_ee))  # type: ignore[arg-type]
+
+        lanes = [y0 + (y1 - y0) * (k + 1) / (strokes + 1) for k in range(strokes)]
+        start_x, end_x = x0 + 0.2 * (x1 - x0), x1 - 0.2 * (x1 - x0)
+        for flip in (0.0, math.pi):  # along the long axis one way or the other, whichever the arm holds
+            sx, ex = (start_x, end_x) if flip == 0.0 else (end_x, start_x)
+            yaw = fyaw + flip
+            above = blade_at(sx, lanes[0], yaw, 0.03)
+            q_above = solve_ik(w, hand, above, HOME, checker=checker, rng=self.rng)
+            if q_above is not None:
+                break
+        else:
+            raise IKUnsolvable(f"the {hand} hand cannot hold the peeler above {food}", unit=unit, obj=food)
+        yield from self.goto(hand, q_above, unit)
+        self.check_held(hand, peeler, unit)
+        before = w.pose(food)[0]
+        # the blade takes off the skin, which is not simulated: it runs through the top of the food
+        # without pushing it (as the knife goes down its cut), and the path it ran is checked
+        w.pair_collisions(peeler, food, False)
+        try:
+            for lane in lanes:
+                down = interpolate_poses(w.ee_pose(hand), blade_at(sx, lane, yaw, 0.03), 0.01)
+                down += interpolate_poses(down[-1], blade_at(sx, lane, yaw, -PEEL_DEPTH), 0.005)
+                yield from self.straight(hand, down, unit, allow=allow, speed=0.15)
+                end = blade_at(ex, lane, yaw, -PEEL_DEPTH)
+                yield from self.straight(hand, interpolate_poses(w.ee_pose(hand), end, 0.005), unit,
+                                         allow=allow, speed=0.1, check=False)
+                off = math.dist(w.ee_pose(hand)[0], end[0])
+                if off > 0.01:
+                    raise EffectFailed(f"the peeler stopped {off * 100:.0f} cm short of the end of {food}",
+                                       unit=unit, obj=food)
+                up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.04), 0.01)
+                yield from self.straight(hand, up, unit, allow=allow, check=False)
+        finally:
+            w.pair_collisions(peeler, food, True)
+        yield Wait(0.05)  # contacts (the fingers' on the peeler) are found again at the next steps
+        self.check_held(hand, peeler, unit)
+        moved = math.dist(before[:2], w.pose(food)[0][:2])
+        if moved > 0.02:
+            raise EffectFailed(f"{food} was pushed {moved * 100:.0f} cm while it was peeled", unit=unit, obj=food)
+        peel(w, food)
+        up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.06), 0.02)
+        yield from self.straight(hand, up, unit, allow=allow, check=False)
 
     def pour(
         self, hand: str, source: str, target: str, unit: str, *, tilt_deg: float | None = None

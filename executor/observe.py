@@ -24,6 +24,7 @@ STATE_FAMILIES: tuple[frozenset[str], ...] = (
     frozenset({"on", "off"}),
     frozenset({"hot"}),
     frozenset({"seasoned"}),
+    frozenset({"peeled"}),
 )
 """States the executor can observe; a planned state outside these families is reported unverified."""
 

@@ -241,6 +241,12 @@ class Executor:
         if transfer and moved and not holding:
             # the hand takes the food to the target (scoop it, take it, spread it on)
             return _in_turn(skills.pick_and_place(hand, obj.name, obj.place, u.id) for obj in moved)
+        if m == "HandOver":
+            given = [n for n in ins if n.place.endswith("_hand") and n.place != f"{hand}_hand"]
+            if not given:
+                return _failing(UnsupportedMotion(f"{u.id}: HandOver names no object in the other hand", unit=u.id))
+            giver = given[0].place.removesuffix("_hand")
+            return _in_turn(skills.hand_over(giver, hand, n.name, u.id) for n in given)
         if m == "PickAndPlace" or m == "Place":
             if not moved:
                 raise_later = UnsupportedMotion(
@@ -265,8 +271,9 @@ class Executor:
         if m == "Cut" or m == "Peel":
             foods = [n.name for n in ins if w.bodies.get(n.name) is not None and w.bodies[n.name].spec.kind == "food"]
             if not foods:
-                return _failing(UnsupportedMotion(f"{u.id}: nothing to cut", unit=u.id))
-            return _in_turn(skills.cut(hand, food, u.id) for food in foods)
+                return _failing(UnsupportedMotion(f"{u.id}: nothing to {m.lower()}", unit=u.id))
+            skill = skills.cut if m == "Cut" else skills.peel
+            return _in_turn(skill(hand, food, u.id) for food in foods)
         if m == "Pour":
             content = next((n for n in outs if n.name in in_place and n.place != in_place[n.name]), None)
             if content is None:

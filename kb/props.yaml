@@ -60,6 +60,19 @@ Spatula:
     - {at: [-0.03, 0.0, 0.03], rpy: [180, 0, 180], priority: 3}
     - {at: [-0.05, 0.0, 0.03], rpy: [180, 0, 0], priority: 2}
     - {at: [-0.05, 0.0, 0.03], rpy: [180, 0, 180], priority: 1}
+Peeler:
+  kind: tool
+  mass: 0.08
+  friction: 0.8
+  parts:
+    - {box: [0.11, 0.025, 0.03], at: [-0.055, 0.0, 0.015], color: [0.15, 0.45, 0.25, 1]}
+    - {box: [0.05, 0.05, 0.004], at: [-0.075, 0.0, 0.032], color: [0.9, 0.9, 0.9, 1]}
+    - {box: [0.05, 0.035, 0.004], at: [0.025, 0.0, 0.002], color: [0.75, 0.75, 0.80, 1]}
+  marker: {id: 31, size: 0.035, at: [-0.075, 0.0, 0.034]}
+  blade: {at: [0.05, 0.0, 0.0], length: 0.05}   # the blade's front edge, which runs along the food
+  grasps:
+    - {at: [-0.03, 0.0, 0.03], rpy: [180, 0, 0], priority: 2}
+    - {at: [-0.03, 0.0, 0.03], rpy: [180, 0, 180], priority: 1}
 Bowl:
   kind: container
   mass: 0.3

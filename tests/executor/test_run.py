@@ -814,3 +814,46 @@ def test_a_container_with_contents_is_kept_upright_on_the_way_home() -> None:
         assert math.dist(ee_at(home), ee_at(HOME)) < 0.01
     finally:
         world.close()
+
+
+def test_a_hand_over_passes_the_knife_to_the_other_hand() -> None:
+    """HandOver (kb/units/sub/hand_over.lp), which the planner inserts when the hand that holds a
+    tool is not the one to use it: the right hand takes the knife, gives it to the left, which then
+    holds it; the right hand ends empty."""
+    knife = ObjectNode("knife", "Knife", "right_storage", ("clean",))
+    in_right, in_left = (ObjectNode("knife", "Knife", f"{h}_hand", ("clean",)) for h in ("right", "left"))
+    units = (
+        FunctionalUnit("u1", MotionNode("Grasp"), "sub", "right", 0.0, 2.0,
+                       (knife, HandNode("right")), (in_right, HandNode("right", "knife"))),
+        FunctionalUnit("u2", MotionNode("HandOver"), "sub", "left", 2.0, 5.0,
+                       (in_right, HandNode("left"), HandNode("right", "knife")),
+                       (in_left, HandNode("left", "knife"), HandNode("right")), hands=("left", "right")),
+    )
+    plan = Plan(units, ("left", "right"), 5.0, True, 5.0, initial=(knife,), final=(in_left,), scene="paper-potato")
+    report = execute(plan, load_scene("paper-potato"), load_robot("dual-panda"), seed=0)
+    assert report.success, report.summary()
+    observed = {n["name"]: n["place"] for n in report.observed}
+    assert observed["knife"] == "left_hand"
+    assert report.units[1].grasps["left"].startswith("knife:")
+
+
+def test_peeling_runs_the_peeler_along_the_potato_which_is_then_peeled_and_whole() -> None:
+    """Peel (kb/units/main/peel.lp): the right hand takes the peeler, the left sets out the board
+    and the potato, the peeler's blade runs along the top of the potato; the potato is peeled and
+    still whole where it lay (Peel once cut it in half), and the peeler goes back."""
+    from dataclasses import replace
+
+    from reasoner import plan_recipe
+
+    scene = load_scene("paper-potato")
+    peeler = SceneObject("peeler", "Peeler", "right_storage", ("clean",), (0.42, 0.30))  # where the knife lay
+    scene = replace(scene, objects=(*(o for o in scene.objects if o.name != "knife"), peeler))
+    plan = plan_recipe("Peel the potato.", scene)
+    report = execute(plan, scene, load_robot("dual-panda"), seed=0, time_limit=0.5)
+    [peel] = plan.main_units
+    assert peel.motion.motion == "Peel" and peel.hand == "right"
+    assert report.success, report.summary()
+    seen = {o["name"]: o for o in report.observed}
+    assert "peeled" in seen["potato"]["state"] and "whole" in seen["potato"]["state"]
+    assert seen["potato"]["place"] == "cutting_board" and seen["peeler"]["place"] == "right_storage"
+    assert report.mismatches == []
