@@ -13,7 +13,7 @@ simulation, interleaving the actions of both arms so that they move at the same 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Generator, Sequence
+from collections.abc import Callable, Generator, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -1045,24 +1045,27 @@ class Skills:
 
         Seed 000, 4.2 (Pour): a seven-joint arm holds the level source in many ways (its elbow
         swings about the shoulder-wrist line), and whether the wrist can still turn through the
-        whole tilt depends on which.  The level configurations tried are IK solutions from HOME,
-        from the arm's own configuration and from the configurations that hold the source fully
-        tilted (the end the wrist's joint limits decide), each followed forward, step by step."""
+        whole tilt depends on which.  The level configurations tried are the IK solution from HOME
+        and, while none can tilt, ones seeded from configurations that hold the source fully tilted
+        (the end the wrist's joint limits decide), each followed forward, step by step."""
         w = self.world
         arm = w.arms[hand]
         q_level = solve_ik(w, hand, poses[0], HOME, checker=checker, rng=self.rng, restarts=3)
         if q_level is None:
             return None
-        seeds: list[tuple[float, ...]] = [q_level]
-        for _ in range(3):
-            seed = tuple(self.rng.uniform(arm.lower, arm.upper))
-            q_end = solve_ik(w, hand, poses[-1], seed, checker=checker, restarts=0)
-            if q_end is None:
-                continue
-            q = solve_ik(w, hand, poses[0], q_end, checker=checker, restarts=0)
-            if q is not None and all(float(np.max(np.abs(np.subtract(q, s)))) > 0.2 for s in seeds):
-                seeds.append(q)
-        for q in seeds:
+        tried: list[tuple[float, ...]] = []
+
+        def levels() -> Iterator[tuple[float, ...]]:
+            yield q_level
+            for _ in range(3):  # the next only when the one before cannot tilt
+                q_end = solve_ik(w, hand, poses[-1], tuple(self.rng.uniform(arm.lower, arm.upper)),
+                                 checker=checker, restarts=0)
+                q = solve_ik(w, hand, poses[0], q_end, checker=checker, restarts=0) if q_end else None
+                if q is not None and all(float(np.max(np.abs(np.subtract(q, t)))) > 0.2 for t in tried):
+                    yield q
+
+        for q in levels():
+            tried.append(q)
             try:
                 return q, cartesian_path(w, hand, q, poses[1:], checker=checker, unit=unit)
             except IKUnsolvable:

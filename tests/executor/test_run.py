@@ -745,16 +745,21 @@ def _pour_plan(hand: str, cup: SceneObject, content: SceneObject) -> Plan:
                 scene="pour")
 
 
+def _poured(hand: str, cup: SceneObject, content: SceneObject, pan_at: tuple[float, float]) -> dict[str, str]:
+    """Pour ``content`` from ``cup`` into the frying pan at ``pan_at`` with ``hand``: every object's
+    observed place after the run, which must succeed."""
+    scene = _pour_scene(cup, content, pan_at)
+    report = execute(_pour_plan(hand, cup, content), scene, load_robot("dual-panda"), seed=0)
+    assert report.success, report.summary()
+    return {n["name"]: n["place"] for n in report.observed}
+
+
 def test_a_cup_at_the_far_corner_of_its_storage_is_poured_and_put_back() -> None:
     """Seed 000, 4.2 (Pour): the wrist can tilt the cup through the whole pour from some of the many
     ways a seven-joint arm holds it level; the cup 0.69 m from the left arm's base was held in one
     that could not ("the wrist cannot tilt").  The sugar lands in the pan and the cup goes back."""
     cup = SceneObject("sugar_cup", "Cup", "left_storage", (), (-0.5, 0.58))
-    sugar = SceneObject("sugar", "Sugar", "sugar_cup")
-    scene = _pour_scene(cup, sugar, (0.12, 0.30))
-    report = execute(_pour_plan("left", cup, sugar), scene, load_robot("dual-panda"), seed=0)
-    assert report.success, report.summary()
-    observed = {n["name"]: n["place"] for n in report.observed}
+    observed = _poured("left", cup, SceneObject("sugar", "Sugar", "sugar_cup"), (0.12, 0.30))
     assert observed["sugar"] == "frying_pan" and observed["sugar_cup"] == "left_storage"
     assert observed["frying_pan"] == "work_space"
 
@@ -765,11 +770,7 @@ def test_a_cup_of_milk_that_hides_the_pan_is_carried_home_upright_and_poured() -
     (HOME points the fingers down: a cup held from the side would lie on its side there), and the
     milk lands in the pan."""
     cup = SceneObject("milk_cup", "Cup", "right_storage", (), (0.495, 0.53))
-    milk = SceneObject("milk", "Milk", "milk_cup")
-    scene = _pour_scene(cup, milk, (0.111, 0.299))
-    report = execute(_pour_plan("right", cup, milk), scene, load_robot("dual-panda"), seed=0)
-    assert report.success, report.summary()
-    observed = {n["name"]: n["place"] for n in report.observed}
+    observed = _poured("right", cup, SceneObject("milk", "Milk", "milk_cup"), (0.111, 0.299))
     assert observed["milk"] == "frying_pan" and observed["milk_cup"] == "right_storage"
 
 
