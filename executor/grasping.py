@@ -313,7 +313,7 @@ class Skills:
                 q_goal,
                 seed=self.seed * 1000 + self.queries,
                 time_limit=self.time_limit,
-                attempts=self.attempts,
+                attempts=self.attempts if tilt is None else 1,  # upright: one try, then without the bound
                 stats=self.stats,
                 unit=unit,
             )
@@ -755,9 +755,7 @@ class Skills:
         whose source goes back to its place.
 
         The pick is undone: the object goes to the pose it was perceived in when the hand took it
-        (the robot's own knowledge, not the simulator's), so the hand comes down to where it closed,
-        with the perceived pose's small tilt: at the edge of the arm's reach a degree decides
-        whether the pose is reachable."""
+        (the robot's own knowledge, not the simulator's), so the hand comes down to where it closed."""
         stood = self.picked[self.world.holds[hand].name]
         back = ((stood[0][0], stood[0][1], stood[0][2] + 0.002), stood[1])
         yield from self.place_at(hand, [Spot(back)], unit, onto=None)
