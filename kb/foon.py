@@ -533,6 +533,34 @@ def _norm(label: str) -> str:
     return " ".join(label.lower().rstrip("*").replace("-", " ").replace("_", " ").split())
 
 
+def _instance_base(label: str) -> str | None:
+    """The label FOON wrote for an object :func:`kb.foon_instances.distinct_instances` named apart
+    (``second bowl``: ``bowl``), else None."""
+    from kb.foon_instances import instance_base
+
+    return instance_base(label)
+
+
+def _distinct_objects(graph: FoonGraph) -> tuple[FoonGraph, list[str]]:
+    """The graph (its units in the order they happen) with each object of a label FOON writes twice
+    on one side of a unit named apart (:func:`kb.foon_instances.distinct_instances`), and a note for
+    each such label."""
+    from kb.foon_instances import distinct_instances, instance_base, split_labels
+
+    split = split_labels(graph)
+    if not split:
+        return graph, []
+    graph = distinct_instances(graph, graph.units)
+    objects: dict[str, list[str]] = {label: [label] for label in sorted(split)}
+    for o in graph.objects:
+        base = instance_base(o.label)
+        if base in objects and o.label not in objects[base]:
+            objects[base].append(o.label)
+    notes = [f"'{label}': {len(names)} objects (FOON writes two nodes of it on one side of a unit): "
+             + ", ".join(names) for label, names in objects.items()]
+    return graph, notes
+
+
 def _camel(label: str) -> str:
     name = "".join(w[:1].upper() + w[1:] for w in re.split(r"[^0-9A-Za-z]+", label) if w)
     return name if name and not name[0].isdigit() else f"F{name}"
@@ -583,15 +611,18 @@ class FoonMapping:
         for ext in self.added:
             if ext.kind == kind and ext.label == label and ext.node:
                 return ext.parent
-        return None
+        base = _instance_base(label) if kind == "object" else None
+        return self.ontology_class(base, kind) if base else None
 
     def object_class(self, label: str) -> str | None:
         """The class an object of this label is of: the ontology's, or the one the import added
         (``Grinder``, a subclass of ``Container``), so that the planner tells it from the other
         objects of the parent class (:attr:`vocabulary` knows the added classes)."""
         found = self.objects.get(label) or self.named.get(label)
-        return found or next((e.name if self.own_classes else e.parent for e in self.added
-                              if e.kind == "object" and e.label == label), None)
+        found = found or next((e.name if self.own_classes else e.parent for e in self.added
+                               if e.kind == "object" and e.label == label), None)
+        base = None if found else _instance_base(label)  # the second bowl is a bowl
+        return self.object_class(base) if base else found
 
     @functools.cached_property
     def vocabulary(self) -> Any:
@@ -1205,20 +1236,22 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
     plural are read as their nodes' (:func:`_shortened`, recorded in the notes).  Pour,
     place and season move one ingredient each: a unit moving several becomes one per ingredient.
     The states a unit gives its objects are its ``result`` parameters.  Units are taken in
-    :func:`dependency_order` (a unit after the units that make its inputs), not always the file's.
+    :func:`dependency_order` (a unit after the units that make its inputs), not always the file's,
+    and the objects of a label FOON writes twice on one side of a unit are told apart
+    (:func:`kb.foon_instances.distinct_instances`: the second bowl), with a note for each label.
     """
     from kb.recipe import Instruction, Mention
 
     mapping = _mapping(graph, mapping)
     shortened = _shortened(graph)
-    graph = dependency_order(_with_full_labels(graph, shortened), mapping)
+    graph, instance_notes = _distinct_objects(dependency_order(_with_full_labels(graph, shortened), mapping))
     vocabulary = mapping.vocabulary
     text = ""
     out: list[Any] = []
     unit_of: list[int] = []
     dropped: list[Dropped] = []
     notes: list[str] = [f"'{short}' read as '{full}' (no node has that label; it is short for this one)"
-                        for short, full in shortened.items()]
+                        for short, full in shortened.items()] + instance_notes
     made: dict[str, int] = {}
     starting = {o.label for o in graph.starting_objects}
     known = set(starting)
@@ -1501,9 +1534,12 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
               translation: FoonTranslation | None = None) -> Any:
     """A generated :class:`kb.scene.Scene` holding the graph's starting objects (seed 000, Fig. 15).
 
-    The starting objects are the inputs no unit produces, one per label, plus what a starting
-    container holds (``contains {...}``) without a node of its own, and any object an instruction
-    names that nothing provides (:attr:`FoonTranslation.needed`).  An object that starts in or on
+    The starting objects are the inputs no unit produces, one per label (the objects of a label FOON
+    writes twice on one side of a unit are told apart first: :mod:`kb.foon_instances`), but not a
+    food in a container an earlier unit put it in (FOON lists the bowl the egg was poured into,
+    not the egg's node there), plus what a starting container holds (``contains {...}``) without a
+    node of its own, and any object an instruction names that nothing provides
+    (:attr:`FoonTranslation.needed`).  An object that starts in or on
     another object of the scene stays there (cream in its carton); a liquid or a seasoning that FOON
     puts in nothing starts in a cup of its own (``<name>_cup``, without a FOON label), which pours it.
     The others, and the cups, stand alternately in the left and right storage spaces, apart by their
@@ -1522,11 +1558,28 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
     mapping = _mapping(graph, mapping)
     if translation is None:
         translation = translate(graph, mapping)
-    graph = dependency_order(_with_full_labels(graph, _shortened(graph)), mapping)
+    graph = _distinct_objects(dependency_order(_with_full_labels(graph, _shortened(graph)), mapping))[0]
     firsts: dict[str, FoonObject] = {}
+    # what a unit puts in a container is not there at the start: the egg white and yolk a later unit
+    # writes in the bowl it was poured into (the pour lists the bowl that holds it, not the food's node)
+    filled: dict[tuple[str, str], int] = {}  # (food, container) -> the first unit that puts it there
+    used: dict[ObjectKey, int] = {}  # a node -> the first unit that takes it
+    for k, u in enumerate(graph.units):
+        had = {(item, o.label) for o in u.inputs for item in o.ingredients}
+        had |= {(o.label, o.container) for o in u.inputs if o.container}
+        moving = {item for item, _ in had} | {o.label for o in u.inputs}  # what the unit can put somewhere
+        for o in u.inputs:
+            used.setdefault(o.key, k)
+        for o in u.outputs:
+            for item in o.ingredients:
+                if item in moving and (item, o.label) not in had:
+                    filled.setdefault((item, o.label), k)
     for obj in graph.starting_objects:
-        if _norm(obj.label) not in _HANDS:  # FOON's hand is the robot's own
-            firsts.setdefault(obj.label, obj)
+        if _norm(obj.label) in _HANDS:  # FOON's hand is the robot's own
+            continue
+        if filled.get((obj.label, obj.container or ""), len(graph.units)) < used[obj.key]:
+            continue
+        firsts.setdefault(obj.label, obj)
     inside_of: dict[str, set[str]] = {}  # container -> the labels of the nodes FOON puts in it
     for o in graph.objects:
         if o.container:

@@ -1,0 +1,179 @@
+"""Objects FOON writes with one label told apart (kb/foon_instances.py)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kb.foon import map_to_ontology, parse_foon, scene_for, translate
+from kb.foon_instances import distinct_instances, instance_base, instance_label, split_labels
+from kb.model import ObjectNode
+from reasoner.solve import SolveOptions
+
+DATA = Path(__file__).resolve().parents[2] / "../shared/data/foon" / "FOON-111"
+
+# FOON-111's omelette in small: the egg is cracked into a bowl and poured from it into another
+# bowl; FOON lists the pour's outputs as a bowl holding the egg and a dirty bowl.  O lines carry
+# FOON's motion flag (1: the object moves in the unit).
+POUR = """//
+O46\tbowl\t0
+S41\tempty
+O157\tegg\t1
+S134\tuncracked
+M19\tcrack\tAssumed\tAssumed
+O46\tbowl\t0
+S23\tcontains\t{egg white and yolk}
+O163\tegg white and yolk\t0
+S65\tin\t[bowl]
+//
+O46\tbowl\t1
+S23\tcontains\t{egg white and yolk}
+O163\tegg white and yolk\t1
+S65\tin\t[bowl]
+O46\tbowl\t0
+S41\tempty
+M54\tpour\t0:00:50\t0:03
+O46\tbowl\t1
+S23\tcontains\t{egg white and yolk}
+O46\tbowl\t0
+S38\tdirty
+//
+"""
+
+
+def _nodes(side) -> list[tuple[str, tuple[str, ...], tuple[str, ...], str | None]]:
+    return [(o.label, o.state_labels, o.ingredients, o.container) for o in side]
+
+
+def test_the_two_bowls_of_a_pour_are_two_objects_and_the_egg_moves_between_them() -> None:
+    graph = parse_foon(POUR)
+    assert split_labels(graph) == {"bowl"}
+    crack, pour = distinct_instances(graph).units
+    # the crack has one bowl: the first keeps FOON's label
+    assert _nodes(crack.outputs) == [("bowl", (), ("egg white and yolk",), None),
+                                     ("egg white and yolk", (), (), "bowl")]
+    # the pour takes the egg from that bowl into an empty one, which now holds it; the first is dirty
+    assert _nodes(pour.inputs) == [("bowl", (), ("egg white and yolk",), None),
+                                   ("egg white and yolk", (), (), "bowl"),
+                                   ("second bowl", ("empty",), (), None)]
+    assert _nodes(pour.outputs) == [("second bowl", (), ("egg white and yolk",), None),
+                                    ("bowl", ("dirty",), (), None)]
+
+
+def test_the_pour_reads_from_one_bowl_into_the_other_and_the_scene_holds_both() -> None:
+    graph = parse_foon(POUR)
+    translation = translate(graph)
+    crack, pour = translation.instructions
+    assert (crack.objects[0].text, crack.target.text) == ("egg", "bowl")
+    assert (pour.motion, pour.objects[0].text, pour.target.text) == ("Pour", "egg white and yolk", "second bowl")
+    assert pour.target.cls == "Bowl" and pour.target.head == "bowl"
+    assert any("'bowl': 2 objects" in note for note in translation.notes)
+    scene = scene_for(graph)
+    bowls = sorted(o.name for o in scene.objects if o.type == "Bowl")
+    assert len(bowls) == 2 and "second_bowl" in bowls
+    # the egg white and yolk is made by the crack: no starting object, though the pour writes it in a bowl
+    assert not any(o.props.get("foon_label") == "egg white and yolk" for o in scene.objects)
+
+
+def test_the_bowl_that_moves_is_the_source_and_the_one_that_stays_holds_the_mixture() -> None:
+    # the salt's bowl is moved (flag 1) over the egg's bowl (flag 0): the mixture is in the egg's
+    text = """//
+O46\tbowl\t1
+S23\tcontains\t{salt}
+O376\tsalt\t1
+S65\tin\t[bowl]
+O46\tbowl\t0
+S23\tcontains\t{egg}
+M83\tsprinkle\tAssumed\tAssumed
+O46\tbowl\t0
+S23\tcontains\t{egg,salt}
+//
+"""
+    (unit,) = distinct_instances(parse_foon(text)).units
+    assert _nodes(unit.inputs) == [("bowl", (), ("salt",), None), ("salt", (), (), "bowl"),
+                                   ("second bowl", (), ("egg",), None)]
+    assert _nodes(unit.outputs) == [("second bowl", (), ("egg", "salt"), None)]
+
+
+def test_an_empty_bowl_asked_for_when_every_bowl_holds_something_is_a_further_bowl() -> None:
+    text = POUR + """O46\tbowl\t0
+S23\tcontains\t{egg white and yolk}
+O396\tshaker\t1
+S23\tcontains\t{salt}
+O376\tsalt\t1
+S65\tin\t[shaker]
+O46\tbowl\t0
+S41\tempty
+M83\tsprinkle\tAssumed\tAssumed
+O46\tbowl\t0
+S23\tcontains\t{egg white and yolk,salt}
+O46\tbowl\t0
+S23\tcontains\t{salt}
+//
+"""
+    *_, third = distinct_instances(parse_foon(text)).units
+    # the egg is in the second bowl, the first is dirty and holds nothing: it takes the salt
+    labels = [(o.label, o.ingredients) for o in third.inputs if instance_base(o.label) or o.label == "bowl"]
+    assert labels == [("second bowl", ("egg white and yolk",)), ("bowl", ())]
+
+
+def test_a_graph_without_a_label_twice_on_one_side_is_left_as_it_is() -> None:
+    text = POUR.split("//\nO46\tbowl\t1")[0] + "//\n"
+    graph = parse_foon(text)
+    assert split_labels(graph) == frozenset()
+    assert distinct_instances(graph) is graph
+
+
+def test_instance_labels_read_back_and_map_to_the_class_of_their_label() -> None:
+    assert [instance_label("bowl", k) for k in range(3)] == ["bowl", "second bowl", "third bowl"]
+    assert instance_label("bowl", 11) == "12th bowl" and instance_base("12th bowl") == "bowl"
+    assert instance_base("bowl") is None and instance_base("sesame oil") is None
+    graph = parse_foon(POUR.replace("bowl", "egg whirler"))
+    mapping = map_to_ontology(graph)
+    own = mapping.object_class("egg whirler")  # a class the import adds for a label the ontology lacks
+    assert own is not None and mapping.object_class("second egg whirler") == own
+    assert mapping.ontology_class("second egg whirler") == mapping.ontology_class("egg whirler")
+
+
+def test_foon_omelette_pours_the_egg_from_bowl_to_bowl_and_never_picks_it_up() -> None:
+    """FOON-111's omelette: before, the bowls were one and the planner moved the cracked egg into
+    the pan by hand so that it could be poured from there into the bowl."""
+    from kb.foon import read_foon
+    from reasoner.foon_plan import plan_foon
+
+    path = DATA / "0063-plain_omelette_mahalo.txt"
+    if not path.exists():
+        pytest.skip(f"FOON-111 file not found: {path}")
+    plan = plan_foon(read_foon(path, strict=False), hands=2, options=SolveOptions(time_limit=4))
+    pours = [u for u in plan.main_units if u.motion.motion == "Pour"]
+    moved = [(n.name, n.place) for u in pours[:1] for n in (*u.inputs, *u.outputs)
+             if isinstance(n, ObjectNode) and n.name == "egg"]
+    assert moved[0][1] != moved[-1][1]  # from one bowl into the other
+    assert {moved[0][1], moved[-1][1]} <= {n.name for n in plan.initial
+                                            if isinstance(n, ObjectNode) and n.type == "Bowl"}
+    assert not any(u.motion.motion == "PickAndPlace" and any(isinstance(n, ObjectNode) and n.name == "egg"
+                                                             for n in u.inputs) for u in plan.units)
+    bowls = {n.name for n in plan.initial if isinstance(n, ObjectNode) and n.type == "Bowl"}
+    assert len(bowls) == 3
+
+
+def test_a_food_a_unit_lists_in_a_container_without_bringing_it_starts_there() -> None:
+    """FOON-111's tomato soup writes the refined sugar into the blender jar with no node of it among
+    the unit's inputs: it starts in the jar.  The egg poured into the second bowl does not."""
+    text = POUR + """O46\tbowl\t0
+S23\tcontains\t{egg white and yolk}
+O163\tegg white and yolk\t0
+S65\tin\t[bowl]
+O360\tsugar\t1
+S65\tin\t[bowl]
+O412\twhisk\t1
+M85\tstir\tAssumed\tAssumed
+O46\tbowl\t0
+S23\tcontains\t{egg white and yolk,sugar}
+//
+"""
+    scene = scene_for(parse_foon(text))
+    places = {o.props.get("foon_label"): o.place for o in scene.objects}
+    assert "egg white and yolk" not in places
+    assert places["sugar"] == "second_bowl"  # the bowl the stir works in: the one holding the egg
