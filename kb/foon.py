@@ -1363,8 +1363,11 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
         into: dict[str, str] = {}  # food -> the output container that now holds it (contains {...})
         for o in foods:
             if o.label not in after:
+                # not into a product made where the food is (egg, salt and pepper mixed in their bowl
+                # into the egg mixture, which FOON says holds the salt and pepper): worked in place
                 into.update((o.label, c.label) for c in unit.outputs
-                            if o.label in c.ingredients and c.label not in (o.label, o.container))
+                            if o.label in c.ingredients and c.label not in (o.label, o.container)
+                            and (c.container is None or c.container != o.container))
         # a food that becomes a new product somewhere else lands there (the egg cracked into the bowl
         # is the egg white and yolk in the bowl)
         own_labels = {o.label for o in unit.inputs}
@@ -1451,7 +1454,13 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
             target = holders[0] if holders else None
         changed = [o.label for o in inputs if o not in tools and o not in appliances
                    and after.get(o.label) is not None and after[o.label] != o]
-        objects = [o.label for o in (moved or foods)]
+        # a unit that works foods together (not one that only moves them) also works the foods a product
+        # is made of where they are (the coriander in the pan the pepper goes into, for the spice mixture)
+        made_at = {c.container for c in unit.outputs if c.container and c.label not in own_labels
+                   and _is(mapping, c.label, "Food", "Seasoning")}
+        in_place = [o for o in foods if o not in moved and o.label not in after and o.container in made_at]
+        objects = [o.label for o in (moved + (in_place if motion not in ("Pour", "Place", "Season") else [])
+                                     if moved else foods)]
         if _unit_of(motion) in ("open", "cover"):  # a vessel (or an appliance's lid) opened or covered
             lids = [o.label for o in inputs if o not in tools and o not in foods
                     and after.get(o.label) is not None and after[o.label] != o]

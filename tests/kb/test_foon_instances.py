@@ -156,6 +156,49 @@ def test_foon_omelette_pours_the_egg_from_bowl_to_bowl_and_never_picks_it_up() -
                                                              for n in u.inputs) for u in plan.units)
     bowls = {n.name for n in plan.initial if isinstance(n, ObjectNode) and n.type == "Bowl"}
     assert len(bowls) == 3
+    # the whisking works the egg with the salt and pepper in its bowl: the egg mixture poured into the
+    # pan, flipped and cooked there is the egg (it was the pepper while FOON's mixture listed only those)
+    egg = next(n for n in plan.final if isinstance(n, ObjectNode) and n.name == "egg")
+    assert egg.place == "cooking_pan" and {"mixed", "flipped", "cooked"} <= set(egg.state)
+
+
+def test_a_mix_works_every_food_in_the_bowl_though_foon_lists_its_product_with_some() -> None:
+    """FOON-111's omelette whisks the egg, salt and pepper in their bowl into an egg mixture that FOON
+    says contains the salt and pepper; massaman curry paste pours the pepper into the pan where the
+    cumin is and cooks them into a spice mixture: every one of those foods is the unit's object."""
+    text = """//
+O46	bowl	0
+S23	contains	{egg,salt}
+O1	egg	0
+S65	in	[bowl]
+O2	salt	0
+S65	in	[bowl]
+O3	whisk	1
+M85	mix	Assumed	Assumed
+O46	bowl	0
+S23	contains	{egg mixture}
+O4	egg mixture	0
+S23	contains	{salt}
+S65	in	[bowl]
+//
+O5	cooking pan	0
+S23	contains	{cumin}
+O6	cumin	0
+S65	in	[cooking pan]
+O7	black pepper	1
+S65	in	[shaker]
+O8	spatula	1
+M14	cook and stir	Assumed	Assumed
+O5	cooking pan	0
+S23	contains	{spice mixture}
+O9	spice mixture	0
+S23	contains	{cumin,black pepper}
+S65	in	[cooking pan]
+//
+"""
+    mix, stir = translate(parse_foon(text)).instructions
+    assert [m.text for m in mix.objects] == ["egg", "salt"] and mix.target.text == "bowl"
+    assert {m.text for m in stir.objects} == {"black pepper", "cumin"} and stir.target.text == "cooking pan"
 
 
 def test_a_food_a_unit_lists_in_a_container_without_bringing_it_starts_there() -> None:
