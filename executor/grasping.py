@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Generator, Iterator, Sequence
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -46,7 +47,7 @@ from executor.motion import (
 from executor.observe import support_of
 from executor.perception import perceive_object
 from executor.world import HOME, Pose, World
-from kb.props import GraspPose
+from kb.props import FINGERS_OPEN, GraspPose
 
 #: ``marker`` of a perception record whose pose came from the scene (a fixed appliance, marker occluded)
 FROM_SCENE = -2
@@ -129,13 +130,15 @@ def choose_grasp(
             continue
         any_ik = True
         # the straight descent the pick makes (IK step by step from the pre-grasp) decides: IK of the
-        # grasp pose alone may land on another branch of the arm, or on one the descent cannot follow
-        try:
-            q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
-        except IKUnsolvable:
-            rejected.append(f"{name}:{g.label}: grasp: no collision-free straight descent from the pre-grasp")
-            continue
-        hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow)
+        # grasp pose alone may land on another branch of the arm, or on one the descent cannot follow;
+        # for a grasp opened less than all the way, the planning twin's fingers open as the pick's do
+        with _twin_fingers(world, hand, g.opening) if g.opening < FINGERS_OPEN else nullcontext():
+            try:
+                q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
+            except IKUnsolvable:
+                rejected.append(f"{name}:{g.label}: grasp: no collision-free straight descent from the pre-grasp")
+                continue
+        hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow, g.opening)
         if hit:
             rejected.append(f"{name}:{g.label}: approach: {hit}")
             continue
@@ -163,22 +166,17 @@ def _approach_hits(
     approach: float,
     held: str | None,
     allow: set[str],
+    opening: float = FINGERS_OPEN,
 ) -> str:
     """What the open hand hits on its way down to a grasp pose, above the pose itself ("" if nothing).
 
     The descent onto a grasp may touch the support and the table but not the object itself: a finger
     landing on a cup's marker plate tips the cup over in the hand.  The planning twin's fingers are
-    opened as they are in the descent; checked 2 to 8 cm above the grasp pose.
+    opened as they are in the descent (``opening``, the grasp's); checked 2 to 8 cm above the grasp pose.
     """
-    from executor.world import FINGERS
-
     snug = CollisionChecker(world, hand, allow=allow - {name}, held=held, margin=0.001)
-    twin = world.arms[hand].twin
-    saved = [p.getJointState(twin, j, physicsClientId=world.plan)[0] for j in FINGERS]
-    try:
-        for j in FINGERS:
-            p.resetJointState(twin, j, 0.04, physicsClientId=world.plan)
-        q = q_grasp
+    q = q_grasp
+    with _twin_fingers(world, hand, opening):  # after the checker copied the simulation into the twin
         for k in (1, 2, 3, 4):
             q_k = solve_ik(world, hand, offset(pose, dz=approach * k / 5), q, restarts=0)
             if q_k is None:
@@ -186,7 +184,20 @@ def _approach_hits(
             q = q_k
             if not snug.valid(q_k):
                 return snug.why(q_k)
-        return ""
+    return ""
+
+
+@contextmanager
+def _twin_fingers(world: World, hand: str, width: float) -> Iterator[None]:
+    """The planning twin's fingers of ``hand`` opened to ``width`` (the gripper's opening, m) meanwhile."""
+    from executor.world import FINGERS
+
+    twin = world.arms[hand].twin
+    saved = [p.getJointState(twin, j, physicsClientId=world.plan)[0] for j in FINGERS]
+    try:
+        for j in FINGERS:
+            p.resetJointState(twin, j, width / 2, physicsClientId=world.plan)
+        yield
     finally:
         for j, v in zip(FINGERS, saved, strict=True):
             p.resetJointState(twin, j, v, physicsClientId=world.plan)
@@ -475,7 +486,7 @@ class Skills:
         self.grasps.setdefault(unit, {})[hand] = f"{name}:{grasp.label}"
         self.picked[name] = pose
         self.rejected.setdefault(unit, []).extend(rejected)
-        yield Fingers(hand, 0.08, 0.3)
+        yield Fingers(hand, grasp.opening, 0.3)
         yield from self.goto(hand, q_pre, unit)
         support = support_of(w, w.bodies[name].id)
         allow = {name, "table"} | ({support} if support else set())
@@ -491,6 +502,7 @@ class Skills:
         hold = w.attach(hand, name, grasp.label)
         # plan with the perceived relation of object and hand, not the simulator's
         hold.in_ee = compose(invert(gpose), pose)
+        hold.contents = tuple(self._carried_in(name))  # grasped upright: what is in it now stays in
         if lift > 0:
             up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=lift), 0.02)
             yield from self.straight(hand, up, unit, allow=allow | {"table"}, check=False)

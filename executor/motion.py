@@ -99,7 +99,9 @@ class CollisionChecker:
 
     Checks the arm against itself, the other arm (at its current configuration), the table and every
     prop, and the held object (carried at its grasp) against all of those.  ``allow`` names objects the
-    arm and the held object may touch (the object being grasped, the surface being placed on).
+    arm and the held object may touch (the object being grasped, the surface being placed on); what
+    lay in a held container when it was grasped (``Hold.contents``: the egg in the bowl) goes with it
+    and is no obstacle.
     ``upright``: the most the held object may tilt, in degrees (a container carried with its
     contents: what is in it stays in); None for no bound.
     """
@@ -131,6 +133,8 @@ class CollisionChecker:
         if held is not None and hand in world.holds:
             self.held_rel = world.holds[hand].in_ee
         allow = set(allow)
+        if held is not None and hand in world.holds and world.holds[hand].name == held:
+            allow |= set(world.holds[hand].contents)
         self.others = [a.twin for h, a in world.arms.items() if h != hand]
         self.obstacles = [
             b.twin

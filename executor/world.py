@@ -71,12 +71,15 @@ class Body:
 
 @dataclass
 class Hold:
-    """An object held by a hand: the constraint and the object's pose in the grasp-point frame."""
+    """An object held by a hand: the constraint and the object's pose in the grasp-point frame.
+
+    contents: what lay in or on it when it was grasped (the egg in the bowl): carried with it."""
 
     name: str
     constraint: int
     in_ee: Pose
     grasp: str = ""
+    contents: tuple[str, ...] = ()
 
 
 @dataclass

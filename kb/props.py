@@ -96,12 +96,18 @@ class MarkerSpec:
 
 @dataclass(frozen=True, order=True)
 class GraspPose:
-    """A grasp pose of the gripper in the object frame, with its priority (seed 000, 3.4, Fig. 14)."""
+    """A grasp pose of the gripper in the object frame, with its priority (seed 000, 3.4, Fig. 14).
+
+    opening: how wide the gripper opens to come down onto the pose (m, at most ``FINGERS_OPEN``): a
+    bowl's wall needs less than the whole width, and its inner finger then stays clear of the food
+    in the bowl.
+    """
 
     priority: int
     at: tuple[float, float, float]
     rpy: tuple[float, float, float]
     index: int = 0
+    opening: float = FINGERS_OPEN
 
     @property
     def label(self) -> str:
@@ -146,7 +152,7 @@ class PropSpec:
         highest-priority grasp pose (seed 000, 3.4: the grasp the executor tries first), None for a
         prop without grasp poses.  A grasp from above (roll 180) or from the side (pitch 90) closes
         the fingers along the object's y turned by the grasp's yaw; the box bounds the two fingers, open to
-        ``FINGERS_OPEN``, each ``FINGER_THICKNESS`` thick and ``FINGER_WIDTH`` wide."""
+        ``FINGERS_OPEN`` whatever the grasp's ``opening`` (the room to open them all the way), each ``FINGER_THICKNESS`` thick and ``FINGER_WIDTH`` wide."""
         if not self.grasps:
             return None
         g = self.grasps_by_priority()[0]
@@ -198,12 +204,17 @@ def _parse(cls: str, data: dict[str, Any], where: str) -> PropSpec:
             raise PropError(f"{where}.marker.id: {marker.id} is not in DICT_4X4_50 (0..49)")
     grasps = []
     for i, g in enumerate(data.get("grasps") or []):
+        opening = g.get("opening", FINGERS_OPEN)
+        if not isinstance(opening, int | float) or isinstance(opening, bool) or not 0.0 < opening <= FINGERS_OPEN:
+            raise PropError(f"{where}.grasps[{i}].opening: expected a width in metres above 0 and at most "
+                            f"{FINGERS_OPEN} (the gripper's), got {opening!r}")
         grasps.append(
             GraspPose(
                 int(g.get("priority", 1)),
                 _floats(g["at"], 3, f"{where}.grasps[{i}].at"),  # type: ignore[arg-type]
                 _floats(g.get("rpy", [180, 0, 0]), 3, f"{where}.grasps[{i}].rpy"),
                 i,
+                float(opening),
             )
         )  # type: ignore[arg-type]
     support = None

@@ -12,6 +12,7 @@
 # grasps:    grasp poses of the gripper's grasp point in the object frame (`at`, `rpy`), with priorities;
 #            the executor takes the highest priority whose IK solves without collision (seed 000, 3.4).
 #            rpy [180, 0, 0] points the gripper down with the fingers closing along the object's y.
+#            `opening`: how wide (m) the gripper opens to come down onto the pose (default 0.08, all).
 # support:   where something put on this object goes (`at` in the object frame, top `z`).
 # kind:      food | tool | container | appliance | liquid.
 CuttingBoard:
@@ -84,12 +85,14 @@ Bowl:
   marker: {id: 4, size: 0.035, at: [0.1, 0.0, 0.07]}
   support: {at: [0.0, 0.0], z: 0.008}
   inner_radius: 0.074
-  grasps:   # on the wall, fingers across it (one inside, one outside)
-    - {at: [0.0, -0.077, 0.05], rpy: [180, 0, 0], priority: 5}
-    - {at: [-0.077, 0.0, 0.05], rpy: [180, 0, 90], priority: 4}
-    - {at: [0.0, 0.077, 0.05], rpy: [180, 0, 180], priority: 3}
-    - {at: [-0.0545, -0.0545, 0.05], rpy: [180, 0, 45], priority: 2}
-    - {at: [-0.0545, 0.0545, 0.05], rpy: [180, 0, 135], priority: 1}
+  # on the wall, fingers across it (one inside, one outside), opened 4 cm: the inner finger comes down
+  # 1.7 cm inside the wall, clear of an egg or a potato lying in the bowl
+  grasps:
+    - {at: [0.0, -0.077, 0.05], rpy: [180, 0, 0], priority: 5, opening: 0.04}
+    - {at: [-0.077, 0.0, 0.05], rpy: [180, 0, 90], priority: 4, opening: 0.04}
+    - {at: [0.0, 0.077, 0.05], rpy: [180, 0, 180], priority: 3, opening: 0.04}
+    - {at: [-0.0545, -0.0545, 0.05], rpy: [180, 0, 45], priority: 2, opening: 0.04}
+    - {at: [-0.0545, 0.0545, 0.05], rpy: [180, 0, 135], priority: 1, opening: 0.04}
 Plate:
   kind: container
   mass: 0.4

@@ -75,3 +75,18 @@ def test_a_container_without_an_entry_is_held_and_poured_as_a_cup() -> None:
     report = execute(plan, scene, load_robot("dual-panda"))
     assert [u.status for u in report.units] == ["done", "done"], report.units
     assert report.success and report.mismatches == []
+
+
+def test_a_grasp_pose_opens_the_gripper_as_wide_as_it_says_and_no_wider_than_the_gripper() -> None:
+    import pytest
+
+    from kb.props import FINGERS_OPEN, PropError, _parse, _raw_props
+
+    bowl = load_props()["Bowl"]
+    assert {g.opening for g in bowl.grasps} == {0.04}  # on the wall, clear of what lies in the bowl
+    assert all(g.opening == FINGERS_OPEN for g in load_props()["Knife"].grasps)  # the default: all the way
+    # the layout keeps room to open the fingers all the way, whatever the grasp opens them to
+    wide = _parse("Bowl", {**_raw_props()["Bowl"], "grasps": [{"at": [0.0, -0.077, 0.05]}]}, "t: Bowl")
+    assert bowl.finger_room() == wide.finger_room()
+    with pytest.raises(PropError, match=r"t: Bowl\.grasps\[0\]\.opening: expected a width .* got 0\.2"):
+        _parse("Bowl", {**_raw_props()["Bowl"], "grasps": [{"at": [0, 0, 0], "opening": 0.2}]}, "t: Bowl")

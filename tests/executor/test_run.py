@@ -858,3 +858,28 @@ def test_peeling_runs_the_peeler_along_the_potato_which_is_then_peeled_and_whole
     assert "peeled" in seen["potato"]["state"] and "whole" in seen["potato"]["state"]
     assert seen["potato"]["place"] == "cutting_board" and seen["peeler"]["place"] == "right_storage"
     assert report.mismatches == []
+
+
+def test_a_bowl_with_an_egg_in_it_is_grasped_at_its_wall_clear_of_the_egg() -> None:
+    """FOON-111's omelette takes the bowl the egg was cracked into to pour it.  Opened all the way,
+    the inner finger of a grasp on the bowl's wall came down on the egg at every wall grasp the arm
+    could reach; opened 4 cm (the bowl's grasp poses' ``opening``), it comes down beside it."""
+    from kb.scene import Place, Scene
+
+    places = {"left_storage": Place("left_storage", (-0.5, 0.4), (0.3, 0.5)),
+              "work_space": Place("work_space", (0.0, 0.3), (0.45, 0.25)),
+              "stove": Place("stove", (0.0, 0.6), (0.4, 0.2)),
+              "right_storage": Place("right_storage", (0.5, 0.4), (0.3, 0.5))}
+    objects = (SceneObject("bowl", "Bowl", "work_space", at=(0.12, 0.30)),
+               SceneObject("egg", "Egg", "bowl"),
+               SceneObject("second_bowl", "Bowl", "work_space", at=(-0.12, 0.30)))
+    scene = Scene("egg-in-bowl", "dual-panda", places, objects)
+    before, after = ObjectNode("bowl", "Bowl", "work_space"), ObjectNode("bowl", "Bowl", "right_storage")
+    egg = ObjectNode("egg", "Egg", "bowl")
+    plan = Plan((_moved("u1", "right", before, after, 0.0, 6.0),), ("left", "right"), 6.0, True, 6.0,
+                initial=(before, egg), final=(after, egg), scene=scene.name)
+    report = execute(plan, scene, load_robot("dual-panda"), seed=0)
+    assert report.success, report.summary()
+    assert report.units[0].grasps["right"].startswith("bowl:")
+    observed = {o["name"]: o["place"] for o in report.to_json()["observed"]}
+    assert observed["bowl"] == "right_storage" and observed["egg"] == "bowl"  # carried with the bowl
