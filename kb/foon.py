@@ -1235,6 +1235,9 @@ def translate(graph: FoonGraph, mapping: FoonMapping | None = None) -> FoonTrans
     class of the object it stands for (:func:`_stands_for`).  Labels FOON writes short or in the
     plural are read as their nodes' (:func:`_shortened`, recorded in the notes).  Pour,
     place and season move one ingredient each: a unit moving several becomes one per ingredient.
+    No food moves into a product made where it already lies, and a unit that works foods together
+    (a mix, not a pour) works every food its product is made of there, also one FOON leaves out of
+    the product's ingredients (the egg of the omelette's egg mixture).
     The states a unit gives its objects are its ``result`` parameters.  Units are taken in
     :func:`dependency_order` (a unit after the units that make its inputs), not always the file's,
     and the objects of a label FOON writes twice on one side of a unit are told apart

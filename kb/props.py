@@ -151,8 +151,9 @@ class PropSpec:
         """(xmin, xmax, ymin, ymax) in the object frame that the open gripper's fingers take at the
         highest-priority grasp pose (seed 000, 3.4: the grasp the executor tries first), None for a
         prop without grasp poses.  A grasp from above (roll 180) or from the side (pitch 90) closes
-        the fingers along the object's y turned by the grasp's yaw; the box bounds the two fingers, open to
-        ``FINGERS_OPEN`` whatever the grasp's ``opening`` (the room to open them all the way), each ``FINGER_THICKNESS`` thick and ``FINGER_WIDTH`` wide."""
+        the fingers along the object's y turned by the grasp's yaw; the box bounds the two fingers,
+        each ``FINGER_THICKNESS`` thick and ``FINGER_WIDTH`` wide, open to ``FINGERS_OPEN`` whatever
+        the grasp's ``opening``: the layout keeps the room to open them all the way."""
         if not self.grasps:
             return None
         g = self.grasps_by_priority()[0]
