@@ -32,14 +32,16 @@ def instance_label(label: str, k: int) -> str:
     """The label of the ``k``-th object (from 0) FOON writes as ``label``: ``bowl``, ``second bowl``..."""
     if k == 0:
         return label
-    ordinal = ORDINALS[k - 1] if k <= len(ORDINALS) else f"{k + 1}th"
+    n = k + 1
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    ordinal = ORDINALS[k - 1] if k <= len(ORDINALS) else f"{n}{suffix}"
     return f"{ordinal} {label}"
 
 
 def instance_base(label: str) -> str | None:
     """The label an :func:`instance_label` was made from (``second bowl``: ``bowl``), else None."""
     first, _, rest = label.partition(" ")
-    if rest and (first in ORDINALS or (first.endswith("th") and first[:-2].isdigit())):
+    if rest and (first in ORDINALS or (first[-2:] in ("st", "nd", "rd", "th") and first[:-2].isdigit())):
         return rest
     return None
 

@@ -128,6 +128,8 @@ def test_a_graph_without_a_label_twice_on_one_side_is_left_as_it_is() -> None:
 def test_instance_labels_read_back_and_map_to_the_class_of_their_label() -> None:
     assert [instance_label("bowl", k) for k in range(3)] == ["bowl", "second bowl", "third bowl"]
     assert instance_label("bowl", 11) == "12th bowl" and instance_base("12th bowl") == "bowl"
+    assert [instance_label("bowl", k) for k in (20, 21, 22)] == ["21st bowl", "22nd bowl", "23rd bowl"]
+    assert instance_base("22nd bowl") == "bowl"
     assert instance_base("bowl") is None and instance_base("sesame oil") is None
     graph = parse_foon(POUR.replace("bowl", "egg whirler"))
     mapping = map_to_ontology(graph)
