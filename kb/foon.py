@@ -1542,6 +1542,27 @@ def _snake(label: str) -> str:
     return re.sub(r"[^0-9a-z]+", "_", label.lower()).strip("_") or "object"
 
 
+def _brought_in(graph: FoonGraph) -> set[ObjectKey]:
+    """Starting nodes (by key) of a food in a container that an earlier unit put it in: the egg white
+    and yolk a later unit writes in the bowl it was poured into (the pour lists the bowl that holds
+    it, not the food's node there).  A food a unit lists in a container without bringing it there
+    (the sugar FOON writes into the blender jar, no input of the unit) is not brought in."""
+    filled: dict[tuple[str, str], int] = {}  # (food, container) -> the first unit that puts it there
+    used: dict[ObjectKey, int] = {}  # a node -> the first unit that takes it
+    for k, u in enumerate(graph.units):
+        had = {(item, o.label) for o in u.inputs for item in o.ingredients}
+        had |= {(o.label, o.container) for o in u.inputs if o.container}
+        moving = {item for item, _ in had} | {o.label for o in u.inputs}  # what the unit can put somewhere
+        for o in u.inputs:
+            used.setdefault(o.key, k)
+        for o in u.outputs:
+            for item in o.ingredients:
+                if item in moving and (item, o.label) not in had:
+                    filled.setdefault((item, o.label), k)
+    return {o.key for o in graph.starting_objects
+            if filled.get((o.label, o.container or ""), len(graph.units)) < used[o.key]}
+
+
 def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
               translation: FoonTranslation | None = None) -> Any:
     """A generated :class:`kb.scene.Scene` holding the graph's starting objects (seed 000, Fig. 15).
@@ -1572,24 +1593,9 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
         translation = translate(graph, mapping)
     graph = _distinct_objects(dependency_order(_with_full_labels(graph, _shortened(graph)), mapping))[0]
     firsts: dict[str, FoonObject] = {}
-    # what a unit puts in a container is not there at the start: the egg white and yolk a later unit
-    # writes in the bowl it was poured into (the pour lists the bowl that holds it, not the food's node)
-    filled: dict[tuple[str, str], int] = {}  # (food, container) -> the first unit that puts it there
-    used: dict[ObjectKey, int] = {}  # a node -> the first unit that takes it
-    for k, u in enumerate(graph.units):
-        had = {(item, o.label) for o in u.inputs for item in o.ingredients}
-        had |= {(o.label, o.container) for o in u.inputs if o.container}
-        moving = {item for item, _ in had} | {o.label for o in u.inputs}  # what the unit can put somewhere
-        for o in u.inputs:
-            used.setdefault(o.key, k)
-        for o in u.outputs:
-            for item in o.ingredients:
-                if item in moving and (item, o.label) not in had:
-                    filled.setdefault((item, o.label), k)
+    brought = _brought_in(graph)
     for obj in graph.starting_objects:
-        if _norm(obj.label) in _HANDS:  # FOON's hand is the robot's own
-            continue
-        if filled.get((obj.label, obj.container or ""), len(graph.units)) < used[obj.key]:
+        if _norm(obj.label) in _HANDS or obj.key in brought:  # FOON's hand is the robot's own
             continue
         firsts.setdefault(obj.label, obj)
     inside_of: dict[str, set[str]] = {}  # container -> the labels of the nodes FOON puts in it
