@@ -161,7 +161,8 @@ def test_foon_omelette_pours_the_egg_from_bowl_to_bowl_and_never_picks_it_up() -
     # the whisking works the egg with the salt and pepper in its bowl: the egg mixture poured into the
     # pan, flipped and cooked there is the egg (it was the pepper while FOON's mixture listed only those)
     egg = next(n for n in plan.final if isinstance(n, ObjectNode) and n.name == "egg")
-    assert egg.place == "cooking_pan" and {"mixed", "flipped", "cooked"} <= set(egg.state)
+    assert egg.place == "cooking_pan" and {"cracked", "mixed", "flipped", "cooked"} <= set(egg.state)
+    assert "whole" not in egg.state  # FOON's "uncracked" is whole until the crack
 
 
 def test_a_mix_works_every_food_in_the_bowl_though_foon_lists_its_product_with_some() -> None:
