@@ -96,26 +96,25 @@ S23\tcontains\t{egg,salt}
     assert _nodes(unit.outputs) == [("second bowl", (), ("egg", "salt"), None)]
 
 
-def test_an_empty_bowl_asked_for_when_every_bowl_holds_something_is_a_further_bowl() -> None:
-    text = POUR + """O46\tbowl\t0
-S23\tcontains\t{egg white and yolk}
-O396\tshaker\t1
-S23\tcontains\t{salt}
-O376\tsalt\t1
+def test_an_empty_bowl_is_one_that_holds_nothing_else_a_further_bowl() -> None:
+    """FOON asks for an "empty" bowl: the dirty one the egg was poured out of holds nothing and takes
+    the salt; asked again, when both bowls hold something, it is a third bowl."""
+    sprinkle = """O396\tshaker\t1
+S23\tcontains\t{{{food}}}
+O376\t{food}\t1
 S65\tin\t[shaker]
 O46\tbowl\t0
 S41\tempty
 M83\tsprinkle\tAssumed\tAssumed
 O46\tbowl\t0
-S23\tcontains\t{egg white and yolk,salt}
-O46\tbowl\t0
-S23\tcontains\t{salt}
+S23\tcontains\t{{{food}}}
 //
 """
-    *_, third = distinct_instances(parse_foon(text)).units
-    # the egg is in the second bowl, the first is dirty and holds nothing: it takes the salt
-    labels = [(o.label, o.ingredients) for o in third.inputs if instance_base(o.label) or o.label == "bowl"]
-    assert labels == [("second bowl", ("egg white and yolk",)), ("bowl", ())]
+    text = POUR + sprinkle.format(food="salt") + sprinkle.format(food="pepper")
+    *_, salt, pepper = distinct_instances(parse_foon(text)).units
+    assert [(o.label, o.ingredients) for o in salt.outputs if "bowl" in o.label] == [("bowl", ("salt",))]
+    # the egg is in the second bowl and the salt in the first: the pepper goes into a third
+    assert [(o.label, o.ingredients) for o in pepper.outputs if "bowl" in o.label] == [("third bowl", ("pepper",))]
 
 
 def test_a_graph_without_a_label_twice_on_one_side_is_left_as_it_is() -> None:
