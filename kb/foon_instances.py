@@ -19,12 +19,11 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from itertools import permutations
 
-from kb.foon import CONTAINMENT, FoonGraph, FoonObject, FoonState, FoonUnit
+from kb.foon import _HANDS, CONTAINMENT, FoonGraph, FoonObject, FoonState, FoonUnit, _norm
 
 __all__ = ["distinct_instances", "instance_base", "instance_label", "split_labels"]
 
 ORDINALS = ("second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth")
-_HANDS = frozenset({"hand", "hands"})  # FOON's hand is the robot's own, never an object of the scene
 _MAX_EXACT = 6  # outputs and inputs of one label in a unit up to which every assignment is scored
 
 
@@ -53,7 +52,7 @@ def split_labels(graph: FoonGraph) -> frozenset[str]:
         for side in (unit.inputs, unit.outputs):
             seen: set[str] = set()
             for o in side:
-                if o.label in seen and o.label.lower() not in _HANDS:
+                if o.label in seen and _norm(o.label) not in _HANDS:  # FOON's hand is the robot's own
                     out.add(o.label)
                 seen.add(o.label)
     return frozenset(out)
