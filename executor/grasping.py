@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Generator, Iterator, Sequence
-from contextlib import contextmanager, nullcontext
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -131,8 +131,8 @@ def choose_grasp(
         any_ik = True
         # the straight descent the pick makes (IK step by step from the pre-grasp) decides: IK of the
         # grasp pose alone may land on another branch of the arm, or on one the descent cannot follow;
-        # for a grasp opened less than all the way, the planning twin's fingers open as the pick's do
-        with _twin_fingers(world, hand, g.opening) if g.opening < FINGERS_OPEN else nullcontext():
+        # the planning twin's fingers open as the pick opens them before it comes down
+        with _twin_fingers(world, hand, g.opening):
             try:
                 q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
             except IKUnsolvable:
