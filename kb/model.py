@@ -34,7 +34,15 @@ UnitKind = Literal["main", "sub"]
 
 
 class PlanningError(Exception):
-    """No plan exists (or the input cannot be planned); the message says why in domain words."""
+    """No plan exists (or the input cannot be planned); the message says why in domain words.
+
+    instructions: the indices of the instructions the reason names (the minimal unsatisfiable core's,
+    or the one no plan was found for in time), when it names any.
+    """
+
+    def __init__(self, message: str, instructions: tuple[int, ...] = ()) -> None:
+        super().__init__(message)
+        self.instructions = instructions
 
 
 @dataclass(frozen=True, order=True)

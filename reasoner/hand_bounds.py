@@ -27,7 +27,7 @@ from __future__ import annotations
 import functools
 import time
 from collections import defaultdict
-from collections.abc import Collection, Iterable
+from collections.abc import Collection, Iterable, Iterator
 from importlib import resources
 
 import clingo
@@ -156,22 +156,38 @@ class Relaxation:
         goals = {("done", i) for i in self.texts}
         found: set[Key] = set()  # derived fluents found true: they stay true, as nothing is undone
 
-        def derived(key: Key, seen: frozenset[str] = frozenset()) -> bool:
+        def within(obj: str) -> Iterator[str]:
+            """Every object ``obj`` can be in, directly or inside others, ``obj`` first (breadth first
+            over ``at``: a search, not every chain of containers, which grows exponentially)."""
+            reached = [obj]
+            seen = {obj}
+            for current in reached:
+                yield current
+                for where in at[current]:
+                    if where in self.objects and where not in seen:
+                        seen.add(where)
+                        reached.append(where)
+
+        def derived(key: Key) -> bool:
             if key in found:
                 return True
             name, obj = key[0], key[1]
-            if name == "accessible":
-                true = any(self._accessible_at(where, seen | {obj}, derived) for where in at[obj])
+            if name == "accessible":  # somewhere out of storage: a place that is not storage, or a hand
+                true = any(("storage" not in self.place_type[where]) if where in self.place_type
+                           else where not in self.objects
+                           for current in within(obj) for where in at[current])
             elif name == "at_type":
-                true = any(key[2] in self.place_type.get(where, ()) or
-                           (where in self.objects and where not in seen and
-                            derived(("at_type", where, key[2]), seen | {obj}))
-                           for where in at[obj])
-            else:  # away, away_loose
-                home = self.origin.get(obj)
-                true = (home is None or
-                        any(where != home and (name == "away" or where not in self.hands) for where in at[obj]) or
-                        home in self.objects and home not in seen and derived(("away", home), seen | {obj}))
+                true = any(key[2] in self.place_type.get(where, ()) for current in within(obj) for where in at[current])
+            else:  # away, away_loose: off its home, or its home is away (a chain of homes, each once)
+                true, current, seen, what = False, obj, set(), name
+                while current not in seen:
+                    seen.add(current)
+                    home = self.origin.get(current)
+                    true = (home is None or
+                            any(where != home and (what == "away" or where not in self.hands) for where in at[current]))
+                    if true or home not in self.objects:
+                        break
+                    current, what = home, "away"
             if true:
                 found.add(key)
             return true
@@ -196,12 +212,6 @@ class Relaxation:
             waiting = still
         return frozenset(fired), frozenset(holds), goals <= holds
 
-    def _accessible_at(self, where: str, seen: frozenset[str], derived) -> bool:
-        if where in self.place_type:
-            return "storage" not in self.place_type[where]
-        if where in self.objects:
-            return where not in seen and derived(("accessible", where), seen)
-        return True  # in a hand
 
 
 def _landmark_sets(relax: Relaxation, without: frozenset[str], fired: frozenset[str],

@@ -418,7 +418,7 @@ def plan_by_stages(library: UnitLibrary, static: list[str], stages: Sequence[Seq
                 position -= 1
                 continue
             raise PlanningError(f"no plan found for instruction {group[0].index + 1} within "
-                                f"{search.time_limit:.1f} s; raise --time-limit")
+                                f"{search.time_limit:.1f} s; raise --time-limit", (group[0].index,))
         search.settle("done")
         first_plan = time.monotonic()
         improve_until = first_plan + _improvement_share(

@@ -39,6 +39,12 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="seconds the solver may search (default 20); the best plan so far is kept")
     p.add_argument("--out", metavar="DIR", help="write plan.json, plan.ttl, graph.svg/png, schedule.png here")
     p.add_argument("--json", action="store_true", help="print the plan as JSON")
+    p.add_argument("--partial", action="store_true",
+                   help="plan the instructions that can be planned and list the others with the reason "
+                        "(words the reader cannot read, motions no unit does, objects the scene lacks)")
+    p.add_argument("--stock", action="store_true",
+                   help="put into the scene's storage one object of each class the recipe names that the "
+                        "scene lacks (written as scene.yaml beside the plan)")
     p.set_defaults(func=run)
 
 
@@ -66,8 +72,15 @@ def run(args: argparse.Namespace) -> int:
     else:
         if not args.recipe:
             raise ValueError("give a recipe (text or a file), or --foon FILE")
-        plan = plan_recipe(_recipe_text(args.recipe), args.scene or "kitchen", args.robot, units=args.units,
-                           hands=args.hands, options=options)
+        if args.partial or args.stock:
+            from reasoner.partial import plan_text
+
+            plan, scene = plan_text(_recipe_text(args.recipe), args.scene or "kitchen", args.robot,
+                                    units=args.units, hands=args.hands, options=options, partial=args.partial,
+                                    stock=args.stock, progress=lambda line: print(line, file=sys.stderr))
+        else:
+            plan = plan_recipe(_recipe_text(args.recipe), args.scene or "kitchen", args.robot, units=args.units,
+                               hands=args.hands, options=options)
     if args.out:
         written = write_plan_dir(plan, Path(args.out), scene)
         print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stderr)
@@ -106,6 +119,13 @@ def format_schedule(plan: Plan) -> str:
             lines.append(f"{'':42}<- for {u.inserted_for.unit}: {u.inserted_for.reason}")
         elif u.source is not None:
             lines.append(f"{'':42}<- text {u.source.start}-{u.source.end}: {u.source.text!r}")
+    skipped = plan.stats.get("skipped") or []
+    if skipped:
+        read = plan.stats.get("instructions_read")
+        found = f"; the reader found {read} instructions" if read else ""
+        lines += ["", f"left out ({len(skipped)} pieces of the text{found}):"]
+        for piece in skipped:
+            lines.append(f"  text {piece['span'][0]}-{piece['span'][1]} {piece['text']!r}: {piece['reason']}")
     return "\n".join(lines)
 
 

@@ -1,0 +1,127 @@
+"""Stocking a scene with what a recipe names: one object of each class the scene lacks, in storage.
+
+A scene is a kitchen (seed 000, Fig. 15: objects in the storage spaces, a work space, a stove); a
+recipe from the web names butter, flour and an oven that the shipped kitchen does not hold.  Like the
+scene generated for a FOON graph (:func:`kb.foon.scene_for`), a stocked scene puts in one object of
+each class the recipe's instructions name (not what a step makes: "it", "the mixture" resolved to
+an earlier step), in the scene's storage spaces, laid out by their props (:func:`kb.layout.lay_out`):
+
+- a liquid (its prop pours: milk, vinegar) stands in a cup of its own, ``<name>_cup``;
+- a cooker (an oven, a grill) stands at the stove place, another appliance (a blender) on the work
+  space: too heavy to fetch;
+- a class that names no particular thing (food, container, mixture) is not stocked.
+
+The scene's own objects keep their names, classes and states; those standing in a storage space are
+laid out again with the new ones.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import replace
+from typing import Any
+
+from kb.scene import Scene, SceneObject, load_robot
+
+__all__ = ["GENERIC", "COOKERS", "named_classes", "stock_scene", "stocked_for"]
+
+GENERIC = frozenset({"PhysicalObject", "Food", "Container", "Seasoning", "Appliance", "Tool", "Mixture",
+                     "Ingredient", "Utensil"})
+"""Classes that name no particular thing to fetch ("the ingredients", "the mixture")."""
+
+COOKERS = ("Stove", "Oven", "BarbecueGrill", "Toaster", "SlowCooker", "WaffleIron")
+"""Appliances that heat: a stocked one stands at the stove place."""
+
+STORAGE = ("left_storage", "right_storage")
+
+
+def named_classes(reading: Any) -> list[str]:
+    """The classes the instructions of a :class:`kb.recipe.Reading` name for their objects, tools and
+    targets, in text order, each once; not a phrase that stands for an earlier step's product."""
+    out: dict[str, None] = {}
+    for ins in reading.instructions:
+        for m in (*ins.objects, ins.tool, ins.target):
+            if m is not None and m.refers_to is None and m.cls is not None:
+                out.setdefault(m.cls)
+    return list(out)
+
+
+def _snake(cls: str) -> str:
+    return "".join(f"_{c.lower()}" if c.isupper() and k else c.lower() for k, c in enumerate(cls))
+
+
+def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: str | None = None
+                ) -> tuple[Scene, list[SceneObject]]:
+    """``scene`` with one object of each of ``classes`` that no object of the scene is (nor a
+    subclass of), and the objects put in (see the module).  ``vocabulary``: the ontology's
+    (:class:`ontology.vocabulary.Vocabulary`), for the class hierarchy; ``name``: the new scene's
+    name (default: the scene's with ``+stocked``)."""
+    from kb.layout import lay_out
+    from kb.props import prop_for
+
+    def is_a(cls: str, ancestor: str) -> bool:
+        try:
+            return vocabulary.is_a(cls, ancestor)
+        except KeyError:
+            return cls == ancestor
+
+    have = [o.type for o in scene.objects]
+    taken = {o.name for o in scene.objects} | set(scene.places)
+    added: list[SceneObject] = []
+    standing: dict[str, list[SceneObject]] = {place: [] for place in scene.places}
+    for obj in scene.objects:
+        if obj.place in STORAGE:
+            standing[obj.place].append(obj)
+    kept = [o for o in scene.objects if o.place not in STORAGE]
+
+    def fresh(base: str) -> str:
+        got, k = base, 2
+        while got in taken:
+            got, k = f"{base}_{k}", k + 1
+        taken.add(got)
+        return got
+
+    side = 0
+    for cls in classes:
+        if cls in GENERIC or any(is_a(t, cls) for t in (*have, *(o.type for o in added))):
+            continue
+        obj = SceneObject(fresh(_snake(cls)), cls, STORAGE[side % 2])
+        if any(is_a(cls, c) for c in COOKERS):
+            if "stove" not in standing:
+                continue  # a scene without a stove place has no room for a cooker
+            obj = replace(obj, place="stove")
+            standing["stove"].append(obj)
+        elif is_a(cls, "Appliance") and "work_space" in standing:
+            obj = replace(obj, place="work_space")
+            standing["work_space"].append(obj)
+        elif prop_for(obj).kind == "liquid":
+            cup = SceneObject(fresh(f"{obj.name}_cup"), "Cup", STORAGE[side % 2])
+            obj = replace(obj, place=cup.name)
+            standing[cup.place].append(cup)
+            added.append(cup)
+            kept.append(obj)
+            side += 1
+        else:
+            standing[obj.place].append(obj)
+            side += 1
+        added.append(obj)
+    if not added:
+        return scene, []
+    laid = {place: objs for place, objs in standing.items()
+            if objs and (place in STORAGE or any(o in added for o in objs))}
+    # what already stands at the stove or on the work space keeps its spot; the new objects there are laid
+    # out beside it
+    for place in ("stove", "work_space"):
+        if place in laid:
+            laid[place] = [o for o in laid[place] if o in added]
+    at, places = lay_out(scene.places, laid, load_robot(scene.robot))
+    moved = [replace(o, at=at[o.name]) for objs in laid.values() for o in objs]
+    names = {o.name for o in moved}
+    objects = tuple([*(o for o in kept if o.name not in names), *moved])
+    return Scene(name or f"{scene.name}+stocked", scene.robot, places, objects, scene.source), added
+
+
+def stocked_for(scene: Scene, reading: Any, vocabulary: Any) -> tuple[Scene, list[SceneObject]]:
+    """:func:`stock_scene` with the classes the reading's instructions name (:func:`named_classes`)."""
+    return stock_scene(scene, named_classes(reading), vocabulary)
+
