@@ -39,14 +39,17 @@ _REPLANS = 12
 
 @dataclass(frozen=True)
 class Skipped:
-    """A piece of the recipe left out of the plan: its text, its span in the recipe, and why."""
+    """A piece of the recipe left out of the plan: its text, its span in the recipe, why, and which
+    of the reader's instructions it is (its index; None for text the reader found no instruction in,
+    such as a sentence opening with an unknown verb)."""
 
     text: str
     span: tuple[int, int]
     reason: str
+    instruction: int | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {"text": self.text, "span": list(self.span), "reason": self.reason}
+        return {"text": self.text, "span": list(self.span), "reason": self.reason, "instruction": self.instruction}
 
 
 def _extent(reading: Any, position: int) -> tuple[int, int]:
@@ -92,7 +95,7 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
     def leave_out(position: int, reason: str) -> None:
         if position not in skipped:
             span = _extent(reading, position)
-            skipped[position] = Skipped(_piece(reading, span), span, reason)
+            skipped[position] = Skipped(_piece(reading, span), span, reason, reading.instructions[position].index)
 
     def products_of_left_out() -> None:
         """In text order, so that a chain of products falls at once."""
@@ -172,7 +175,8 @@ def plan_partial(reading: Any, scene: Scene | str = "kitchen", robot: Robot | st
                 progress(f"leaving out {len(blamed)} instruction(s) the planner cannot do: {exc}")
             for p in blamed:
                 span = _extent(reading, p)
-                left_out[p] = Skipped(_piece(reading, span), span, f"the planner cannot do it: {exc}")
+                left_out[p] = Skipped(_piece(reading, span), span, f"the planner cannot do it: {exc}",
+                                      reading.instructions[p].index)
             last = exc
             continue
         plan.stats["skipped"] = [s.to_json() for s in skipped]

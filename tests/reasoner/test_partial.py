@@ -36,6 +36,7 @@ def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
     pour = next(u for u in plan.main_units if u.motion.motion == "Pour")
     assert "potato" in pour.objects and "bowl" in pour.objects
     assert reasons(plan) == {"Serve the salad": "no functional unit does Serve (verb 'serve')"}
+    assert plan.stats["skipped"][0]["instruction"] == 0
     assert plan.stats["instructions_read"] == 3
     assert pour.source.text == "pour it into a bowl"  # spans still point into the whole text
 
@@ -74,7 +75,8 @@ def test_the_planner_names_what_it_cannot_do_and_the_rest_is_planned() -> None:
     progress: list[str] = []
     plan = plan_partial(read_recipe(text), "paper-fry", options=FAST, progress=progress.append)
     assert "Cut" not in motions(plan) and "Heat" in motions(plan)
-    assert reasons(plan)["Cut the pork"] == "the planner cannot do it: cut(Pork) needs a Knife as its tool; the scene has none"
+    assert reasons(plan)["Cut the pork"] == ("the planner cannot do it: cut(Pork) needs a Knife as its tool; "
+                                             "the scene has none")
     assert len(progress) == 1 and "leaving out 1 instruction" in progress[0]
 
 

@@ -195,4 +195,4 @@ def test_plan_partial_in_a_stocked_kitchen(capsys, tmp_path: Path) -> None:
     assert scene["objects"]["butter"]["type"] == "Butter"
     data = json.loads((out_dir / "plan.json").read_text())
     assert data["stats"]["skipped"] == [{"text": "Serve the chicken on a plate", "span": [50, 78],
-                                         "reason": "no functional unit does Serve (verb 'serve')"}]
+                                         "reason": "no functional unit does Serve (verb 'serve')", "instruction": 1}]
