@@ -1097,9 +1097,9 @@ class _Reader:
             if kind in ("Food", "Seasoning"):
                 args.objects.append(mention)
                 return
-            if kind is None and mention.refers_to is None and args.tool is None and mention.cls is None:
-                args.params.append((prep, mention.text))
-                return
+            if mention.cls is None and mention.refers_to is None and _dictionary_pos(mention.head) is None:
+                # "sprinkle with gochugaru": no English word, most likely a food the ontology lacks
+                self.report_unknown_object(mention)
             args.params.append((prep, mention.text))
             return
         if prep in _DIRECTIONAL or prep in ("under", "through", "upon"):

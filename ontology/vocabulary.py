@@ -353,9 +353,11 @@ class Vocabulary:
         return None
 
     def nearest(self, word: str, kind: str = "motion", n: int = 3) -> list[str]:
-        """Known words closest in spelling to ``word`` (difflib), for error messages.
+        """Known words closest in spelling to ``word`` (difflib), for error messages; never ``word``.
 
-        ``kind`` is ``"motion"`` (verbs) or ``"object"`` (nouns and noun phrases).
+        ``kind`` is ``"motion"`` (verbs) or ``"object"`` (nouns and noun phrases).  An object word that is
+        only a word of longer labels ("powder" of "baking powder") is nearest to those labels, the
+        shortest first.
         """
         return list(self._nearest(normalize_word(word), kind, n))
 
@@ -364,7 +366,11 @@ class Vocabulary:
         if kind == "motion":
             pool: Iterable[str] = self._motion_phrases.keys()
         else:
+            if word in self._object_words and (word,) not in self._objects:
+                within = sorted((" ".join(k) for k in self._objects if word in k), key=lambda w: (len(w), w))
+                return tuple(within[:n])
             pool = self._object_words | {" ".join(k) for k in self._objects}
+        pool = [w for w in pool if w != word]
         # a ratio >= 0.6 needs lengths within a factor of 2 and a shared letter pair: filter before difflib
         pairs = {word[k : k + 2] for k in range(len(word) - 1)} or {word}
         close = sorted(

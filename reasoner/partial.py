@@ -9,7 +9,9 @@ narrows the recipe to the instructions it can plan.  An instruction is left out 
   could not read (:attr:`kb.recipe.Reading.unrecognized`);
 - no functional unit does its motion (nor one of its superclasses);
 - one of its objects is of no class of the ontology, or of a class no object of the scene is;
-- it acts on what a left-out instruction made ("it", "the mixture" resolved to that step); or
+- it acts on what a left-out instruction made ("it", "the mixture" resolved to that step) and that
+  cannot stand for the left-out step's objects as they were (a step left out does not change them:
+  in "Let the dough rest. Roll it out.", "it" is the dough); or
 - the planner's explanation of why no plan exists names it (the minimal unsatisfiable core,
   :attr:`kb.model.PlanningError.instructions`): then the rest is planned again.
 
@@ -27,6 +29,7 @@ from typing import Any
 
 from kb.model import Plan, PlanningError
 from kb.scene import Robot, Scene, load_robot, load_scene
+from kb.stocking import GENERIC
 from reasoner.library import UnitLibrary, load_library
 from reasoner.plan import _superclasses_of, _unit_motion, plan_reading, vocabulary_for
 from reasoner.solve import SolveOptions
@@ -97,14 +100,49 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
             span = _extent(reading, position)
             skipped[position] = Skipped(_piece(reading, span), span, reason, reading.instructions[position].index)
 
+    instructions = list(reading.instructions)  # as their mentions of left-out steps' products are re-pointed
+
+    def stand_in(m: Any, role: str, source: int, seen: frozenset[int] = frozenset()) -> Any:
+        """What ``m`` (of ``role``) stands for when the step whose product it names is left out: that
+        step's objects as they were -- its vessel for a target, else its first object -- or None."""
+        if m.cls is not None and m.cls not in GENERIC:  # "the dough": a dough, made or not
+            return replace(m, refers_to=None)
+        step = instructions[source]
+        pick = step.target if role == "target" and step.target is not None else next(iter(step.objects), None)
+        if pick is None or source in seen:
+            return None
+        if pick.refers_to is not None:
+            earlier = position_of.get(pick.refers_to)
+            if earlier in skipped:
+                return stand_in(replace(m, cls=None), role if pick is step.target else "object", earlier,
+                                seen | {source})
+            return replace(m, refers_to=pick.refers_to, cls=pick.cls, head=pick.head)
+        if pick.cls is None or pick.cls in GENERIC:
+            return None
+        return replace(m, refers_to=None, cls=pick.cls, head=pick.head)
+
     def products_of_left_out() -> None:
-        """In text order, so that a chain of products falls at once."""
-        for position, ins in enumerate(reading.instructions):
-            for m in _mentions(ins) if position not in skipped else ():
-                source = position_of.get(m.refers_to) if m.refers_to is not None else None
+        """A step left out leaves its objects as they were: what names its product ("it", "the
+        mixture") names them (:func:`stand_in`); where it cannot, the step that names it is left
+        out too (in text order, so that a chain of products falls at once)."""
+        for position, ins in enumerate(instructions):
+            if position in skipped:
+                continue
+            roles = [("object", m) for m in ins.objects] + [("tool", ins.tool), ("target", ins.target)]
+            changed: list[Any] = []
+            for role, m in roles:
+                source = position_of.get(m.refers_to) if m is not None and m.refers_to is not None else None
                 if source in skipped:
-                    leave_out(position, f"'{m.text or 'it'}' is what a left-out step made ({skipped[source].text!r})")
-                    break
+                    replaced = stand_in(m, role, source)
+                    if replaced is None:
+                        leave_out(position, f"'{m.text or 'it'}' is what a left-out step made "
+                                            f"({skipped[source].text!r})")
+                        break
+                    m = replaced
+                changed.append(m)
+            else:
+                objects = tuple(changed[:len(ins.objects)])
+                instructions[position] = replace(ins, objects=objects, tool=changed[-2], target=changed[-1])
 
     for position, ins in enumerate(reading.instructions):
         start, end = _extent(reading, position)
@@ -119,7 +157,7 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
                 leave_out(position, f"'{m.text}' is of no class of the ontology")
     products_of_left_out()
     if scene is not None:  # last: a step left out for another reason is not blamed on the scene
-        for position, ins in enumerate(reading.instructions):
+        for position, ins in enumerate(instructions):
             for m in _mentions(ins):
                 if m.refers_to is None and m.cls is not None and m.cls not in have:
                     leave_out(position, f"the scene has no {m.cls} ('{m.text}')")
@@ -130,15 +168,15 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
     def again(m: Any) -> Any:
         return m if m is None or m.refers_to is None else replace(m, refers_to=renumber[m.refers_to])
 
-    instructions = tuple(
+    narrowed = tuple(
         replace(ins, index=new, objects=tuple(again(m) for m in ins.objects), tool=again(ins.tool),
                 target=again(ins.target))
-        for new, ins in enumerate(reading.instructions[p] for p in kept))
+        for new, ins in enumerate(instructions[p] for p in kept))
     out = list(skipped.values())
     out += [Skipped(item.text, item.span, f"the reader cannot read it: {item.reason}")
             for k, item in enumerate(unread) if k not in claimed]
     out.sort(key=lambda s: s.span)
-    return Reading(reading.text, instructions, ()), out, kept
+    return Reading(reading.text, narrowed, ()), out, kept
 
 
 def plan_partial(reading: Any, scene: Scene | str = "kitchen", robot: Robot | str | None = None, *,

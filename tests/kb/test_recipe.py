@@ -188,6 +188,23 @@ def test_unknown_verb_is_reported_with_nearest_words() -> None:
     assert isinstance(err.value, ValueError) and err.value.word == "blorp"
 
 
+def test_an_unknown_object_is_never_its_own_nearest_word() -> None:
+    """'powder' is a word of labels ("curry powder"), no label itself: those labels are nearest."""
+    (item,) = read_recipe("Mix the matcha powder with the water.").unrecognized[:1]
+    assert item.reason == "unknown object 'powder' (nearest: chile powder, cocoa powder, curry powder)"
+    with pytest.raises(RecipeError, match="nearest known: worcestershire sauce[.]"):
+        require_plannable(read_recipe("Stir in the Worcestershire."))
+
+
+def test_a_food_named_after_with_that_is_no_english_word_is_reported() -> None:
+    """"sprinkle with gochugaru" seasons with a food the ontology lacks: reported, not read as a manner
+    (the planner would season with whatever seasoning the scene has); "with care" stays a manner."""
+    reading = read_recipe("Sprinkle the chicken with gochugaru.")
+    assert [u.reason for u in reading.unrecognized] == ["unknown object 'gochugaru' (nearest: none)"]
+    careful = read_recipe("Stir the soup with care.")
+    assert careful.unrecognized == () and careful.instructions[0].params == (("with", "care"),)
+
+
 def test_a_verb_that_names_a_motion_only_in_a_phrase_is_reported_alone() -> None:
     """'power' is a motion only as 'power on' / 'power off': alone it is reported, never read as a motion."""
     reading = read_recipe("Power the stove.")

@@ -50,6 +50,15 @@ def test_an_unknown_word_leaves_its_instruction_and_what_acts_on_its_product_out
     assert got["Put it in the bowl"] == "'it' is what a left-out step made ('Chop the gochugaru')"
 
 
+def test_what_names_a_left_out_steps_product_names_its_objects_as_they_were() -> None:
+    # no unit serves: the potato is not served, and "it" is the potato as it was
+    plan = plan_partial(read_recipe("Serve the potato on a plate. Cut it into half."), "paper-potato", options=FAST)
+    assert motions(plan) == ["Cut"]
+    cut = plan.main_units[0]
+    assert "potato" in cut.objects and cut.source.text == "Cut it into half"
+    assert list(reasons(plan)) == ["Serve the potato on a plate"]
+
+
 def test_objects_the_scene_lacks_are_left_out_or_stocked() -> None:
     text = "Melt the butter in a frying pan over medium heat. Cut the tomato into slices."
     plan = plan_partial(read_recipe(text), "kitchen", options=FAST)
