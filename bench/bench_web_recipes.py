@@ -57,11 +57,18 @@ def plan_one(job: tuple[int, str, float]) -> dict:
         out["strict"] = True
     except (PlanningError, RecipeError):
         out["strict"] = False
+    except Exception as exc:  # a defect, not bad input: counted and named, the run goes on
+        out["strict"] = False
+        out["crash"] = f"strict: {type(exc).__name__}: {exc}"[:200]
     start = time.perf_counter()
     try:
         plan, _ = plan_text(text, "kitchen", options=options, partial=True, stock=True)
     except (PlanningError, RecipeError) as exc:
         out.update(planned=False, error=str(exc)[:200], seconds=time.perf_counter() - start)
+        return out
+    except Exception as exc:  # a defect: counted and named
+        out.update(planned=False, error=f"{type(exc).__name__}: {exc}"[:200], crash=True,
+                   seconds=time.perf_counter() - start)
         return out
     skipped = plan.stats["skipped"]
     out.update(
@@ -138,6 +145,8 @@ def main() -> int:
     for r in results:
         if not r["planned"]:
             print(f"not planned: recipe {r['index']}: {r['error']}")
+        elif r.get("crash"):
+            print(f"defect: recipe {r['index']}: {r['crash']}")
     return 0
 
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from kb.scene import Place, Robot, SceneObject
 
-__all__ = ["TABLE", "VISIBLE", "GAP", "MIN_GAP", "COMFORT", "NEAR", "Box", "arrange", "lay_out"]
+__all__ = ["TABLE", "VISIBLE", "GAP", "MIN_GAP", "COMFORT", "NEAR", "Box", "arrange", "lay_out", "table_box"]
 
 Box = tuple[float, float, float, float]
 """(xmin, xmax, ymin, ymax) in metres: a footprint in an object's frame, or a region of the table."""
@@ -135,6 +135,17 @@ def _fill(order: Sequence[tuple[str, Box]], fingers: Mapping[str, Box], spots: n
     return at, placed[len(taken):], (inside_others, out_of_sight)
 
 
+def table_box(footprint: Box, obj: SceneObject) -> Box:
+    """The footprint of an object standing at its ``at`` and ``yaw`` (degrees), as a box on the table that
+    holds it."""
+    x0, x1, y0, y1 = footprint
+    c, s = np.cos(np.radians(obj.yaw)), np.sin(np.radians(obj.yaw))
+    corners = np.array([(x, y) for x in (x0, x1) for y in (y0, y1)])
+    xs = corners[:, 0] * c - corners[:, 1] * s + obj.at[0]
+    ys = corners[:, 0] * s + corners[:, 1] * c + obj.at[1]
+    return (float(xs.min()), float(xs.max()), float(ys.min()), float(ys.max()))
+
+
 def _visible(boxes: np.ndarray) -> np.ndarray:
     """Which boxes lie in ``VISIBLE`` (a trapezoid symmetric about x = 0, narrowing with y)."""
     (_, near), (half_near, _), (half_far, far), _ = VISIBLE
@@ -164,7 +175,8 @@ def _first(mask: np.ndarray) -> int | None:
 
 
 def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneObject]], robot: Robot,
-            parents: Mapping[str, str] | None = None) -> tuple[dict[str, tuple[float, float]], dict[str, Place]]:
+            parents: Mapping[str, str] | None = None, *, kept: Sequence[SceneObject] = ()
+            ) -> tuple[dict[str, tuple[float, float]], dict[str, Place]]:
     """Where each object standing in a place starts (:func:`arrange`, by its prop's footprint and
     finger room), and the places grown to hold them.
 
@@ -172,9 +184,11 @@ def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneOb
     space) grows into the table on its side of it, within the reach of the arm nearest it; the work
     space, a place in line with it (the stove behind it), places without objects, and all places
     when there is no work space to grow beside keep their size.  ``parents``: the parent class of
-    each class the ontology lacks (a FOON import's), for the props (:func:`kb.props.prop_for`)."""
+    each class the ontology lacks (a FOON import's), for the props (:func:`kb.props.prop_for`).
+    ``kept``: objects that stand where they are (their ``at``): the others keep clear of them."""
     from kb.props import prop_for
 
+    taken = [table_box(prop_for(o, parents).footprint(), o) for o in kept if o.at is not None]
     work = places.get("work_space")
     at: dict[str, tuple[float, float]] = {}
     grown = dict(places)
@@ -194,7 +208,7 @@ def lay_out(places: Mapping[str, Place], standing: Mapping[str, Sequence[SceneOb
         props = {o.name: prop_for(o, parents) for o in objects}
         fingers = {n: box for n, spec in props.items() if (box := spec.finger_room()) is not None}
         spots, grown[name] = arrange(place, [(n, spec.footprint()) for n, spec in props.items()], room=room,
-                                     base=arm.base[:2], reach=arm.reach, fingers=fingers)
+                                     base=arm.base[:2], reach=arm.reach, fingers=fingers, taken=taken)
         at.update(spots)
     return at, grown
 

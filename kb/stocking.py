@@ -11,8 +11,10 @@ an earlier step), in the scene's storage spaces, laid out by their props (:func:
   space: too heavy to fetch;
 - a class that names no particular thing (food, container, mixture) is not stocked.
 
-The scene's own objects keep their names, classes and states; those standing in a storage space are
-laid out again with the new ones.
+The scene's own objects keep their names, classes and states, and where they stand when they stand
+apart (the new ones keep clear of them; a place grows where they do not fit).  Where they do not (a
+scene laid out for planning only, like the shipped kitchen), its storage is laid out anew with the new
+objects, so that the stocked scene can be simulated.
 """
 
 from __future__ import annotations
@@ -33,6 +35,16 @@ COOKERS = ("Stove", "Oven", "BarbecueGrill", "Toaster", "SlowCooker", "WaffleIro
 """Appliances that heat: a stocked one stands at the stove place."""
 
 STORAGE = ("left_storage", "right_storage")
+
+
+def _apart(objects: list[SceneObject]) -> bool:
+    """Whether the objects' footprints (their props', where they stand) keep clear of each other."""
+    from kb.layout import table_box
+    from kb.props import prop_for
+
+    boxes = [table_box(prop_for(o).footprint(), o) for o in objects]
+    return not any(a[0] < b[1] and b[0] < a[1] and a[2] < b[3] and b[2] < a[3]
+                   for k, a in enumerate(boxes) for b in boxes[k + 1:])
 
 
 def named_classes(reading: Any) -> list[str]:
@@ -69,10 +81,6 @@ def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: 
     taken = {o.name for o in scene.objects} | set(scene.places)
     added: list[SceneObject] = []
     standing: dict[str, list[SceneObject]] = {place: [] for place in scene.places}
-    for obj in scene.objects:
-        if obj.place in STORAGE:
-            standing[obj.place].append(obj)
-    kept = [o for o in scene.objects if o.place not in STORAGE]
 
     def fresh(base: str) -> str:
         got, k = base, 2
@@ -99,7 +107,6 @@ def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: 
             obj = replace(obj, place=cup.name)
             standing[cup.place].append(cup)
             added.append(cup)
-            kept.append(obj)
             side += 1
         else:
             standing[obj.place].append(obj)
@@ -107,17 +114,21 @@ def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: 
         added.append(obj)
     if not added:
         return scene, []
-    laid = {place: objs for place, objs in standing.items()
-            if objs and (place in STORAGE or any(o in added for o in objs))}
-    # what already stands at the stove or on the work space keeps its spot; the new objects there are laid
-    # out beside it
-    for place in ("stove", "work_space"):
-        if place in laid:
-            laid[place] = [o for o in laid[place] if o in added]
-    at, places = lay_out(scene.places, laid, load_robot(scene.robot))
-    moved = [replace(o, at=at[o.name]) for objs in laid.values() for o in objs]
-    names = {o.name for o in moved}
-    objects = tuple([*(o for o in kept if o.name not in names), *moved])
+    new = {o.name for o in added}
+    stored = [o for o in scene.objects if o.place in STORAGE and o.at is not None]
+    again = not _apart(stored)  # a scene laid out for planning only (the shipped kitchen): lay it out anew
+    laid = {place: [o for o in objs if o.name in new] for place, objs in standing.items()}
+    if again:
+        for obj in stored:
+            laid[obj.place].insert(0, obj)
+    laid = {place: objs for place, objs in laid.items() if objs}
+    at, places = lay_out(scene.places, laid, load_robot(scene.robot),
+                         kept=[o for o in scene.objects if o.at is not None and not (again and o in stored)])
+    # the places that hold new objects grow to hold them; the others keep their size
+    places = {n: (places[n] if n in laid else place) for n, place in scene.places.items()}
+    mine = tuple(replace(o, at=at[o.name]) if again and o in stored else o for o in scene.objects)
+    added = [replace(o, at=at[o.name]) if o.name in at else o for o in added]
+    objects = (*mine, *added)
     return Scene(name or f"{scene.name}+stocked", scene.robot, places, objects, scene.source), added
 
 

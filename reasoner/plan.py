@@ -226,6 +226,10 @@ def _explain(instructions: Sequence[InstructionFacts], explainer: _Explainer
                 what = what or "one object twice"
                 reasons.append(f"{describe(index)} (instruction {index + 1}) names {what}: "
                                "each role of a motion is a different object")
+            elif inner.name == "done" and not _timed(ctl, inner.arguments[0]):
+                index = inner.arguments[0].number
+                reasons.append(f"{describe(index)} (instruction {index + 1}): no unit does it as the text says it "
+                               f"(the unit of {by_index[index].motion} gives it no duration)")
             elif inner.name == "done":
                 index = inner.arguments[0].number
                 missing = _unreachable(ctl, index)
@@ -235,6 +239,11 @@ def _explain(instructions: Sequence[InstructionFacts], explainer: _Explainer
         return "; ".join(reasons) or f"no plan exists ({kind})"
 
     return explain
+
+
+def _timed(ctl: clingo.Control, index: clingo.Symbol) -> bool:
+    """Whether the instruction's unit does it (gives it a duration: planning.lp's timed/1)."""
+    return clingo.Function("timed", [index]) in ctl.symbolic_atoms
 
 
 def _unreachable(ctl: clingo.Control, index: int) -> str:

@@ -111,9 +111,11 @@ unfilled(I) :- role_clash(I,_,_,_), not text(I).  % an implied unit that would c
 % --- main units: one action per instruction and acting hand ----------------------------
 main_motion_of(I,M) :- instruction(I,M), not realised_as(I,_).
 main_motion_of(I,M) :- realised_as(I,M).
-action(main(I,H,S)) :- instruction(I,_), hand(H), hand(S), H != S, support_hand(I), hands(2).
-action(main(I,H,none)) :- instruction(I,_), hand(H), not support_hand(I).
-action(main(I,H,none)) :- instruction(I,_), hand(H), support_hand(I), hands(1).
+% a unit that gives an instruction no duration does not do it ("serve" with no dish named)
+timed(I) :- instruction(I,_), duration(I,_).
+action(main(I,H,S)) :- timed(I), hand(H), hand(S), H != S, support_hand(I), hands(2).
+action(main(I,H,none)) :- timed(I), hand(H), not support_hand(I).
+action(main(I,H,none)) :- timed(I), hand(H), support_hand(I), hands(1).
 main_of(main(I,H,S),I) :- action(main(I,H,S)).
 motion(main(I,H,S),M) :- action(main(I,H,S)), main_motion_of(I,M).
 acting(main(I,H,S),H) :- action(main(I,H,S)).

@@ -28,10 +28,14 @@ def test_stocking_puts_in_what_the_kitchen_lacks() -> None:
     by_name = {o.name: o for o in scene.objects}
     assert scene.name == "kitchen+stocked"
     assert sorted(o.type for o in added) == ["Butter", "Cup", "Flour", "Milk", "Oven"]
-    # the kitchen's own objects are all still there, as they were but for where they stand
-    for obj in kitchen.objects:
-        mine = by_name[obj.name]
-        assert (mine.type, mine.place, mine.state) == (obj.type, obj.place, obj.state)
+    # the kitchen's own objects are all still there as they were; the shipped kitchen is laid out for
+    # planning only (its objects overlap), so its storage is laid out anew with the new objects
+    def what(o):
+        return o.name, o.type, o.place, o.state
+
+    assert [what(o) for o in scene.objects[:len(kitchen.objects)]] == [what(o) for o in kitchen.objects]
+    assert by_name["stove_burner"].at == kitchen.object("stove_burner").at
+    assert by_name["potato"].at != kitchen.object("potato").at
     assert by_name["oven"].place == "stove"
     assert by_name["butter"].place in ("left_storage", "right_storage")
     # a liquid stands in a cup of its own, which pours it; a solid food stands on its own
@@ -41,12 +45,13 @@ def test_stocking_puts_in_what_the_kitchen_lacks() -> None:
     assert by_name["flour"].place in ("left_storage", "right_storage")
     # nothing generic ("the ingredients") and nothing the kitchen has (its bowls, its frying pan)
     assert not any(o.type in ("Food", "Bowl", "FryingPan") for o in added)
-    # what stands in storage stands apart, each at its own spot in its (grown) place
+    # what stands in storage stands apart (the new objects clear of the kitchen's), each at its own spot in
+    # its (grown) place
     standing = [o for o in scene.objects if o.place in ("left_storage", "right_storage")]
     assert all(o.at is not None for o in standing)
     for a, b in itertools.combinations(standing, 2):
         assert (a.at[0] - b.at[0]) ** 2 + (a.at[1] - b.at[1]) ** 2 > 0.03 ** 2, (a.name, b.name)
-    for obj in standing:
+    for obj in (o for o in added if o.place in ("left_storage", "right_storage")):
         place = scene.places[obj.place]
         assert abs(obj.at[0] - place.center[0]) <= place.size[0] / 2 + 1e-9
         assert abs(obj.at[1] - place.center[1]) <= place.size[1] / 2 + 1e-9
@@ -56,3 +61,18 @@ def test_a_scene_that_has_everything_is_left_as_it_is() -> None:
     kitchen = load_scene("kitchen")
     scene, added = stock_scene(kitchen, ["Potato", "Knife", "Bowl", "Food"], Vocabulary.default())
     assert scene is kitchen and added == []
+
+
+def test_a_scene_laid_out_apart_keeps_its_layout() -> None:
+    potato = load_scene("paper-potato")
+    scene, added = stock_scene(potato, ["Butter", "Milk"], Vocabulary.default())
+    assert [o.type for o in added] == ["Butter", "Cup", "Milk"]
+    assert [(o, o.at) for o in scene.objects[:len(potato.objects)]] == [(o, o.at) for o in potato.objects]
+    from kb.layout import table_box
+
+    boxes = {o.name: table_box(prop_for(o).footprint(), o) for o in scene.objects if o.at is not None}
+    for new in ("butter", "milk_cup"):
+        for name, box in boxes.items():
+            if name != new:
+                a = boxes[new]
+                assert not (a[0] < box[1] and box[0] < a[1] and a[2] < box[3] and box[2] < a[3]), (new, name)

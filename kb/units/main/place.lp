@@ -22,6 +22,7 @@ realised_as(I,pour) :- instruction(I,place), mention_isa(I,object,liquid), not s
 realised_as(I,season) :- instruction(I,place), mention_isa(I,object,seasoning), not dry_named(I),
                          not placed_as_said(I).
 places(I) :- instruction(I,place), not realised_as(I,pour), not realised_as(I,season).
+places(I) :- realised_as(I,place).
 default_needs(I,object,physical_object) :- places(I).
 default_needs(I,target,container) :- places(I).
 pre(I,free_hand) :- places(I).
