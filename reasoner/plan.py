@@ -176,21 +176,11 @@ def _product_role(antecedent: InstructionFacts, mention) -> str:
     return "object"
 
 
-class _Explainer:
-    """Says in domain words why no plan exists, from a minimal unsatisfiable core over the
-    instructions' ``check`` assumptions (seed 000, 3.2.3); ``blamed`` keeps the indices of the
-    instructions the last explanation names."""
-
-    def __init__(self, instructions: Sequence[InstructionFacts]) -> None:
-        self.explain = _explain(instructions, self)
-        self.blamed: tuple[int, ...] = ()
-
-    def __call__(self, core: list[clingo.Symbol], kind: str, ctl: clingo.Control) -> str:
-        return self.explain(core, kind, ctl)
-
-
-def _explain(instructions: Sequence[InstructionFacts], explainer: _Explainer
+def _explain(instructions: Sequence[InstructionFacts], blamed: list[int] | None = None
              ) -> Callable[[list[clingo.Symbol], str, clingo.Control], str]:
+    """Why no plan exists, in domain words, from a minimal unsatisfiable core over the instructions'
+    ``check`` assumptions (seed 000, 3.2.3); ``blamed`` is set to the indices of the instructions the
+    last explanation names."""
     by_index = {i.index: i for i in instructions}
 
     def describe(index: int) -> str:
@@ -205,13 +195,13 @@ def _explain(instructions: Sequence[InstructionFacts], explainer: _Explainer
             if i.type == clingo.SymbolType.Number:
                 needs.setdefault((i.number, name_of(role)), []).append(name_of(cls))
         reasons = []
-        blamed: list[int] = []
+        named: list[int] = []
         for sym in core:
             if sym.name != "check":
                 continue
             inner = sym.arguments[0]
             if inner.arguments and inner.arguments[0].type == clingo.SymbolType.Number:
-                blamed.append(inner.arguments[0].number)
+                named.append(inner.arguments[0].number)
             if inner.name == "filled" and inner.arguments[0].type == clingo.SymbolType.Number:
                 index, role = inner.arguments[0].number, name_of(inner.arguments[1])
                 classes = " that is a ".join(camel(c) for c in needs.get((index, role), []))
@@ -235,7 +225,8 @@ def _explain(instructions: Sequence[InstructionFacts], explainer: _Explainer
                 missing = _unreachable(ctl, index)
                 detail = f": nothing in the library can make {missing}" if missing else ""
                 reasons.append(f"{describe(index)} (instruction {index + 1}) cannot be carried out{detail}")
-        explainer.blamed = tuple(dict.fromkeys(blamed))
+        if blamed is not None:
+            blamed[:] = dict.fromkeys(named)
         return "; ".join(reasons) or f"no plan exists ({kind})"
 
     return explain
@@ -269,13 +260,13 @@ def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, ro
     if not instructions:
         raise PlanningError("nothing to plan: the text has no instruction with a known motion")
     facts = scene_facts(scene, robot, superclasses) + instruction_facts(instructions)
-    explain = _Explainer(instructions)
+    blamed: list[int] = []
     try:
         solution = solve_plan(library, facts, instructions=instructions,
-                              hands=len(robot.hands), options=options, explain=explain)
+                              hands=len(robot.hands), options=options, explain=_explain(instructions, blamed))
     except PlanningError as exc:
-        if not exc.instructions and explain.blamed:
-            exc.instructions = explain.blamed
+        if not exc.instructions and blamed:
+            exc.instructions = tuple(blamed)
         raise
     types = {o.name: o.type for o in scene.objects}
     initial = tuple(ObjectNode(o.name, o.type, o.place, tuple(sorted(o.state))) for o in scene.objects)
