@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from kb.names import snake
+from kb.stocking import COOKERS
 
 __all__ = [
     "FoonError",
@@ -890,8 +891,6 @@ def _unit_motions() -> frozenset[str]:
     return frozenset(found)
 
 
-_COOKERS = ("Stove", "Oven", "BarbecueGrill", "Toaster", "SlowCooker", "WaffleIron")
-"""Appliances that heat: they stand at the stove place of a generated scene."""
 
 _GENERIC = {"physical_object", "container", "food", "seasoning", "appliance"}
 
@@ -1681,7 +1680,7 @@ def scene_for(graph: FoonGraph, mapping: FoonMapping | None = None,
         if label in inside:
             objects.append(SceneObject(names[label], cls, names[inside[label]], states_of(obj),
                                        props={"foon_label": label}))
-        elif any(vocabulary.is_a(cls, c) for c in _COOKERS):
+        elif any(vocabulary.is_a(cls, c) for c in COOKERS):
             if prop_for(SceneObject(names[label], cls, "stove"), parents).fixed:  # the stove itself
                 objects.append(SceneObject(names[label], cls, "stove", states_of(obj), _PLACES["stove"][0],
                                            props={"foon_label": label}))

@@ -23,6 +23,7 @@ from collections.abc import Iterable
 from dataclasses import replace
 from typing import Any
 
+from kb.names import snake
 from kb.scene import Scene, SceneObject, load_robot
 
 __all__ = ["GENERIC", "COOKERS", "named_classes", "stock_scene", "stocked_for"]
@@ -58,10 +59,6 @@ def named_classes(reading: Any) -> list[str]:
     return list(out)
 
 
-def _snake(cls: str) -> str:
-    return "".join(f"_{c.lower()}" if c.isupper() and k else c.lower() for k, c in enumerate(cls))
-
-
 def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: str | None = None
                 ) -> tuple[Scene, list[SceneObject]]:
     """``scene`` with one object of each of ``classes`` that no object of the scene is (nor a
@@ -93,7 +90,7 @@ def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: 
     for cls in classes:
         if cls in GENERIC or any(is_a(t, cls) for t in (*have, *(o.type for o in added))):
             continue
-        obj = SceneObject(fresh(_snake(cls)), cls, STORAGE[side % 2])
+        obj = SceneObject(fresh(snake(cls)), cls, STORAGE[side % 2])
         if any(is_a(cls, c) for c in COOKERS):
             if "stove" not in standing:
                 continue  # a scene without a stove place has no room for a cooker
@@ -114,19 +111,17 @@ def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: 
         added.append(obj)
     if not added:
         return scene, []
-    new = {o.name for o in added}
     stored = [o for o in scene.objects if o.place in STORAGE and o.at is not None]
-    again = not _apart(stored)  # a scene laid out for planning only (the shipped kitchen): lay it out anew
-    laid = {place: [o for o in objs if o.name in new] for place, objs in standing.items()}
-    if again:
-        for obj in stored:
-            laid[obj.place].insert(0, obj)
+    # a scene laid out for planning only (the shipped kitchen): its storage is laid out anew
+    again = {o.name for o in stored} if not _apart(stored) else set()
+    laid = {place: [o for o in stored if o.name in again and o.place == place] + objs
+            for place, objs in standing.items()}
     laid = {place: objs for place, objs in laid.items() if objs}
     at, places = lay_out(scene.places, laid, load_robot(scene.robot),
-                         kept=[o for o in scene.objects if o.at is not None and not (again and o in stored)])
+                         kept=[o for o in scene.objects if o.at is not None and o.name not in again])
     # the places that hold new objects grow to hold them; the others keep their size
     places = {n: (places[n] if n in laid else place) for n, place in scene.places.items()}
-    mine = tuple(replace(o, at=at[o.name]) if again and o in stored else o for o in scene.objects)
+    mine = tuple(replace(o, at=at[o.name]) if o.name in again else o for o in scene.objects)
     added = [replace(o, at=at[o.name]) if o.name in at else o for o in added]
     objects = (*mine, *added)
     return Scene(name or f"{scene.name}+stocked", scene.robot, places, objects, scene.source), added

@@ -232,7 +232,7 @@ def plan_text(text: str, scene: Scene | str = "kitchen", robot: Robot | str | No
     (:func:`kb.stocking.stock_scene`; only the objects of instructions that are not left out for
     another reason).  Returns the plan and the stocked scene (None without ``stock``)."""
     from kb.recipe import read_recipe, require_plannable
-    from kb.stocking import named_classes, stock_scene
+    from kb.stocking import stocked_for
 
     vocabulary = vocabulary_for(units)
     reading = read_recipe(text, vocabulary)
@@ -240,7 +240,7 @@ def plan_text(text: str, scene: Scene | str = "kitchen", robot: Robot | str | No
     stocked = None
     if stock:
         wanted = plannable_part(reading, None, load_library(tuple(units)), vocabulary)[0] if partial else reading
-        stocked = base = stock_scene(base, named_classes(wanted), vocabulary)[0]
+        stocked = base = stocked_for(base, wanted, vocabulary)[0]
     if partial:
         plan = plan_partial(reading, base, robot, units=units, hands=hands, options=options, vocabulary=vocabulary,
                             progress=progress)
