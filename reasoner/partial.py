@@ -22,6 +22,7 @@ them in ``plan.stats["skipped"]`` (and ``stats["instructions_read"]``, how many 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -179,6 +180,12 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
     return Reading(reading.text, narrowed, ()), out, kept
 
 
+def _numbered(match: re.Match[str], reading: Any, kept: list[int]) -> str:
+    """``instruction N`` of the narrowed recipe as the reader's ``instruction M``."""
+    k = int(match.group(1)) - 1
+    return f"instruction {reading.instructions[kept[k]].index + 1}" if 0 <= k < len(kept) else match.group(0)
+
+
 def plan_partial(reading: Any, scene: Scene | str = "kitchen", robot: Robot | str | None = None, *,
                  units: Sequence[str | Path] = (), hands: int | None = None,
                  options: SolveOptions | None = None, vocabulary: Any = None,
@@ -211,9 +218,11 @@ def plan_partial(reading: Any, scene: Scene | str = "kitchen", robot: Robot | st
                 raise
             if progress is not None:
                 progress(f"leaving out {len(blamed)} instruction(s) the planner cannot do: {exc}")
+            # the explanation counts the narrowed recipe's instructions: count the reader's
+            why = re.sub(r"\binstruction (\d+)\b", lambda m, kept=kept: _numbered(m, reading, kept), str(exc))
             for p in blamed:
                 span = _extent(reading, p)
-                left_out[p] = Skipped(_piece(reading, span), span, f"the planner cannot do it: {exc}",
+                left_out[p] = Skipped(_piece(reading, span), span, f"the planner cannot do it: {why}",
                                       reading.instructions[p].index)
             last = exc
             continue

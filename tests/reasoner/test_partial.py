@@ -89,6 +89,16 @@ def test_the_planner_names_what_it_cannot_do_and_the_rest_is_planned() -> None:
     assert len(progress) == 1 and "leaving out 1 instruction" in progress[0]
 
 
+def test_the_planners_reason_counts_the_readers_instructions() -> None:
+    plan = plan_partial(read_recipe("Refrigerate the salad. Cut the tomato into slices. Serve immediately."),
+                        "kitchen", options=FAST)
+    assert motions(plan) == ["Cut"]
+    # the planner saw the serving as its second instruction; the text has it third
+    assert reasons(plan)["Serve immediately"].startswith(
+        "the planner cannot do it: serve(?) (instruction 3): no unit does it as the text says it "
+        "(the unit of serve gives it no duration)")
+
+
 def test_nothing_left_to_plan_says_why() -> None:
     with pytest.raises(PlanningError, match="nothing to plan: every instruction of the recipe is left out "
                                             r"\('Refrigerate the salad': no functional unit does Refrigerate"):
