@@ -32,7 +32,7 @@ from kb.model import Plan, PlanningError
 from kb.scene import Robot, Scene, load_robot, load_scene
 from kb.stocking import GENERIC
 from reasoner.library import UnitLibrary, load_library
-from reasoner.plan import _superclasses_of, _unit_motion, plan_reading, vocabulary_for
+from reasoner.plan import instruction_text, plan_reading, superclasses_of, unit_motion, vocabulary_for
 from reasoner.solve import SolveOptions
 
 __all__ = ["Skipped", "plan_partial", "plan_text", "plannable_part"]
@@ -56,25 +56,14 @@ class Skipped:
         return {"text": self.text, "span": list(self.span), "reason": self.reason, "instruction": self.instruction}
 
 
-def _extent(reading: Any, position: int) -> tuple[int, int]:
-    """The recipe text of instruction ``position``: from its verb to the next instruction's verb, or its
-    sentence's end (the span :func:`reasoner.plan.instructions_from_reading` gives a unit's source)."""
-    ins = reading.instructions[position]
-    end = ins.sentence[1]
-    if position + 1 < len(reading.instructions):
-        following = reading.instructions[position + 1].span[0]
-        if ins.sentence[0] <= following < end:
-            end = following
-    start = min([ins.span[0], *(m.span[0] for m in _mentions(ins) if m.span[1] > m.span[0])])
-    return start, end
-
-
 def _mentions(ins: Any) -> list[Any]:
     return [m for m in (*ins.objects, ins.tool, ins.target) if m is not None]
 
 
-def _piece(reading: Any, span: tuple[int, int]) -> str:
-    return " ".join(reading.text[span[0]:span[1]].split()).rstrip(",;").removesuffix(" and")
+def _left_out(reading: Any, position: int, reason: str) -> Skipped:
+    """Instruction ``position`` of the reading left out: its text (a main unit's source) and why."""
+    start, text = instruction_text(reading, position)
+    return Skipped(text, (start, start + len(text)), reason, reading.instructions[position].index)
 
 
 def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, vocabulary: Any,
@@ -86,7 +75,7 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
     the new numbers.  With no ``scene``, the objects are not checked against one."""
     from kb.recipe import Reading
 
-    superclasses = _superclasses_of(vocabulary)
+    superclasses = superclasses_of(vocabulary)
     have: set[str] = set()
     for obj in scene.objects if scene is not None else ():
         have.add(obj.type)
@@ -98,8 +87,7 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
 
     def leave_out(position: int, reason: str) -> None:
         if position not in skipped:
-            span = _extent(reading, position)
-            skipped[position] = Skipped(_piece(reading, span), span, reason, reading.instructions[position].index)
+            skipped[position] = _left_out(reading, position, reason)
 
     instructions = list(reading.instructions)  # as their mentions of left-out steps' products are re-pointed
 
@@ -146,12 +134,12 @@ def plannable_part(reading: Any, scene: Scene | None, library: UnitLibrary, voca
                 instructions[position] = replace(ins, objects=objects, tool=changed[-2], target=changed[-1])
 
     for position, ins in enumerate(reading.instructions):
-        start, end = _extent(reading, position)
+        start, text = instruction_text(reading, position)
         for k, item in enumerate(unread):
-            if start <= item.span[0] < end:
+            if start <= item.span[0] < start + len(text):
                 claimed.add(k)
                 leave_out(position, f"the reader cannot read it: {item.reason}")
-        if _unit_motion(ins.motion, library, superclasses) is None:
+        if unit_motion(ins.motion, library, superclasses) is None:
             leave_out(position, f"no functional unit does {ins.motion} (verb '{ins.verb}')")
         for m in _mentions(ins):
             if m.refers_to is None and m.cls is None:
@@ -221,9 +209,7 @@ def plan_partial(reading: Any, scene: Scene | str = "kitchen", robot: Robot | st
             # the explanation counts the narrowed recipe's instructions: count the reader's
             why = re.sub(r"\binstruction (\d+)\b", lambda m, kept=kept: _numbered(m, reading, kept), str(exc))
             for p in blamed:
-                span = _extent(reading, p)
-                left_out[p] = Skipped(_piece(reading, span), span, f"the planner cannot do it: {why}",
-                                      reading.instructions[p].index)
+                left_out[p] = _left_out(reading, p, f"the planner cannot do it: {why}")
             last = exc
             continue
         plan.stats["skipped"] = [s.to_json() for s in skipped]

@@ -28,7 +28,8 @@ from reasoner.facts import (
 from reasoner.library import UnitLibrary, load_library
 from reasoner.solve import SolveOptions, solve_plan
 
-__all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading", "vocabulary_for"]
+__all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading", "instruction_text",
+           "superclasses_of", "unit_motion", "vocabulary_for"]
 
 
 def vocabulary_for(units: Sequence[str | Path] = ()):
@@ -54,7 +55,7 @@ def vocabulary_for(units: Sequence[str | Path] = ()):
     return Vocabulary.from_graph(graph)
 
 
-def _superclasses_of(vocabulary) -> Callable[[str], tuple[str, ...]]:
+def superclasses_of(vocabulary) -> Callable[[str], tuple[str, ...]]:
     def superclasses(cls: str) -> tuple[str, ...]:
         try:
             return tuple(vocabulary.superclasses(cls))
@@ -64,7 +65,7 @@ def _superclasses_of(vocabulary) -> Callable[[str], tuple[str, ...]]:
     return superclasses
 
 
-def _unit_motion(cls: str, library: UnitLibrary, superclasses) -> str | None:
+def unit_motion(cls: str, library: UnitLibrary, superclasses) -> str | None:
     for candidate in (cls, *superclasses(cls)):
         if snake(candidate) in library.main_motions:
             return snake(candidate)
@@ -78,14 +79,13 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *,
     for the words in ``unnamed``), pronouns resolved, parameters; raise PlanningError naming the
     word when a motion has no unit or an object is unknown."""
     vocabulary = vocabulary or vocabulary_for()
-    superclasses = _superclasses_of(vocabulary)
+    superclasses = superclasses_of(vocabulary)
     known = sorted(camel(m) for m in library.main_motions)
     facts: list[InstructionFacts] = []
     sources: dict[int, TextSource] = {}
     by_index: dict[int, InstructionFacts] = {}
-    starts = [ins.span[0] for ins in reading.instructions]
     for position, ins in enumerate(reading.instructions):
-        motion = _unit_motion(ins.motion, library, superclasses)
+        motion = unit_motion(ins.motion, library, superclasses)
         where = f"'{ins.verb}' at {ins.span[0]}-{ins.span[1]}"
         if motion is None:
             near = difflib.get_close_matches(ins.motion, known, n=3, cutoff=0.0)
@@ -120,12 +120,7 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *,
                                 tuple(named))
         facts.append(fact)
         by_index[ins.index] = fact
-        # the unit's text runs from its verb to the next instruction's verb or the sentence's end
-        start = min([ins.span[0], *(m.span[0] for _, m in slots if m.span[1] > m.span[0])])
-        end = ins.sentence[1]
-        if position + 1 < len(starts) and ins.sentence[0] <= starts[position + 1] < end:
-            end = starts[position + 1]
-        text = reading.text[start:end].strip().rstrip(",;").removesuffix(" and").strip()
+        start, text = instruction_text(reading, position)
         sources[ins.index] = TextSource(tuple(sorted(ins.params)),
                                         SourceSpan(ins.index, start, start + len(text), text))
     return facts, sources
@@ -133,6 +128,20 @@ def instructions_from_reading(reading, library: UnitLibrary, vocabulary=None, *,
 
 _INDEFINITE = frozenset(("a", "an", "some", "any", "another"))
 _DEFINITE = frozenset(("the", "this", "that", "these", "those", "my", "your", "our", "its", "their"))
+
+
+def instruction_text(reading, position: int) -> tuple[int, str]:
+    """Where instruction ``position`` of a reading starts in the recipe, and its text: from its verb (or
+    a word of it written before the verb: "in a bowl, whisk ...") to the next instruction's verb or
+    its sentence's end, without the trailing comma or "and" (a main unit's source)."""
+    ins = reading.instructions[position]
+    mentions = [m for m in (*ins.objects, ins.tool, ins.target) if m is not None and m.span[1] > m.span[0]]
+    start = min([ins.span[0], *(m.span[0] for m in mentions)])
+    end = ins.sentence[1]
+    following = reading.instructions[position + 1].span[0] if position + 1 < len(reading.instructions) else -1
+    if ins.sentence[0] <= following < end:
+        end = following
+    return start, reading.text[start:end].strip().rstrip(",;").removesuffix(" and").strip()
 
 
 def _object_name(mention) -> str | None:
@@ -256,7 +265,7 @@ def plan_instructions(instructions: Sequence[InstructionFacts], scene: Scene, ro
     library = library or load_library()
     options = options or SolveOptions()
     vocabulary = vocabulary or vocabulary_for()
-    superclasses = _superclasses_of(vocabulary)
+    superclasses = superclasses_of(vocabulary)
     if not instructions:
         raise PlanningError("nothing to plan: the text has no instruction with a known motion")
     facts = scene_facts(scene, robot, superclasses) + instruction_facts(instructions)

@@ -9,7 +9,7 @@ from kb.recipe import read_recipe
 from kb.scene import load_robot, load_scene
 from reasoner.facts import instruction_facts, scene_facts
 from reasoner.library import load_library
-from reasoner.plan import _superclasses_of, instructions_from_reading, vocabulary_for
+from reasoner.plan import instructions_from_reading, superclasses_of, vocabulary_for
 from reasoner.reorder import improve_by_moves, plan_in_order
 from reasoner.search import Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
 
@@ -21,7 +21,7 @@ def _search(text: str) -> tuple[Search, list[clingo.Symbol]]:
     library = load_library()
     instructions, _ = instructions_from_reading(read_recipe(text, vocabulary), library, vocabulary)
     scene = load_scene("kitchen")
-    facts = scene_facts(scene, load_robot(scene.robot), _superclasses_of(vocabulary)) + instruction_facts(instructions)
+    facts = scene_facts(scene, load_robot(scene.robot), superclasses_of(vocabulary)) + instruction_facts(instructions)
     facts += all_implied(implied_instructions(library, facts))
     search = Search(library, facts, time_limit=30)
     search.ground_base()
