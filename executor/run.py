@@ -68,7 +68,7 @@ class Executor:
             self.scene.name,
             self.seed,
             [
-                UnitReport(u.id, u.motion.label, tuple(u.hands or (u.hand,)), u.start, u.end)
+                UnitReport(u.id, u.motion.label, u.occupied, u.start, u.end)
                 for u in plan.units
             ],
         )
@@ -127,7 +127,7 @@ class Executor:
         while (pending or active) and failure is None:
             busy = {h for a in active.values() for h in a.hands}
             for u in list(pending):
-                hands = tuple(u.hands or (u.hand,))
+                hands = u.occupied
                 before = all(v.id in done for v in plan.units if v is not u and v.end <= u.start + 1e-6)
                 if before and not (set(hands) & busy):
                     pending.remove(u)

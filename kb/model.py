@@ -153,8 +153,9 @@ class FunctionalUnit:
 
     id: unique within the plan (``u3``).
     kind: ``main`` (from the text) or ``sub`` (inserted from the sub-motion database).
-    hand: the acting hand; ``hands`` lists every hand the unit occupies (stir-frying holds
-        the pan with the other hand), ``hand`` first.
+    hand: the acting hand, None for a unit that takes no hand (the food cools or rests by itself
+        while the hands work on); ``hands`` lists every hand the unit occupies (stir-frying holds
+        the pan with the other hand), ``hand`` first (:attr:`occupied`: that list, however built).
     start, end: seconds from the start of the plan.
     inputs, outputs: object and hand nodes before and after the motion.
     inserted_for: for sub-units, which input of which unit this one satisfies.
@@ -164,7 +165,7 @@ class FunctionalUnit:
     id: str
     motion: MotionNode
     kind: UnitKind
-    hand: str
+    hand: str | None
     start: float
     end: float
     inputs: tuple[Node, ...]
@@ -176,6 +177,11 @@ class FunctionalUnit:
     @property
     def duration(self) -> float:
         return self.end - self.start
+
+    @property
+    def occupied(self) -> tuple[str, ...]:
+        """Every hand the unit occupies, the acting hand first; none for a unit that takes no hand."""
+        return self.hands or ((self.hand,) if self.hand is not None else ())
 
     @property
     def objects(self) -> tuple[str, ...]:
@@ -193,7 +199,7 @@ class FunctionalUnit:
             "params": dict(self.motion.params),
             "kind": self.kind,
             "hand": self.hand,
-            "hands": list(self.hands or (self.hand,)),
+            "hands": list(self.occupied),
             "start": self.start,
             "end": self.end,
             "inputs": [n.to_json() for n in self.inputs],
@@ -211,8 +217,8 @@ class FunctionalUnit:
             id=data["id"],
             motion=MotionNode(data["motion"], tuple(sorted(data.get("params", {}).items()))),
             kind=data["kind"],
-            hand=data["hand"],
-            hands=tuple(data.get("hands", (data["hand"],))),
+            hand=data.get("hand"),
+            hands=tuple(data.get("hands", (data["hand"],) if data.get("hand") else ())),
             start=float(data["start"]),
             end=float(data["end"]),
             inputs=tuple(node_from_json(n) for n in data["inputs"]),

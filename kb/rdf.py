@@ -283,8 +283,9 @@ class _Writer:
             g(param, RDF.type, SOUS.Parameter)
             g(param, SOUS.parameterName, Literal(name))
             g(param, SOUS.parameterValue, Literal(value))
-        g(iri, SOUS.assignedHand, _term(unit.hand, "hand", where))
-        for hand in unit.hands or (unit.hand,):
+        if unit.hand is not None:  # a unit that takes no hand (the food rests) has none
+            g(iri, SOUS.assignedHand, _term(unit.hand, "hand", where))
+        for hand in unit.occupied:
             g(iri, SOUS.occupiesHand, _term(hand, "hand", where))
         if unit.hands:
             self.ordered(iri, SOUS_PLAN.handOrder, [_term(h, "hand", where) for h in unit.hands])
@@ -526,7 +527,8 @@ class _Reader:
             id=self.text(iri, SOUS.unitId, what),
             motion=MotionNode(_local(motions[0], f"motion node <{motion_iri}>"), tuple(params)),
             kind=kind,
-            hand=_local(self.one(iri, SOUS.assignedHand, what), f"unit <{iri}>"),
+            hand=(None if self.maybe(iri, SOUS.assignedHand) is None
+                  else _local(self.one(iri, SOUS.assignedHand, what), f"unit <{iri}>")),
             start=self.number(iri, SOUS.startTime, what),
             end=self.number(iri, SOUS.endTime, what),
             inputs=tuple(self.node(n) for n in self.items(iri, SOUS_PLAN.inputOrder, what)),

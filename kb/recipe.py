@@ -34,6 +34,7 @@ __all__ = [
     "Unrecognized",
     "Reading",
     "RecipeError",
+    "duration_seconds",
     "read_recipe",
     "require_plannable",
 ]
@@ -236,6 +237,26 @@ _TIME_UNITS = {
     "days": "d",
     "overnight": "overnight",
 }
+_SECONDS = {"s": 1, "min": 60, "h": 3600, "d": 86400}
+OVERNIGHT_SECONDS = 8 * 3600
+"""What "overnight" lasts, for a plan's schedule."""
+_DURATION = re.compile(r"^(\d+(?:\.\d+)?)?(?: ?(\d+)/(\d+))?(?:-[\d./ ]+)? (s|min|h|d)$")
+
+
+def duration_seconds(value: str) -> int | None:
+    """The seconds a ``duration`` parameter of the reading says (``Instruction.params``): "10 min"
+    is 600, "1 1/2 h" 5400, a range "12-14 min" its shorter end (720: then the cook looks), and
+    "overnight" :data:`OVERNIGHT_SECONDS`; None for a value the reader does not write."""
+    if value == "overnight":
+        return OVERNIGHT_SECONDS
+    m = _DURATION.match(value)
+    if m is None or not (m.group(1) or m.group(2)):
+        return None
+    whole, numerator, denominator, unit = m.groups()
+    amount = float(whole or 0) + (int(numerator) / int(denominator) if denominator and int(denominator) else 0)
+    return round(amount * _SECONDS[unit])
+
+
 _TEMPERATURE_UNITS = {"f": "F", "fahrenheit": "F", "c": "C", "celsius": "C", "centigrade": "C"}
 _HEAT_LEVELS = frozenset(
     "low medium high medium-high medium-low moderate med medium-hi hi max maximum full".split()

@@ -85,7 +85,7 @@ def node_label(node: Node) -> str:
 
 
 def _motion_label(unit: FunctionalUnit) -> str:
-    hands = "+".join(unit.hands or (unit.hand,))
+    hands = "+".join(unit.occupied)
     return f"{unit.motion.label}\n{unit.id} · {hands}"
 
 
@@ -180,9 +180,9 @@ def _layers(graph: nx.DiGraph, plan: Plan) -> dict[Any, int]:
     for m in motions:
         unit: FunctionalUnit = graph.nodes[m]["unit"]
         preds = [layer[p] + 1 for p in graph.predecessors(m) if p in layer]
-        after_hand = [last_on_hand[h] + 2 for h in (unit.hands or (unit.hand,)) if h in last_on_hand]
+        after_hand = [last_on_hand[h] + 2 for h in unit.occupied if h in last_on_hand]
         layer[m] = max([1, *preds, *after_hand])
-        for h in unit.hands or (unit.hand,):
+        for h in unit.occupied:
             last_on_hand[h] = layer[m]
         for s in graph.successors(m):
             layer[s] = layer[m] + 1
@@ -390,35 +390,40 @@ def render_schedule(plan: Plan, path: str | Path) -> Path:
     One row per hand of ``plan.hands``; one bar per unit from its start to its end, labelled with
     the motion label, the main object and the unit id; main units orange, sub-units blue.  A unit
     that occupies two hands (stir-frying holds the pan with the other hand) draws a bar on both
-    rows, the supporting hand's bar hatched.  The x axis is seconds; a red line marks the makespan;
+    rows, the supporting hand's bar hatched; units that take no hand (the food cools or rests)
+    are drawn on a row of their own, below the hands'.  The x axis is seconds; a red line marks the makespan;
     the title gives the makespan and whether it is proven optimal.  Returns the path written;
     raises :class:`RenderError` for an unknown suffix, an unwritable path, or a unit on a hand the
     plan does not have.
     """
     out, fmt = _path(path)
-    hands = list(plan.hands) or sorted({h for u in plan.units for h in (u.hands or (u.hand,))})
+    hands = list(plan.hands) or sorted({h for u in plan.units for h in u.occupied})
     row = {h: i for i, h in enumerate(hands)}
+    waits = any(not u.occupied for u in plan.units)
+    rows = [f"{h} hand" for h in hands] + (["waits"] if waits else [])
     end = max([plan.makespan, *(u.end for u in plan.units)], default=1.0) or 1.0
     durations = [u.duration for u in plan.units if u.duration > 0]
-    # Scale time so the shortest bar is about an inch wide, within sensible figure widths.
-    per_second = min(max(0.9 / min(durations, default=1.0), 8.0 / end), 150.0 / end)
+    # Scale time so the shortest bar is about an inch wide, within sensible figure widths (a wait
+    # of minutes beside units of seconds would otherwise make it metres wide).
+    per_second = min(max(0.9 / min(durations, default=1.0), 8.0 / end), 40.0 / end)
     left_in, right_in, bottom_in, top_in = 1.1, 1.0, 1.3, 0.8
     row_h = 1.0
     width = end * 1.02 * per_second + left_in + right_in
-    height = len(hands) * row_h + bottom_in + top_in
+    height = len(rows) * row_h + bottom_in + top_in
 
     fig = Figure(figsize=(width, height))
     ax = fig.add_axes((left_in / width, bottom_in / height, 1 - (left_in + right_in) / width,
                        1 - (bottom_in + top_in) / height))
     colours = {"main": ("#e8743b", "#a8461a"), "sub": ("#6fa8dc", "#2f5f8a")}
     for unit in plan.units:
-        for i, hand in enumerate(unit.hands or (unit.hand,)):
-            if hand not in row:
+        for i, hand in enumerate(unit.occupied or (None,)):  # None: the row of the waits
+            if hand is not None and hand not in row:
                 raise RenderError(f"unit {unit.id} uses hand {hand!r}, which the plan does not have "
                                   f"(hands: {', '.join(hands)})")
             face, edge = colours[unit.kind]
             support = i > 0
-            ax.barh(row[hand], unit.duration, left=unit.start, height=0.7,
+            y = len(hands) if hand is None else row[hand]
+            ax.barh(y, unit.duration, left=unit.start, height=0.7,
                     color="white" if support else face, edgecolor=edge,
                     hatch="///" if support else None, linewidth=1.0)
             if support:
@@ -427,15 +432,15 @@ def render_schedule(plan: Plan, path: str | Path) -> Path:
                 label = f"{unit.motion.label}\n{_main_object(unit)}\n{unit.id}"
             bar_in = unit.duration * per_second
             text_in = max(len(s) for s in label.split("\n")) * 0.6 * 7 / 72
-            ax.text(unit.start + unit.duration / 2, row[hand], label, ha="center", va="center",
+            ax.text(unit.start + unit.duration / 2, y, label, ha="center", va="center",
                     fontsize=7, rotation=90 if text_in > bar_in else 0, clip_on=False,
                     bbox={"facecolor": "white", "alpha": 0.7, "edgecolor": "none", "pad": 0.5}
                     if support else None)
     ax.axvline(plan.makespan, color="#c00000", linewidth=1.2, linestyle="--")
     ax.text(plan.makespan, -0.62, f"makespan {plan.makespan:g} s", color="#c00000", fontsize=8,
             va="bottom", ha="center", clip_on=False)
-    ax.set_yticks(range(len(hands)), [f"{h} hand" for h in hands])
-    ax.set_ylim(len(hands) - 0.4, -0.6)
+    ax.set_yticks(range(len(rows)), rows)
+    ax.set_ylim(len(rows) - 0.4, -0.6)
     ax.set_xlim(0, end * 1.02)
     ax.set_xlabel("time [s]")
     ax.grid(axis="x", color="#dddddd", linewidth=0.6)

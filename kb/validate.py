@@ -23,7 +23,7 @@ def plan_problems(plan: Plan) -> list[str]:
         for b in units[i + 1:]:
             if b.start >= a.end:
                 break
-            shared_hands = set(a.hands or (a.hand,)) & set(b.hands or (b.hand,))
+            shared_hands = set(a.occupied) & set(b.occupied)
             if shared_hands:
                 problems.append(f"{a.id} and {b.id} overlap on the {'/'.join(sorted(shared_hands))} hand")
             shared = set(a.objects) & set(b.objects)

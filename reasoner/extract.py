@@ -255,8 +255,8 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
     for action, t in step_list:
         facts = facts_of[action]
         motion = name(facts["motion"][0])
-        acting = name(facts["acting"][0])
-        unit_hands = (acting, *(name(h) for h in facts["support"]))
+        acting = name(facts["acting"][0]) if facts["acting"] else None  # None: a unit that takes no hand
+        unit_hands = (*(() if acting is None else (acting,)), *(name(h) for h in facts["support"]))
         objects = _ordered_objects(action_at[t], facts["uses"], roles, hands, names)
         inputs = tuple([world.object_node(o, t - 1) for o in objects]
                        + [world.hand_node(h, t - 1) for h in unit_hands])

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import clingo
 
 from kb.names import camel, snake
+from kb.recipe import duration_seconds
 from kb.scene import Robot, Scene, hand_costs, out_of_reach
 from reasoner.symbols import read, text
 
@@ -143,6 +144,10 @@ def instruction_facts(instructions: Sequence[InstructionFacts]) -> list[str]:
             facts.append(f"param({ins.index},{_term_text(key)},{clingo.String(value)}).")
             if _CONSTANT.match(value):
                 facts.append(_fact("param", ins.index, key, value))
+        # "rest for 10 minutes": how long a unit that waits waits (the first duration the text gives)
+        seconds = next((duration_seconds(v) for k, v in ins.params if k == "duration"), None)
+        if seconds is not None:
+            facts.append(_fact("text_duration", ins.index, seconds))
     return facts
 
 

@@ -27,7 +27,7 @@ __all__ = ["UnitFile", "UnitLibrary", "UnitLibraryError", "head_name", "load_lib
 _RESERVED = {"occ", "holds", "busy", "used", "query", "shares", "keyed", "moved", "unset", "bounded"}
 # The predicates through which units speak to the planning encoding (planning.lp's "Expects"); every
 # other predicate a unit file defines is its own helper, and two files may not share one
-_INTERFACE = {"main_motion", "default_needs", "pre", "effect", "duration", "support_hand", "realised_as",
+_INTERFACE = {"main_motion", "default_needs", "pre", "effect", "duration", "support_hand", "handless", "realised_as",
               "establishes", "unfit", "instrument", "action", "motion", "acting", "support", "add", "del", "uses",
               "prepares"}
 _MAIN_MOTION = re.compile(r"^\s*main_motion\(\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.", re.MULTILINE)

@@ -155,7 +155,7 @@ def run_retrieve(args: argparse.Namespace) -> int:
               f"{plan.makespan:g} s ({'optimal' if plan.optimal else 'best found'} within "
               f"{args.time_limit:g} s; {plan_seconds:.1f} s)")
         for u in plan.units:
-            print(f"  {u.start:6g}-{u.end:<6g} {u.hand:<6} {u.kind:<5} {u.motion.label} "
+            print(f"  {u.start:6g}-{u.end:<6g} {u.hand or 'none':<6} {u.kind:<5} {u.motion.label} "
                   f"{', '.join(u.objects)}")
         return 0
     if args.out:

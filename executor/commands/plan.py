@@ -112,7 +112,7 @@ def format_schedule(plan: Plan) -> str:
         f"{'start':>6} {'end':>6}  {'hand':<11} {'unit':<5} {'motion':<16} objects / inserted for",
     ]
     for u in plan.units:
-        hand = "+".join(u.hands) if len(u.hands) > 1 else u.hand
+        hand = "+".join(u.occupied) or "no hand"  # a wait: the food cools, rests
         what = _move(u.inputs, u.outputs) or ", ".join(u.objects)
         lines.append(f"{u.start:6g} {u.end:6g}  {hand:<11} {u.id:<5} {u.motion.label:<16} {what}")
         if u.inserted_for is not None:

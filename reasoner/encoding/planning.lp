@@ -21,6 +21,8 @@
 %                                  if the scene has an object so named
 %   same_object(I,R,J,R2)          role R of I is the object of role R2 of J (a pronoun, "it")
 %   param(I,K,V)                   parameter K of instruction I is V ("manner","half")
+%   text_duration(I,S)             the text says how long instruction I takes: S seconds ("rest
+%                                  for 10 minutes": 600)
 %   object_role(R)                 R is a role for an ingredient (object, object2, ...)
 %   place_cost(H,P,C), object_cost(H,O,C)  cost C of hand H working at place P / on object O (cm)
 %   out_of_reach(H,X)              hand H cannot reach object X where the scene has it, or place X,
@@ -30,6 +32,7 @@
 %                                  known plan searches over that plan's units only)
 % Expects (from the unit library):
 %   default_needs(I,R,C), pre(I,F), effect(I,E), duration(I,D), support_hand(I), realised_as(I,M),
+%   handless(I) (optional)         the unit takes no hand: it waits while the food does the work
 %   unfit(I,R,O) (optional)        object O of a class role R needs cannot fill it (the scene
 %                                  as it is at first says so: a cup that holds oil is no bowl to mix in),
 %   establishes(M,E)               a unit of motion M may be inserted wherever a unit needs E
@@ -113,12 +116,15 @@ main_motion_of(I,M) :- instruction(I,M), not realised_as(I,_).
 main_motion_of(I,M) :- realised_as(I,M).
 % a unit that gives an instruction no duration does not do it ("serve" with no dish named)
 timed(I) :- instruction(I,_), duration(I,_).
-action(main(I,H,S)) :- timed(I), hand(H), hand(S), H != S, support_hand(I), hands(2).
-action(main(I,H,none)) :- timed(I), hand(H), not support_hand(I).
-action(main(I,H,none)) :- timed(I), hand(H), support_hand(I), hands(1).
+action(main(I,H,S)) :- timed(I), hand(H), hand(S), H != S, support_hand(I), hands(2), not handless(I).
+action(main(I,H,none)) :- timed(I), hand(H), not support_hand(I), not handless(I).
+action(main(I,H,none)) :- timed(I), hand(H), support_hand(I), hands(1), not handless(I).
+% a unit that takes no hand (what the food does by itself: it cools, rests, soaks) keeps only its
+% objects busy; the hands work on meanwhile (timing.lp orders units through what they share)
+action(main(I,none,none)) :- timed(I), handless(I).
 main_of(main(I,H,S),I) :- action(main(I,H,S)).
 motion(main(I,H,S),M) :- action(main(I,H,S)), main_motion_of(I,M).
-acting(main(I,H,S),H) :- action(main(I,H,S)).
+acting(main(I,H,S),H) :- action(main(I,H,S)), H != none.
 support(main(I,H,S),S) :- action(main(I,H,S)), S != none.
 duration(main(I,H,S),D) :- action(main(I,H,S)), duration(I,D).
 
