@@ -232,6 +232,8 @@ class Executor:
         ]
         hand = u.hand
         w = skills.world
+        if hand is None:  # the food cools or rests by itself: nothing for the robot to do
+            return _wait(w, u, ins, outs)
         transfer = m in TRANSFERS and params.get("foon") == "moves"
         poured = [n for n in moved if n.name in w.particles and in_place[n.name] in w.bodies]
         if poured and (m in ("PickAndPlace", "Place") or transfer):
@@ -378,6 +380,26 @@ def _in_turn(skills: Iterable[Any]) -> Any:
 def _failing(exc: ExecutionFailure) -> Any:
     raise exc
     yield  # pragma: no cover - makes this a generator
+
+
+WAIT_CLOCK = 60.0
+"""Seconds of a wait (a unit that takes no hand: Rest, Cool) per simulated second: the simulation runs
+a compressed kitchen clock, as its heat model does (:func:`executor.effects.update_heat`)."""
+
+
+def _wait(world: Any, u: FunctionalUnit, ins: list[ObjectNode], outs: list[ObjectNode]) -> Any:
+    """A unit that takes no hand (planning.lp's handless/1): the simulation runs on for the unit's
+    duration on the compressed clock (:data:`WAIT_CLOCK`, from 0.5 s to 10 s) while the hands work,
+    then the objects take the states the unit gives them; the simulation does not model those
+    (``cooled``, ``rested``: the final-state check reports them unverified)."""
+    from executor.grasping import Wait
+
+    yield Wait(min(max(u.duration / WAIT_CLOCK, 0.5), 10.0))
+    before = {n.name: set(n.state) for n in ins}
+    for n in outs:
+        states = world.state.states.setdefault(n.name, set())
+        states -= before.get(n.name, set()) - set(n.state)
+        states |= set(n.state) - before.get(n.name, set())
 
 
 def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any:

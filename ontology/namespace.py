@@ -104,6 +104,8 @@ class SOUS(DefinedNamespace):
     clean: URIRef
     dirty: URIRef
     raw: URIRef
+    cooled: URIRef
+    rested: URIRef
 
     # Hands (seed 000, 3.1.2)
     Hand: URIRef

@@ -7,10 +7,12 @@ import json
 import re
 from pathlib import Path
 
+import pytest
+
 from executor import execute
 from executor.cli import main
 from executor.report import ExecutionReport
-from executor.run import Executor
+from executor.run import WAIT_CLOCK, Executor
 from kb.model import FunctionalUnit, HandNode, MotionNode, ObjectNode, Plan
 from kb.scene import Scene, SceneObject, load_robot, load_scene
 
@@ -41,6 +43,29 @@ def test_paper_potato_recipe_end_to_end(paper_potato_plan) -> None:
     assert len(report.rrt_queries) >= 5
     seen = [v for v in report.perception.values() if v["marker"] >= 0]  # food is symmetric: no yaw check
     assert seen and all(v["error_cm"] < 1.0 and v["error_deg"] < 5.0 for v in seen)
+
+
+def test_a_wait_runs_while_the_hands_work_on() -> None:
+    """A unit that takes no hand (Rest): the simulation runs on while the hands work, and the potato
+    takes the state the plan gives it (one the simulation cannot observe: unverified)."""
+    from reasoner.plan import plan_recipe
+    from reasoner.solve import SolveOptions
+
+    plan = plan_recipe("Cut a potato into half. Let it rest for 5 minutes. Pour it into a bowl.", "paper-potato",
+                       options=SolveOptions(time_limit=10.0))
+    rest = next(u for u in plan.units if u.motion.motion == "Rest")
+    assert rest.hand is None and rest.duration == 300
+    report = execute(plan, load_scene("paper-potato"), load_robot("dual-panda"), seed=0, time_limit=0.5)
+    assert report.success, report.summary()
+    units = {u.id: u for u in report.units}
+    ran = units[rest.id]
+    assert ran.hands == () and ran.status == "done"
+    assert ran.actual_end - ran.actual_start == pytest.approx(300 / WAIT_CLOCK, abs=0.05)
+    beside = [u for u in report.units if u.id != rest.id and u.hands
+              and u.actual_start < ran.actual_end and ran.actual_start < u.actual_end]
+    assert beside, "no hand worked while the potato rested"
+    assert "potato:rested" in report.unverified
+    assert {n["name"]: n for n in report.observed}["potato"]["place"] == "bowl"
 
 
 def test_cook_fry_recipe_end_to_end_with_video(tmp_path, capsys) -> None:
@@ -604,7 +629,6 @@ def test_a_grasp_failure_says_why_each_grasp_pose_was_passed_over() -> None:
     from dataclasses import replace
 
     import numpy as np
-    import pytest
 
     from executor.failures import NoCollisionFreeGrasp
     from executor.grasping import choose_grasp, grasp_world_pose

@@ -89,11 +89,12 @@ def test_shapes_every_unit_one_motion_every_step_a_hand():
     pour = next(g.subjects(SOUS.unitId, Literal("u6")))
     g.remove((cut, SOUS.hasMotionNode, None))
     g.remove((pour, SOUS.assignedHand, None))
-    g.remove((pour, SOUS.occupiesHand, None))
+    g.add((cut, SOUS.assignedHand, SOUS.left))  # the cut is done by the right hand, which it occupies
     assert [str(f) for f in check_shapes("broken", g)] == [
         "broken: unit u5: every functional unit has exactly one motion node",
-        "broken: unit u6: every step is done by exactly one hand",
-        "broken: unit u6: every step occupies at least one hand",
+        "broken: unit u5: every step is done by one hand at most (a wait by none)",
+        "broken: unit u5: every step occupies the hand that does it (left hand)",
+        "broken: unit u6: every step that has a hand node is done by a hand (only a wait is done by none)",
     ]
     assert [str(f) for f in check_shapes("b", plan_to_graph(two_objects_plan(), "b"))] == [
         "b: unit u5: a hand does two steps at once (right hand)",

@@ -1,0 +1,77 @@
+"""Units that take no hand (planning.lp's handless/1): Rest, Cool and SetAside wait while the hands work on."""
+
+from __future__ import annotations
+
+import pytest
+
+from kb.model import Plan
+from kb.rdf import graph_to_plan, plan_to_graph
+from kb.recipe import duration_seconds
+from reasoner import SolveOptions
+from reasoner.plan import plan_recipe
+
+FAST = SolveOptions(time_limit=10)
+
+
+@pytest.fixture(scope="module")
+def cool_plan() -> Plan:
+    return plan_recipe("Boil the potato. Let it cool for 10 minutes. Cut the cucumber.", "kitchen", options=FAST)
+
+
+@pytest.mark.parametrize(("value", "seconds"), [
+    ("10 min", 600), ("12-14 min", 720), ("1 1/2 h", 5400), ("1/2 h", 1800), ("1.5 h", 5400), ("30 s", 30),
+    ("2 d", 172800), ("overnight", 8 * 3600), ("a while", None), ("min", None),
+])
+def test_the_readers_durations_in_seconds(value: str, seconds: int | None) -> None:
+    assert duration_seconds(value) == seconds
+
+
+def test_the_food_cools_while_the_hands_work_on(cool_plan: Plan) -> None:
+    cool = next(u for u in cool_plan.main_units if u.motion.motion == "Cool")
+    assert cool.hand is None and cool.occupied == () and cool.duration == 600
+    assert cool.objects == ("potato",) and cool.source.text == "it cool for 10 minutes"
+    boil = next(u for u in cool_plan.main_units if u.motion.motion == "Boil")
+    cut = next(u for u in cool_plan.main_units if u.motion.motion == "Cut")
+    assert cool.start >= boil.end  # it cools what was boiled ...
+    assert cool.start < cut.end and cut.start < cool.end  # ... while a hand cuts the cucumber
+    assert cool_plan.optimal and cool_plan.makespan == cool.end
+    potato = {n.name: n for n in cool_plan.final}["potato"]
+    assert "cooled" in potato.state and "boiled" in potato.state and "hot" not in potato.state
+
+
+def test_a_wait_keeps_its_food_busy(cool_plan: Plan) -> None:
+    """Nothing else is done to the potato while it cools; and it cools where it lies, not in a hand."""
+    cool = next(u for u in cool_plan.main_units if u.motion.motion == "Cool")
+    for u in cool_plan.units:
+        if u is not cool and "potato" in u.objects:
+            assert u.end <= cool.start or u.start >= cool.end
+    assert all(n.holding != "potato" for n in cool_plan.final if hasattr(n, "holding"))
+    assert {n.name: n.place for n in cool.inputs}["potato"] == "pot"
+
+
+def test_resting_and_setting_aside_take_their_own_times() -> None:
+    plan = plan_recipe("Cut the tomato into slices. Set aside. Let the cucumber rest. Peel the cucumber.",
+                       "kitchen", options=FAST)
+    motions = {u.motion.motion: u for u in plan.main_units}
+    assert motions["SetAside"].duration == 1 and motions["SetAside"].objects == ("tomato",)
+    assert motions["Rest"].duration == 300 and motions["Rest"].objects == ("cucumber",)
+    assert motions["Rest"].end <= motions["Peel"].start  # the text's order through the cucumber
+    assert "rested" in {n.name: n for n in plan.final}["cucumber"].state
+
+
+def test_a_plan_with_a_wait_round_trips_through_rdf_and_passes_the_shapes(cool_plan: Plan) -> None:
+    from kb.checks import check_plan_graphs
+
+    graph = plan_to_graph(cool_plan, "cool")
+    back = graph_to_plan(graph)
+    assert back.units == cool_plan.units
+    assert [u.hand for u in back.main_units if u.motion.motion == "Cool"] == [None]
+    report = check_plan_graphs({"cool": graph}, reasoner=False)
+    assert report.conforms, report.findings
+
+
+def test_the_schedule_prints_a_wait_on_no_hand(cool_plan: Plan) -> None:
+    from executor.commands.plan import format_schedule
+
+    line = next(s for s in format_schedule(cool_plan).splitlines() if "Cool(10 min)" in s)
+    assert line.split()[2:4] == ["no", "hand"]
