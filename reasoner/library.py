@@ -4,7 +4,8 @@ Seed 000, 3.2.1: "functional units with arguments" stored in a main-motion DB an
 Each unit is one ``.lp`` file that opens with a comment documenting its predicates; the library
 that ships lives in ``kb/units/{main,sub}`` and a domain expert adds directories of their own
 (``sous plan --units DIR``) without touching Python.  A file in an added directory replaces the
-shipped file of the same name.
+shipped file of the same name, and the shipped unit of each motion it declares it replaces
+(``replaces(M).``).
 """
 
 from __future__ import annotations
@@ -28,9 +29,10 @@ _RESERVED = {"occ", "holds", "busy", "used", "query", "shares", "keyed", "moved"
 # The predicates through which units speak to the planning encoding (planning.lp's "Expects"); every
 # other predicate a unit file defines is its own helper, and two files may not share one
 _INTERFACE = {"main_motion", "default_needs", "pre", "effect", "duration", "support_hand", "handless", "realised_as",
-              "establishes", "unfit", "instrument", "action", "motion", "acting", "support", "add", "del", "uses",
-              "prepares"}
+              "establishes", "unfit", "instrument", "replaces", "action", "motion", "acting", "support", "add", "del",
+              "uses", "prepares"}
 _MAIN_MOTION = re.compile(r"^\s*main_motion\(\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.", re.MULTILINE)
+_REPLACES = re.compile(r"^\s*replaces\(\s*([a-z][A-Za-z0-9_]*)\s*\)\s*\.", re.MULTILINE)
 
 
 class UnitLibraryError(ValueError):
@@ -47,6 +49,8 @@ class UnitFile:
     motions: tuple[str, ...]
     helpers: tuple[tuple[str, int], ...] = ()
     """(predicate, line): what the file defines beside the planning interface, where first."""
+    replaces: tuple[str, ...] = ()
+    """Motions whose shipped unit this file replaces (``replaces(cool).``)."""
 
     @property
     def summary(self) -> str:
@@ -115,7 +119,7 @@ def _read_unit(path: str, kind: str, text: str) -> UnitFile:
             "and documenting its roles and predicates")
     helpers = _check_syntax(path, text)
     _check_safety(path, text)
-    return UnitFile(path, kind, text, tuple(_MAIN_MOTION.findall(text)), helpers)
+    return UnitFile(path, kind, text, tuple(_MAIN_MOTION.findall(text)), helpers, tuple(_REPLACES.findall(text)))
 
 
 def _check_safety(path: str, text: str) -> None:
@@ -167,6 +171,26 @@ def _check_motions(files: tuple[UnitFile, ...]) -> None:
             first.setdefault(motion, unit.path)
 
 
+def _replaced(files: tuple[UnitFile, ...], shipped: set[str]) -> tuple[UnitFile, ...]:
+    """The library without the shipped units an added file replaces (``replaces(M).`` for a motion
+    ``M`` the shipped file gives: FOON's waits, which a hand does, replace the shipped ones); raise
+    UnitLibraryError when the shipped file gives a motion no added file gives (it would be lost)."""
+    given = {m for f in files if f.path not in shipped for m in f.motions}
+    out = []
+    for unit in files:
+        by = next((f for f in files if f.path not in shipped and set(f.replaces) & set(unit.motions)), None)
+        if unit.path not in shipped or by is None:
+            out.append(unit)
+            continue
+        lost = sorted(set(unit.motions) - given)
+        if lost:
+            line = next(k for k, text in enumerate(by.text.splitlines(), start=1) if _REPLACES.match(text))
+            raise UnitLibraryError(
+                f"{by.path}:{line}: it replaces {unit.path}, which also gives {', '.join(lost)}; give "
+                f"{'them' if len(lost) > 1 else 'it'} a unit too, or replace that file by its name")
+    return tuple(out)
+
+
 def _shipped() -> dict[str, tuple[str, str, str]]:
     units: dict[str, tuple[str, str, str]] = {}
     root = resources.files("kb") / "units"
@@ -181,6 +205,7 @@ def load_library(extra_dirs: tuple[str | Path, ...] | list[str | Path] = ()) -> 
     """Load the shipped unit library plus the given directories (each with ``.lp`` files, or with
     ``main/`` and ``sub/`` subdirectories); raise UnitLibraryError naming file and line."""
     units = _shipped()
+    shipped = {path for path, _, _ in units.values()}
     for directory in extra_dirs:
         root = Path(directory)
         if not root.is_dir():
@@ -198,7 +223,7 @@ def load_library(extra_dirs: tuple[str | Path, ...] | list[str | Path] = ()) -> 
                 units[path.name] = (str(path), kind, text)
         if not found:
             raise UnitLibraryError(f"{root}: no unit files (.lp) in it, nor in main/ or sub/")
-    files = tuple(_read_unit(path, kind, text) for path, kind, text in units.values())
+    files = _replaced(tuple(_read_unit(path, kind, text) for path, kind, text in units.values()), shipped)
     _check_motions(files)
     _check_helpers(files)
     return UnitLibrary(files)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import textwrap
 from pathlib import Path
 
@@ -10,6 +11,8 @@ import pytest
 import yaml
 
 from executor.cli import main
+from reasoner import SolveOptions
+from reasoner.plan import plan_recipe
 
 POTATO = "Cut a potato into half, and pour it into a bowl."
 
@@ -148,6 +151,29 @@ def test_two_unit_files_may_not_share_a_helper_predicate(capsys, tmp_path: Path)
     code, _, err = run(capsys, "plan", POTATO, "--scene", "paper-potato", "--units", str(tmp_path / "units"))
     assert code == 2 and "Traceback" not in err
     assert f"{units / 'deep_fry.lp'}:3: 'fries_in' is defined here and in kb/units/main/stir_fry.lp:" in err
+
+
+def test_a_unit_file_that_says_it_replaces_a_shipped_unit_replaces_it(tmp_path: Path) -> None:
+    """``replaces(M).``: the shipped file of motion M is left out -- and only when every motion it gives
+    still has a unit (rest.lp gives rest and cool)."""
+    from reasoner.library import UnitLibraryError, load_library
+
+    units = tmp_path / "units" / "main"
+    units.mkdir(parents=True)
+    (units / "slow_cut.lp").write_text(
+        "% Main motion Cut, slower.\nmain_motion(cut).\nreplaces(cut).\ndefault_needs(I,object,food) :- "
+        "instruction(I,cut).\npre(I,free_hand) :- instruction(I,cut).\neffect(I,state(object,cut_half)) :- "
+        "instruction(I,cut).\nduration(I,30) :- instruction(I,cut).\n")
+    library = load_library([tmp_path / "units"])
+    assert [f.path for f in library.files if "cut" in f.motions] == [str(units / "slow_cut.lp")]
+    plan = plan_recipe("Cut the potato.", "kitchen", units=[str(tmp_path / "units")],
+                       options=SolveOptions(time_limit=5))
+    assert [(u.motion.motion, u.duration) for u in plan.main_units] == [("Cut", 30.0)]
+    (units / "still.lp").write_text("% Resting, by hand.\nmain_motion(rest).\n\nreplaces(rest).\n"
+                                    "duration(I,1) :- instruction(I,rest).\n")
+    with pytest.raises(UnitLibraryError, match=rf"{re.escape(str(units / 'still.lp'))}:4: it replaces "
+                                               r"kb/units/main/rest.lp, which also gives cool; give it a unit too"):
+        load_library([tmp_path / "units"])
 
 
 def test_two_unit_files_may_not_give_one_motion_a_unit(capsys, tmp_path: Path) -> None:

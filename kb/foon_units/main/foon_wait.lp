@@ -2,12 +2,14 @@
 % (chill, refrigerate, freeze), soak (brew), rest (sit), thaw.  A free hand sets the food aside in
 % its container; the food gets the states of the FOON unit's output.
 % Roles: object, object2 ... (the food), target (its container).  Parameters: foon, result.
-% Named rest.lp, it replaces the shipped kb/units/main/rest.lp (waits no hand takes part in) for
-% FOON graphs: a FOON unit names the container and the tool, and its output where the food goes.
+% It replaces the shipped kb/units/main/rest.lp (waits no hand takes part in) for FOON graphs: a
+% FOON unit names the container and the tool, and its output where the food goes.
 main_motion(cool).
 main_motion(soak).
 main_motion(rest).
 main_motion(thaw).
+replaces(cool).
+replaces(rest).
 foon_wait_motion(cool).
 foon_wait_motion(soak).
 foon_wait_motion(rest).
