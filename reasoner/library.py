@@ -184,7 +184,8 @@ def _replaced(files: tuple[UnitFile, ...], shipped: set[str]) -> tuple[UnitFile,
             continue
         lost = sorted(set(unit.motions) - given)
         if lost:
-            line = next(k for k, text in enumerate(by.text.splitlines(), start=1) if _REPLACES.match(text))
+            line = next(k for k, text in enumerate(by.text.splitlines(), start=1)
+                        if (found := _REPLACES.match(text)) and found.group(1) in unit.motions)
             raise UnitLibraryError(
                 f"{by.path}:{line}: it replaces {unit.path}, which also gives {', '.join(lost)}; give "
                 f"{'them' if len(lost) > 1 else 'it'} a unit too, or replace that file by its name")
