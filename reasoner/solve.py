@@ -291,6 +291,14 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
                     hands_free_at_end=options.hands_free_at_end)
     searches.append(search)
     search.ground_base()
+    # an instruction its unit gives no duration is one no unit does ("serve" with no dish named): the
+    # grounding says so before any search, for all of them at once
+    atoms = search.ctl.symbolic_atoms
+    untimed = [clingo.Function("check", [clingo.Function("done", [clingo.Number(i.index)])]) for i in instructions
+               if clingo.Function("timed", [clingo.Number(i.index)]) not in atoms]
+    del atoms
+    if untimed:
+        raise PlanningError(explain(untimed, "done", search.ctl))
     status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
     if status == "unsat":
         raise PlanningError(explain(core, "filled", search.ctl))
