@@ -75,3 +75,19 @@ def test_the_schedule_prints_a_wait_on_no_hand(cool_plan: Plan) -> None:
 
     line = next(s for s in format_schedule(cool_plan).splitlines() if "Cool(10 min)" in s)
     assert line.split()[2:4] == ["no", "hand"]
+
+
+def test_parallel_units_asks_for_the_hand_work_done_while_the_food_waits(cool_plan: Plan) -> None:
+    from kb.queries import bind_parameters, parse_spec
+    from kb.store import PlanFiles
+    from queries import load_query
+
+    spec = parse_spec(load_query("parallel_units"), "parallel_units")
+    got = PlanFiles(plans=[("cool", cool_plan)]).query(bind_parameters(spec, {})).values()
+    cool = next(u for u in cool_plan.main_units if u.motion.motion == "Cool")
+    beside = [row for row in got if cool.id in (str(row[1]), str(row[3]))]
+    cut = next(u for u in cool_plan.main_units if u.motion.motion == "Cut")
+    assert any(cut.id in (str(row[1]), str(row[3])) for row in beside)
+    for row in beside:  # the wait has no hand, the unit beside it one
+        hands = [row[2], row[4]] if str(row[1]) == cool.id else [row[4], row[2]]
+        assert hands[0] is None and str(hands[1]).endswith(("left", "right"))
