@@ -85,7 +85,7 @@ def node_label(node: Node) -> str:
 
 
 def _motion_label(unit: FunctionalUnit) -> str:
-    hands = "+".join(unit.occupied)
+    hands = "+".join(unit.occupied) or "no hand"  # a wait: the food cools or rests by itself
     return f"{unit.motion.label}\n{unit.id} · {hands}"
 
 

@@ -91,3 +91,16 @@ def test_parallel_units_asks_for_the_hand_work_done_while_the_food_waits(cool_pl
     for row in beside:  # the wait has no hand, the unit beside it one
         hands = [row[2], row[4]] if str(row[1]) == cool.id else [row[4], row[2]]
         assert hands[0] is None and str(hands[1]).endswith(("left", "right"))
+
+
+def test_the_images_show_a_wait_on_a_row_and_a_node_of_its_own(cool_plan: Plan, tmp_path) -> None:
+    from PIL import Image
+
+    from kb.render import render_schedule, render_task_graph
+
+    cool = next(u for u in cool_plan.main_units if u.motion.motion == "Cool")
+    svg = render_task_graph(cool_plan, tmp_path / "graph.svg").read_text()
+    assert f"{cool.id} · no hand" in svg
+    assert "waits" in render_schedule(cool_plan, tmp_path / "schedule.svg").read_text()
+    width, _ = Image.open(render_schedule(cool_plan, tmp_path / "schedule.png")).size
+    assert width < 6000  # a 600-s wait beside units of seconds keeps the chart readable
