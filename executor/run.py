@@ -397,9 +397,10 @@ def _wait(world: Any, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Objec
     yield Wait(min(max(u.duration / WAIT_CLOCK, 0.5), 10.0))
     before = {n.name: set(n.state) for n in ins}
     for n in outs:
+        was, now = before.get(n.name, set()), set(n.state)
         states = world.state.states.setdefault(n.name, set())
-        states -= before.get(n.name, set()) - set(n.state)
-        states |= set(n.state) - before.get(n.name, set())
+        states -= was - now  # what the unit undoes (hot no more)
+        states |= now - was  # what it gives (cooled, rested)
 
 
 def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any:

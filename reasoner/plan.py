@@ -26,7 +26,7 @@ from reasoner.facts import (
     snake,
 )
 from reasoner.library import UnitLibrary, load_library
-from reasoner.solve import SolveOptions, solve_plan
+from reasoner.solve import SolveOptions, solve_plan, timed
 
 __all__ = ["plan_instructions", "plan_reading", "plan_recipe", "instructions_from_reading", "instruction_text",
            "superclasses_of", "unit_motion", "vocabulary_for"]
@@ -225,7 +225,7 @@ def _explain(instructions: Sequence[InstructionFacts], blamed: list[int] | None 
                 what = what or "one object twice"
                 reasons.append(f"{describe(index)} (instruction {index + 1}) names {what}: "
                                "each role of a motion is a different object")
-            elif inner.name == "done" and not _timed(ctl, inner.arguments[0]):
+            elif inner.name == "done" and not timed(ctl, inner.arguments[0]):
                 index = inner.arguments[0].number
                 reasons.append(f"{describe(index)} (instruction {index + 1}): no unit does it as the text says it "
                                f"(the unit of {by_index[index].motion} gives it no duration)")
@@ -239,11 +239,6 @@ def _explain(instructions: Sequence[InstructionFacts], blamed: list[int] | None 
         return "; ".join(reasons) or f"no plan exists ({kind})"
 
     return explain
-
-
-def _timed(ctl: clingo.Control, index: clingo.Symbol) -> bool:
-    """Whether the instruction's unit does it (gives it a duration: planning.lp's timed/1)."""
-    return clingo.Function("timed", [index]) in ctl.symbolic_atoms
 
 
 def _unreachable(ctl: clingo.Control, index: int) -> str:

@@ -33,7 +33,7 @@ from reasoner.library import UnitLibrary
 from reasoner.reorder import improve_by_moves, plan_in_order
 from reasoner.search import GroundAtoms, Search, all_implied, implied_instructions, makespan_of, schedule, used_by_step
 
-__all__ = ["SolveOptions", "Solution", "solve_plan"]
+__all__ = ["SolveOptions", "Solution", "solve_plan", "timed"]
 
 
 @dataclass(frozen=True)
@@ -262,6 +262,11 @@ def _neighbourhoods(search: Search, best: list[clingo.Symbol], lower_bound: int)
     return best
 
 
+def timed(ctl: clingo.Control, index: clingo.Symbol) -> bool:
+    """Whether instruction ``index``'s unit does it (gives it a duration: planning.lp's timed/1)."""
+    return clingo.Function("timed", [index]) in ctl.symbolic_atoms
+
+
 def solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: int,
                options: SolveOptions, explain) -> Solution:
     """Find the plan with the least makespan, then the fewest units, then the least hand cost.
@@ -293,10 +298,8 @@ def _solve_plan(library: UnitLibrary, facts: list[str], *, instructions, hands: 
     search.ground_base()
     # an instruction its unit gives no duration is one no unit does ("serve" with no dish named): the
     # grounding says so before any search, for all of them at once
-    atoms = search.ctl.symbolic_atoms
     untimed = [clingo.Function("check", [clingo.Function("done", [clingo.Number(i.index)])]) for i in instructions
-               if clingo.Function("timed", [clingo.Number(i.index)]) not in atoms]
-    del atoms
+               if not timed(search.ctl, clingo.Number(i.index))]
     if untimed:
         raise PlanningError(explain(untimed, "done", search.ctl))
     status, _, core = search.solve(search.assumptions("filled"), minimise_core=True)
