@@ -18,7 +18,7 @@ import numpy as np
 import pybullet as p
 
 from executor.failures import IKUnsolvable, MotionPlanningFailed
-from executor.world import ARM_JOINTS, EE_LINK, Pose, World
+from executor.world import ARM_JOINTS, EE_LINK, FINGER_OPEN, FINGERS, ArmModel, Pose, World
 
 __all__ = [
     "Trajectory",
@@ -297,6 +297,26 @@ def solve_ik(
     """A joint configuration of ``hand`` putting its grasp point at ``pose`` (and valid, if checked)."""
     arm = world.arms[hand]
     c = world.plan
+    # PyBullet's null-space IK finds nothing while a finger stands outside the limits it is given: a
+    # finger pressed against a held plate's rim reads a little below 0 (copied into the twin by
+    # World.sync_twin); it stands at its limit while the IK runs
+    fingers = [p.getJointState(arm.twin, j, physicsClientId=c)[0] for j in FINGERS]
+    inside = [min(max(f, 0.0), FINGER_OPEN) for f in fingers]
+    if inside == fingers:
+        return _solve_ik(world, arm, pose, seed_q, hand, checker, restarts, rng, tol, tol_deg)
+    for j, f in zip(FINGERS, inside, strict=True):
+        p.resetJointState(arm.twin, j, f, physicsClientId=c)
+    try:
+        return _solve_ik(world, arm, pose, seed_q, hand, checker, restarts, rng, tol, tol_deg)
+    finally:
+        for j, f in zip(FINGERS, fingers, strict=True):
+            p.resetJointState(arm.twin, j, f, physicsClientId=c)
+
+
+def _solve_ik(world: World, arm: ArmModel, pose: Pose, seed_q: Iterable[float] | None, hand: str,
+              checker: CollisionChecker | None, restarts: int, rng: np.random.Generator | None, tol: float,
+              tol_deg: float) -> tuple[float, ...] | None:
+    c = world.plan
     rng = rng or np.random.default_rng(0)
     lower, upper = np.array(arm.lower), np.array(arm.upper)
     seeds = [np.array(list(seed_q))] if seed_q is not None else []
@@ -317,7 +337,7 @@ def solve_ik(
                 pose[0],
                 pose[1],
                 lowerLimits=list(lower) + [0.0, 0.0],
-                upperLimits=list(upper) + [0.04, 0.04],
+                upperLimits=list(upper) + [FINGER_OPEN, FINGER_OPEN],
                 jointRanges=ranges + [0.04, 0.04],
                 restPoses=list(q) + [0.04, 0.04],
                 maxNumIterations=200,

@@ -62,3 +62,25 @@ def test_a_generated_foon_scene_starts_in_the_simulation_with_every_object_apart
     with World(scene, load_robot(scene.robot), parents=mapping.parents) as world:  # no SceneError
         stored = {o.name for o in scene.objects if o.place.endswith("storage")}
         assert len(stored) == 21 and stored <= set(world.bodies) | set(world.particles)
+
+
+def test_ik_holds_with_a_finger_pressed_below_its_limit() -> None:
+    """A finger squeezed against a held plate's rim reads a little below its lower limit (0), and the
+    planning twin copies it; PyBullet's null-space IK then found no configuration at all (issue 7, the
+    mobile robot's place after a drive).  The finger stands at its limit for the IK, and is put back."""
+    from executor.motion import _solve_ik, offset, solve_ik
+    from executor.world import FINGERS
+
+    with World(load_scene("table-setting"), load_robot("dual-panda")) as world:
+        arm = world.arms["right"]
+        goal = offset(world.ee_pose("right"), dx=-0.1, dy=0.25, dz=-0.2)
+        for j in FINGERS:
+            p.resetJointState(arm.twin, j, -0.0009 if j == FINGERS[0] else 0.04, physicsClientId=world.plan)
+        assert _solve_ik(world, arm, goal, None, "right", None, 2, None, 0.004, 3.0) is None
+        q = solve_ik(world, "right", goal, restarts=2)
+        assert q is not None
+        for j in range(7):
+            p.resetJointState(arm.twin, j, q[j], physicsClientId=world.plan)
+        reached = p.getLinkState(arm.twin, 11, computeForwardKinematics=True, physicsClientId=world.plan)[4]
+        assert max(abs(a - b) for a, b in zip(reached, goal[0], strict=True)) < 0.005
+        assert p.getJointState(arm.twin, FINGERS[0], physicsClientId=world.plan)[0] == pytest.approx(-0.0009)
