@@ -13,11 +13,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from executor.failures import EffectFailed, ExecutionFailure, UnsupportedMotion
 from executor.report import ExecutionReport, UnitReport
+from executor.video import Video
 from kb.model import FunctionalUnit, HandNode, ObjectNode, Plan
 from kb.scene import Robot, Scene
 
@@ -55,7 +56,6 @@ class Executor:
     perturb: tuple[float, float] | None = None
     max_sim_time: float = 400.0
     video_every: float = 0.25
-    frames: list[Any] = field(default_factory=list)
     on_world: Callable[[Any], None] | None = None
     on_step: Callable[[Any], None] | None = None
 
@@ -81,10 +81,11 @@ class Executor:
         try:
             if self.on_world is not None:
                 self.on_world(world)
-            self._run(world, plan, report, video is not None)
+            frames = Video(self.video_every) if video is not None else None
+            self._run(world, plan, report, frames)
             self._check(world, plan, report)
-            if video is not None:
-                report.video = self._write_gif(video)
+            if video is not None and frames is not None:
+                report.video = frames.write(video)
         except Exception as exc:  # noqa: BLE001 - a bug must still end in a report
             report.failure = report.failure or {
                 "type": type(exc).__name__,
@@ -100,7 +101,7 @@ class Executor:
 
     # --- the schedule -----------------------------------------------------------------------------
 
-    def _run(self, world: Any, plan: Plan, report: ExecutionReport, record: bool) -> None:
+    def _run(self, world: Any, plan: Plan, report: ExecutionReport, frames: Video | None) -> None:
         from executor.effects import update_heat
         from executor.grasping import Fingers, Move, Skills, Wait
         from executor.motion import trajectories_conflict
@@ -111,7 +112,6 @@ class Executor:
         pending = sorted(plan.units, key=lambda u: (u.start, u.id))
         done: set[str] = set()
         active: dict[str, _Active] = {}
-        next_frame = 0.0
         heat_every = 12
         steps = 0
         failure: ExecutionFailure | None = None
@@ -182,9 +182,8 @@ class Executor:
             steps += 1
             if steps % heat_every == 0:
                 update_heat(world, heat_every * (1 / 240))
-            if record and world.time >= next_frame:
-                self._frame(world)
-                next_frame += self.video_every
+            if frames is not None:
+                frames(world)
             if world.time > self.max_sim_time:
                 failure = ExecutionFailure(f"simulated time exceeded {self.max_sim_time:.0f} s")
                 break
@@ -325,25 +324,6 @@ class Executor:
         mismatches, unverified = compare_final(world, plan, seen)
         report.mismatches = [m.to_json() for m in mismatches]
         report.unverified = unverified
-
-    # --- video -----------------------------------------------------------------------------------------
-
-    def _frame(self, world: Any) -> None:
-        from executor.perception import Camera, render
-
-        cam = Camera("scene", (0.0, 1.25, 0.95), (0.0, 0.3, 0.1), fov=60.0, width=320, height=240)
-        rgb, _, _ = render(world, cam)
-        self.frames.append(rgb.copy())
-
-    def _write_gif(self, path: str) -> str:
-        from PIL import Image
-
-        images = [Image.fromarray(f) for f in self.frames] or [Image.new("RGB", (320, 240))]
-        images[0].save(
-            path, save_all=True, append_images=images[1:], duration=int(self.video_every * 1000), loop=0
-        )
-        return path
-
 
 TRANSFERS = frozenset({"Scoop", "Remove", "Take", "Drain", "Fill", "Spread", "Coat"})
 """FOON's motions that move food with a tool or the hand (``kb/foon_units/main/foon_transfer.lp``): with
