@@ -38,6 +38,7 @@ from typing import Any
 
 from executor.failures import ExecutionFailure
 from executor.program_run import Announcing, ProgramFailure, ProgramRun, run_program
+from executor.video import Video
 from kb.macro import Condition
 from kb.program import Program, ProgramNode
 from kb.scene import Robot, Scene, load_robot, load_scene
@@ -51,14 +52,15 @@ Pose = tuple[tuple[float, float, float], tuple[float, float, float, float]]
 def robot_for_target(target: Target) -> Robot:
     """The PyBullet robot of a target: the arms of its robot description that its manipulators name.
 
-    The one-armed ``panda`` target uses only the right arm of ``kb/robots/dual-panda.yaml``.
+    The one-armed ``panda`` target uses only the right arm of ``kb/robots/dual-panda.yaml``; ``albert``
+    is one arm on the mobile platform of ``kb/robots/albert.yaml``.
     """
     base = load_robot(target.robot or "dual-panda")
     arms = tuple(a for a in base.arms if a.hand in target.manipulators)
     if not arms:
         raise ValueError(f"target {target.name}: none of its manipulators "
                          f"({', '.join(target.manipulators)}) is an arm of the robot {base.name}")
-    return Robot(target.name, arms, base.source)
+    return Robot(target.name, arms, base.source, base.platform)
 
 
 class PyBulletRobot(Announcing):
@@ -69,18 +71,22 @@ class PyBulletRobot(Announcing):
     """
 
     def __init__(self, scene: Scene | str, target: Target | str, *, seed: int = 0, time_limit: float = 1.0,
-                 gui: bool = False) -> None:
+                 gui: bool = False, video: Video | None = None) -> None:
         from executor.grasping import Skills
         from executor.world import World
 
         self.target = load_target(target) if isinstance(target, str) else target
         self.scene = load_scene(scene) if isinstance(scene, str) else scene
         self.world = World(self.scene, robot_for_target(self.target), seed=seed, gui=gui)
+        if video is not None:
+            self.world.watchers.append(video)
         self.skills = Skills(self.world, seed=seed, time_limit=time_limit)
         self.seen: dict[str, Pose] = {}
+        self.put: dict[str, tuple[float, float]] = {}  # object -> where (x, y) a hand let go of it
         self.at: dict[str, str] = {h: "home" for h in self.world.arms}
         self._grasp: dict[str, tuple[str, Any, Pose, Pose]] = {}  # hand -> (object, grasp, pose, grasp pose)
-        self._place: dict[str, tuple[str, Pose, str | None]] = {}  # hand -> (place, ee goal, onto)
+        # hand -> (place, ee goal, onto, spot)
+        self._place: dict[str, tuple[str, Pose, str | None, Any]] = {}
         self._let_go: dict[str, tuple[str, str | None]] = {}  # hand -> (object, onto) just released
         self._facts: frozenset[Condition] | None = None
         self.unit = "program"
@@ -170,6 +176,7 @@ class PyBulletRobot(Announcing):
         except ExecutionFailure as exc:
             raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
         self.seen[obj] = pose
+        self.put.pop(obj, None)
         x, y, z = pose[0]
         return self.target.duration("localise"), f"{obj}@{x:.3f},{y:.3f},{z:.3f}"
 
@@ -179,15 +186,20 @@ class PyBulletRobot(Announcing):
         held = self.skills.held(hand)
 
         def gen() -> Generator[Any, Any, None]:
-            yield Fingers(hand, 0.08, 0.5 if held else 0.3)
-            if held:
-                self.world.detach(hand)
-                self.world.reserved.pop(held, None)
-                yield Wait(0.3)
+            if held is None:
+                yield Fingers(hand, 0.08, 0.3)
+                return
+            # let go as Skills.place_at does: fingers a contact lock keeps shut stop touching the object
+            # until the retreat (_retreat) has lifted the hand off it
+            yield from self.skills._open_hand(hand, held, 0.5)
+            self.world.reserved.pop(held, None)
+            yield Wait(0.3)
 
         if held:
             place = self._place.pop(hand, None)
             self._let_go[hand] = (held, place[2] if place else None)
+            (x, y, _), _ = self.world.ee_pose(hand)
+            self.put[held] = (x, y)
         return self._timed(gen())
 
     def close_hand(self, hand: str, params: Mapping[str, str]) -> float:
@@ -276,10 +288,13 @@ class PyBulletRobot(Announcing):
             raise ProgramFailure(f"the {hand} arm moves to {obj} without a grasp chosen for it "
                                  f"(move above:{obj} first)", self.unit)
         w = self.world
-        gpose = pending[3]
+        d = 0.0
+        if self.at[hand] != f"above:{obj}":
+            d = self._pre_grasp(hand, obj)  # the arm left the pre-grasp pose: back there first
+        gpose = self._grasp[hand][3]
         support = support_of(w, w.bodies[obj].id)
         allow = {obj, "table"} | ({support} if support else set())
-        return self._timed(self.skills.straight(
+        return d + self._timed(self.skills.straight(
             hand, interpolate_poses(offset(gpose, dz=0.1), gpose, 0.01), self.unit, allow=allow))
 
     def _lift(self, hand: str, obj: str, dz: float = 0.12) -> float:
@@ -295,18 +310,22 @@ class PyBulletRobot(Announcing):
         self._grasp.pop(hand, None)
         return d
 
-    def _above_spot(self, hand: str, held: str, where: str) -> float:
+    def _above_spot(self, hand: str, held: str, where: str, first: Any = None) -> float:
+        """Above where ``held`` goes at ``where``: the spot ``first`` (one chosen before), else the first free
+        spot the arm reaches above and straight down from (:meth:`Skills.reach_spot`)."""
         s = self.skills
         try:
             spots, onto = s.spot_on(held, where, self.unit)
         except ExecutionFailure as exc:
             raise ProgramFailure(f"{type(exc).__name__}: {exc}", self.unit) from None
+        if first is not None:
+            spots = [first, *spots]
         allow = {"table"} | ({onto} if onto else set())
 
         def gen() -> Generator[Any, Any, None]:
-            q_pre, _, ee_goal = yield from s._until_free(hand, self.unit,
-                                                         lambda: s.reach_spot(hand, spots, allow, self.unit))
-            self._place[hand] = (where, ee_goal, onto)
+            q_pre, spot, ee_goal = yield from s._until_free(hand, self.unit,
+                                                            lambda: s.reach_spot(hand, spots, allow, self.unit))
+            self._place[hand] = (where, ee_goal, onto, spot)
             yield from s.goto(hand, q_pre, self.unit)
             s.check_held(hand, held, self.unit)
 
@@ -320,10 +339,15 @@ class PyBulletRobot(Announcing):
             raise ProgramFailure(f"the {hand} arm holds {held} down at {where} without a spot above it "
                                  f"(move above:{where} first)", self.unit)
         w = self.world
-        _, ee_goal, onto = pending
+        d = 0.0
+        if self.at[hand] != f"above:{where}":
+            # the arm left the spot above (a mobile robot folds it to drive there): back above it first,
+            # planned from where the platform stands now
+            d = self._above_spot(hand, held, where, first=pending[3])
+        _, ee_goal, onto, _ = self._place[hand]
         allow = {"table"} | ({onto} if onto else set())
         down = interpolate_poses(w.ee_pose(hand), offset(ee_goal, dz=0.008), 0.01)
-        return self._timed(self.skills.straight(hand, down, self.unit, allow=allow))
+        return d + self._timed(self.skills.straight(hand, down, self.unit, allow=allow))
 
     def _retreat(self, hand: str) -> float:
         from executor.motion import interpolate_poses, offset
@@ -333,13 +357,76 @@ class PyBulletRobot(Announcing):
         up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.1), 0.02)
         allow = {"table", obj} | ({onto} if onto else set())
         t0 = self.world.time
-        self._carry(self.skills.straight(hand, up, self.unit, allow=allow, check=False))
+        try:
+            self._carry(self.skills.straight(hand, up, self.unit, allow=allow, check=False))
+        finally:
+            w.finger_collisions(hand, obj, True)
         self._carry(self.skills.go_home(hand, self.unit))
         return self.world.time - t0
 
     def drive(self, to: str, params: Mapping[str, str]) -> float:
-        raise ProgramFailure(f"the robot {self.target.name} in the simulation stands on a fixed base: "
-                             f"it cannot drive to {to}", self.unit)
+        """Drive the mobile platform along the table's front edge until the arms' centre faces ``to``
+        (seed 002, VI.B), at the platform's speed, as far as its rail goes.
+
+        ``to`` is a place (its centre), or an object where the robot last saw it or put it down (or,
+        before either, where the scene lays it).  The arms must be folded to their safe configuration
+        first: the rule safe_arm_before_drive adds that move; an arm out fails the drive.
+        """
+        from executor.world import DT, HOME
+
+        w = self.world
+        platform = w.robot.platform
+        if platform is None or w.platform is None:
+            raise ProgramFailure(f"the robot {self.target.name} in the simulation stands on a fixed base: "
+                                 f"it cannot drive to {to}", self.unit)
+        for hand in w.arms:
+            out = max(abs(a - b) for a, b in zip(w.arm_q(hand), HOME, strict=True))
+            if out > 0.05:
+                raise ProgramFailure(f"the {hand} arm is out ({out:.2f} rad from its safe configuration) "
+                                     f"when the platform drives to {to}: fold it first "
+                                     f"(the rule safe_arm_before_drive)", self.unit)
+        goal = self._stand_for(self._where(to))
+        t0 = w.time
+        step = platform.speed * DT
+        while abs(goal - w.platform_x) > 1e-9:
+            w.move_platform(max(-step, min(step, goal - w.platform_x)))
+            w.step()
+        for hand, held in ((h, self.skills.held(h)) for h in w.arms):
+            if held is not None:
+                try:
+                    self.skills.check_held(hand, held, self.unit)
+                except ExecutionFailure as exc:
+                    raise ProgramFailure(f"{type(exc).__name__}: {exc} while the platform drove", self.unit) from None
+        return w.time - t0
+
+    def _stand_for(self, at: tuple[float, float]) -> float:
+        """Where on its rail the platform stops for a point ``at`` of the table: the arms' centre
+        ``standoff`` from it, on the side nearer to where the platform stands (the shorter drive); on
+        the rail's end nearest to that when the rail ends first."""
+        w = self.world
+        platform = w.robot.platform
+        assert platform is not None
+        bases_y = sum(a.base[1] for a in w.arms.values()) / len(w.arms)
+        dy = abs(at[1] - bases_y)
+        off = math.sqrt(max(0.0, platform.standoff ** 2 - dy ** 2))
+        lo, hi = platform.rail
+        stands = [min(max(at[0] + s * off, lo), hi) for s in (-1.0, 1.0)]
+        return min(stands, key=lambda x: (abs(math.hypot(x - at[0], dy) - platform.standoff), abs(x - w.platform_x)))
+
+    def _where(self, name: str) -> tuple[float, float]:
+        """Where the robot believes a place or an object is (x, y): a place's centre; an object where it
+        was last put down or seen; else where the scene lays it (the robot's map of the table)."""
+        if name in self.scene.places:
+            return self.scene.places[name].center
+        if name in self.put:
+            return self.put[name]
+        if name in self.seen:
+            return self.seen[name][0][0], self.seen[name][0][1]
+        try:
+            return self.scene.position(name)
+        except KeyError:
+            raise ProgramFailure(f"{name} is neither a place nor an object of the scene {self.scene.name}: "
+                                 f"the robot cannot drive to it", self.unit) from None
 
     def allocate(self, resources: tuple[str, ...]) -> float:
         return self.target.duration("allocate")
@@ -367,14 +454,19 @@ class PyBulletRobot(Announcing):
 
 
 def run_in_simulation(program: Program, scene: Scene | str, *, seed: int = 0, time_limit: float = 1.0,
-                      library: Mapping[str, Program] | None = None) -> tuple[ProgramRun, dict[str, str], float]:
+                      library: Mapping[str, Program] | None = None, video: str | None = None,
+                      ) -> tuple[ProgramRun, dict[str, str], float]:
     """Run a compiled program on its target in a PyBullet world of ``scene`` (seed 002, VI.B).
 
     Returns the run (its ``mismatches`` compare the program's ``post`` with facts read from
     geometry), where every object ends up (from geometry) and the simulated seconds the physics ran.
+    ``video``: a GIF file to write frames of the scene camera to (:class:`executor.video.Video`).
     """
-    with PyBulletRobot(scene, program.robot, seed=seed, time_limit=time_limit) as robot:
+    frames = Video() if video is not None else None
+    with PyBulletRobot(scene, program.robot, seed=seed, time_limit=time_limit, video=frames) as robot:
         run = run_program(program, robot, library=library)
+        if video is not None and frames is not None:
+            frames.write(video)
         return run, robot.places(), robot.sim_time
 
 

@@ -13,7 +13,7 @@ import math
 import random
 import shutil
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -37,6 +37,8 @@ EE_LINK = 11
 HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.9, 0.785)
 FINGER_OPEN = 0.04
 DT = 1.0 / 240.0
+# half extents of a mobile platform's box (Robot.platform): 50 x 40 cm, from the floor to the table top
+PLATFORM_HALF = (0.25, 0.20, 0.36)
 # How deep two objects standing on the table may start inside each other: the solver pushes them a few
 # millimetres apart while the world settles; from a deeper start it throws them across the table.
 START_OVERLAP = 0.005
@@ -135,6 +137,8 @@ class World:
         self.switch_link: dict[str, int] = {}
         self.fixed_poses: dict[str, Pose] = {}
         self._textures: dict[int, int] = {}
+        # called with the world after every physics step (executor.video.Video records frames so)
+        self.watchers: list[Callable[[World], None]] = []
         for c in (self.sim, self.plan):
             p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=c)
         p.setGravity(0, 0, -9.81, physicsClientId=self.sim)
@@ -144,6 +148,7 @@ class World:
         self.arms: dict[str, ArmModel] = {
             a.hand: self._build_arm(a.hand, a.base, a.model) for a in robot.arms
         }
+        self.platform = self._build_platform() if robot.platform is not None else None
         nominal = self._build_objects(perturb)
         try:
             self._check_apart(nominal)
@@ -203,6 +208,40 @@ class World:
             tuple(i[11] for i in infos),
             tuple(i[10] for i in infos),
         )
+
+    def _build_platform(self) -> int:
+        """The mobile platform under the arms (``Robot.platform``): a box below the table top in front
+        of the table, drawn only.  It has no collision shape: the arms' bases stand on it, and what
+        the arms may touch is the table and the objects, not the platform."""
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=PLATFORM_HALF, rgbaColor=(0.35, 0.38, 0.45, 1),
+                                  physicsClientId=self.sim)
+        return p.createMultiBody(0, -1, vis, self._platform_center(), physicsClientId=self.sim)
+
+    def _platform_center(self) -> tuple[float, float, float]:
+        bases = [a.base for a in self.arms.values()]
+        x = sum(b[0] for b in bases) / len(bases)
+        y = min(b[1] for b in bases) - PLATFORM_HALF[1] + 0.1
+        return x, y, TABLE_TOP - PLATFORM_HALF[2]
+
+    @property
+    def platform_x(self) -> float:
+        """Where the mobile platform's centre stands along the table's front edge (x, metres)."""
+        return sum(a.base[0] for a in self.arms.values()) / len(self.arms)
+
+    def move_platform(self, dx: float) -> None:
+        """Move the mobile platform, and every arm on it, by ``dx`` along the table's front edge, in the
+        simulation and the planning twin (seed 002, VI.B: the robot drives).  The arms keep their joint
+        configurations; what a hand holds follows it through the hold's constraint as the physics steps."""
+        if self.platform is None:
+            raise ValueError(f"the robot {self.robot.name} has no mobile platform")
+        for arm in self.arms.values():
+            arm.base = (arm.base[0] + dx, arm.base[1], arm.base[2])
+            for body, c in ((arm.body, self.sim), (arm.twin, self.plan)):
+                # PyBullet's base pose is the base link's inertial frame (5 cm above the Panda's origin)
+                (x, y, z), orn = p.getBasePositionAndOrientation(body, physicsClientId=c)
+                p.resetBasePositionAndOrientation(body, (x + dx, y, z), orn, physicsClientId=c)
+        p.resetBasePositionAndOrientation(self.platform, self._platform_center(), (0, 0, 0, 1),
+                                          physicsClientId=self.sim)
 
     def _marker_texture(self, marker_id: int) -> int:
         if marker_id not in self._textures:
@@ -512,6 +551,8 @@ class World:
         for _ in range(n):
             p.stepSimulation(physicsClientId=self.sim)
             self.time += DT
+            for watch in self.watchers:
+                watch(self)
 
     def settle(self, seconds: float) -> None:
         self.step(max(1, int(seconds / DT)))

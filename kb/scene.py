@@ -27,6 +27,7 @@ __all__ = [
     "SceneObject",
     "Scene",
     "Arm",
+    "Platform",
     "Robot",
     "load_scene",
     "load_robot",
@@ -123,10 +124,27 @@ class Arm:
 
 
 @dataclass(frozen=True)
+class Platform:
+    """A mobile platform that carries the robot's arms along the table's front edge (seed 002, V:
+    the paper's robot drives to where its arm must go).
+
+    ``rail``: the x range (table frame, metres) the platform's centre (the mean of its arm bases'
+    x) may stand at; ``speed``: how fast it drives (m/s); ``standoff``: how far (in the table
+    plane) from the arms' centre what it drives to then lies, if the rail allows (an arm reaches
+    worse right in front of its base than at arm's length).
+    """
+
+    rail: tuple[float, float]
+    speed: float = 0.3
+    standoff: float = 0.55
+
+
+@dataclass(frozen=True)
 class Robot:
     name: str
     arms: tuple[Arm, ...]
     source: str = ""
+    platform: Platform | None = None  # None: the arms stand on fixed bases
 
     @property
     def hands(self) -> tuple[str, ...]:
@@ -145,7 +163,7 @@ class Robot:
         # The right arm is the one a one-armed robot keeps: order arms right first.
         ordered = sorted(self.arms, key=lambda a: a.hand != "right")
         return Robot(self.name if count == len(self.arms) else f"{self.name}-{count}",
-                     tuple(ordered[:count]), self.source)
+                     tuple(ordered[:count]), self.source, self.platform)
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
@@ -287,7 +305,30 @@ def load_robot(name_or_path: str | Path) -> Robot:
             raise SceneError(f"{where}.base: expected [x, y, z]")
         arms.append(Arm(str(hand), (float(base[0]), float(base[1]), float(base[2])),
                         str(spec.get("model", "franka_panda/panda.urdf")), float(spec.get("reach", 0.85))))
-    return Robot(str(data.get("name", path.stem)), tuple(arms), src)
+    return Robot(str(data.get("name", path.stem)), tuple(arms), src, _platform(data.get("platform"), src))
+
+
+def _platform(spec: Any, src: str) -> Platform | None:
+    """A robot description's ``platform: {rail: [x_min, x_max], speed: m/s, standoff: m}`` (absent: fixed bases)."""
+    if spec is None:
+        return None
+    if not isinstance(spec, dict):
+        raise SceneError(f"{src}: platform: expected a mapping with rail: [x_min, x_max] and speed (m/s)")
+    unknown = sorted(set(spec) - {"rail", "speed", "standoff"})
+    if unknown:
+        raise SceneError(f"{src}: platform.{unknown[0]}: unknown key; a platform has rail, speed and standoff")
+    rail = spec.get("rail")
+    if (not isinstance(rail, list) or len(rail) != 2 or not all(isinstance(v, (int, float)) for v in rail)
+            or rail[0] > rail[1]):
+        raise SceneError(f"{src}: platform.rail: expected [x_min, x_max] in metres, x_min <= x_max; got {rail!r}")
+    numbers = {}
+    for key, default in (("speed", 0.3), ("standoff", 0.55)):
+        value = spec.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or value <= 0:
+            unit = "m/s" if key == "speed" else "metres"
+            raise SceneError(f"{src}: platform.{key}: expected a positive number ({unit}); got {value!r}")
+        numbers[key] = float(value)
+    return Platform((float(rail[0]), float(rail[1])), **numbers)
 
 
 def _distances(scene: Scene, robot: Robot) -> dict[tuple[str, str], float]:

@@ -90,10 +90,10 @@ def _run(args: argparse.Namespace) -> int:
     path = Path(args.plan)
     data = read_json(path)
     if isinstance(data, dict) and data.get("schema") == PROGRAM_SCHEMA:
-        if args.video:
-            raise ValueError("--video records plans; a program's run is printed leaf by leaf")
+        if args.video and args.symbolic:
+            raise ValueError("--video records the simulation; the symbolic robot has none (leave out --symbolic)")
         return run_program_file(path, data, robot=args.robot, symbolic=args.symbolic, scene=args.scene,
-                                seed=args.seed, as_json=args.json)
+                                seed=args.seed, as_json=args.json, video=args.video)
     if args.symbolic:
         raise ValueError(f"{path}: --symbolic runs a program (from `sous compile`), and this is a plan")
     plan = load_plan_file(path, data)
@@ -103,7 +103,8 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def run_program_file(path: Path, data: dict[str, Any], *, robot: str | None, symbolic: bool, scene: str | None,
-                     seed: int = 0, hidden: tuple[str, ...] = (), as_json: bool = False) -> int:
+                     seed: int = 0, hidden: tuple[str, ...] = (), as_json: bool = False,
+                     video: str | None = None) -> int:
     """Run a compiled program (seed 002, VI.B) in the simulation, or on the symbolic robot
     (``symbolic``; ``hidden``: objects its camera cannot see); print its leaves as they ran, where
     the objects ended and the check (``sous run`` and ``sous run-program``)."""
@@ -123,15 +124,17 @@ def run_program_file(path: Path, data: dict[str, Any], *, robot: str | None, sym
     else:
         from executor.program_sim import run_in_simulation
 
-        run, places, _ = run_in_simulation(program, scene or PROGRAM_SCENE, seed=seed)
+        run, places, _ = run_in_simulation(program, scene or PROGRAM_SCENE, seed=seed, video=video)
     if as_json:
-        print(json.dumps({**run.to_json(), "places": places}, indent=1))
+        print(json.dumps({**run.to_json(), "places": places, **({"video": video} if video else {})}, indent=1))
     else:
         for step in run.steps:
             print(f"{step.start:7.2f}-{step.end:7.2f}  {step.command:<10} {step.name}")
         if places:
             print("objects: " + ", ".join(f"{o} at {p}" for o, p in sorted(places.items())))
         print(run.summary())
+        if video is not None:
+            print(f"wrote {video}")
     return 0 if run.success else 1
 
 

@@ -6,6 +6,7 @@ name: albert
 description: one-armed mobile robot (platform, 7-DoF arm, 4-DoF hand, stereo camera head)
 structure: hierarchical
 mobile: true
+robot: albert                            # its simulated body: kb/robots/albert.yaml
 
 components:
   platform: {type: platform, dof: 3}
