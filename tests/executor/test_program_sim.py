@@ -43,13 +43,21 @@ def test_cli_runs_a_compiled_program_in_the_simulation(tmp_path, capsys):
     assert main(["compile", "table-setting", "--robot", "dual-panda", "--out", str(tmp_path), "--no-image"]) == 0
     capsys.readouterr()
     path = tmp_path / "table-setting-dual-panda.json"
-    assert main(["run", str(path), "--json"]) == 0
+    gif = tmp_path / "run.gif"
+    assert main(["run", str(path), "--json", "--video", str(gif)]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["status"] == "completed" and report["mismatches"] == []
+    assert report["video"] == str(gif)
+    from PIL import Image
+
+    with Image.open(gif) as frames:  # a frame every 0.25 s of simulated time
+        assert frames.n_frames >= 4 * int(report["time"]) - 4, frames.n_frames
     assert report["places"]["plate"] == report["places"]["saucer"] == "setting"
     assert report["places"]["cup"] == "saucer"
     assert main(["run", str(path), "--symbolic"]) == 0
     assert "final state as the program's effect says" in capsys.readouterr().out
+    assert main(["run", str(path), "--symbolic", "--video", str(gif)]) == 2
+    assert "the symbolic robot has none" in capsys.readouterr().err
     assert main(["run", str(path), "--robot", "panda"]) == 2
     assert "compiled for dual-panda, not panda" in capsys.readouterr().err
     path.write_text('{"schema": "sous.program/1", "robot": "dual-panda"}', encoding="utf-8")
