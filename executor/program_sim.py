@@ -20,6 +20,9 @@ Leaf commands (seed 002, III.B: "a command to one of the hardware abstractions")
   :meth:`Skills.pick_and_place` ends, so that an idle arm never blocks a camera's view); ``safe``/``home`` RRT-Connect
   home.  ``waypoint:...`` goals (demonstrated intermediate moves with no robot meaning) take no time.
 - ``close_hand(O)``: close the gripper; O counts as held only when both fingers touch it.
+- ``drive(to)``: a robot on a mobile platform (``kb/robots/albert.yaml``) drives along the table's
+  front edge until its arm stands the platform's standoff from ``to``; the arm must be folded first.
+  A ``move_arm`` to an object or place whose spot above the arm left to drive goes above it again first.
 - ``say``, ``display``, ``allocate``, ``release``, ``locking``, ``wait``, ``stop``: no physics; the
   target's duration.
 
@@ -198,7 +201,8 @@ class PyBulletRobot(Announcing):
         if held:
             place = self._place.pop(hand, None)
             self._let_go[hand] = (held, place[2] if place else None)
-            (x, y, _), _ = self.world.ee_pose(hand)
+            # the robot knows where it put the object down: the spot its frame went to (else under the hand)
+            (x, y, _), _ = place[3].pose if place else self.world.ee_pose(hand)
             self.put[held] = (x, y)
         return self._timed(gen())
 
