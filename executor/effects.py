@@ -84,13 +84,17 @@ def peel(world: World, name: str) -> None:
     world.state.states.setdefault(name, set()).add("peeled")
 
 
-def switch_stove(world: World, name: str, on: bool, level: str = "high") -> None:
-    """Turn a stove on or off: its state and the burner's colour."""
+def switch_stove(world: World, name: str, on: bool, level: str | None = None) -> None:
+    """Turn a stove on or off: its state and the burner's colour.  Turned on to a ``level`` (an
+    AdjustHeat, "reduce the heat to low", turns a stove that is on to its level), the burner heats at
+    it; with none, at the level it had (high at first)."""
     states = world.state.states.setdefault(name, set())
     states.discard("on" if not on else "off")
     states.add("on" if on else "off")
-    if on:
-        world.state.heat_level[name] = world.state.heat_level.get(name, level)
+    if on and level is not None:
+        world.state.heat_level[name] = level
+    elif on:
+        world.state.heat_level.setdefault(name, "high")
     body = world.bodies[name]
     color = (0.95, 0.25, 0.05, 1) if on else (0.45, 0.1, 0.1, 1)
     p.changeVisualShape(body.id, -1, shapeIndex=1, rgbaColor=color, physicsClientId=world.sim)

@@ -1162,7 +1162,7 @@ class Skills:
         return False
 
     def press_switch(
-        self, hand: str, appliance: str, unit: str, *, on: bool, level: str = "high"
+        self, hand: str, appliance: str, unit: str, *, on: bool, level: str | None = None
     ) -> SkillGen:
         """TurnOn / TurnOff (seed 000, 4.2): press the appliance's switch with the closed fingers."""
         w = self.world

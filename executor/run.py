@@ -281,14 +281,14 @@ class Executor:
                 return _failing(UnsupportedMotion(f"{u.id}: Pour moves nothing", unit=u.id))
             source = in_place[content.name]
             return skills.pour(hand, source, content.place, u.id)
-        if m in ("TurnOn", "TurnOff"):
+        if m in ("TurnOn", "TurnOff", "AdjustHeat"):  # AdjustHeat: the switch of a stove that is on, to a level
             app = next(
                 (n.name for n in ins if n.name in w.bodies and w.bodies[n.name].spec.extra.get("switch")),
                 None,
             )
             if app is None:
                 return _failing(UnsupportedMotion(f"{u.id}: no appliance with a switch", unit=u.id))
-            return skills.press_switch(hand, app, u.id, on=m == "TurnOn", level=params.get("heat", "high"))
+            return skills.press_switch(hand, app, u.id, on=m != "TurnOff", level=params.get("heat"))
         if m in ("Heat", "Boil"):
             target = next(
                 (n.name for n in ins if n.name in w.bodies and w.bodies[n.name].spec.kind == "container"),

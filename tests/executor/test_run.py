@@ -907,3 +907,25 @@ def test_a_bowl_with_an_egg_in_it_is_grasped_at_its_wall_clear_of_the_egg() -> N
     assert report.units[0].grasps["right"].startswith("bowl:")
     observed = {o["name"]: o["place"] for o in report.to_json()["observed"]}
     assert observed["bowl"] == "right_storage" and observed["egg"] == "bowl"  # carried with the bowl
+
+
+def test_lowering_the_heat_turns_the_burner_down_in_simulation() -> None:
+    """AdjustHeat (kb/units/main/adjust_heat.lp): after heating the oil over high heat, a hand presses the
+    switch of the stove that is on again, and the burner heats at the level the text names; the pan
+    then cools toward the level's temperature and the stove stays on."""
+    from reasoner.plan import plan_recipe
+    from reasoner.solve import SolveOptions
+
+    plan = plan_recipe("Heat oil in a frying pan over high heat. Lower the heat to low.", "paper-fry",
+                       options=SolveOptions(time_limit=10.0))
+    adjust = next(u for u in plan.units if u.motion.motion == "AdjustHeat")
+    worlds = []
+    ex = Executor(load_scene("paper-fry"), load_robot("dual-panda"), seed=0, time_limit=1.0, on_world=worlds.append)
+    report = ex.execute(plan)
+    assert report.success, report.summary()
+    assert {u.id: u for u in report.units}[adjust.id].status == "done"
+    state = worlds[0].state
+    assert state.heat_level["stove_burner"] == "low"
+    assert "on" in state.states["stove_burner"]
+    levels = worlds[0].bodies["stove_burner"].spec.extra["heat"]
+    assert levels["low"] < levels["high"]
