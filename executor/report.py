@@ -102,7 +102,7 @@ class ExecutionReport:
             )
             grasp = ", ".join(f"{k}:{v}" for k, v in u.grasps.items())
             lines.append(
-                f"  {u.id:>4} {u.motion:<12} {'+'.join(u.hands):<11} planned {u.planned_start:5.1f}-"
+                f"  {u.id:>4} {u.motion:<12} {'+'.join(u.hands) or 'no hand':<11} planned {u.planned_start:5.1f}-"
                 f"{u.planned_end:5.1f}  actual {act}  plan {u.planning_time:5.2f}s  {u.status}"
                 + (f"  [{grasp}]" if grasp else "")
             )

@@ -231,6 +231,8 @@ class Executor:
         ]
         hand = u.hand
         w = skills.world
+        if hand is None and m in ("Heat", "Boil"):  # the stove heats it for the text's time by itself
+            return _heat(skills, _heated(w, ins), params.get("heat", "high"), u)
         if hand is None:  # the food cools or rests by itself: nothing for the robot to do
             return _wait(w, u, ins, outs)
         transfer = m in TRANSFERS and params.get("foon") == "moves"
@@ -290,11 +292,7 @@ class Executor:
                 return _failing(UnsupportedMotion(f"{u.id}: no appliance with a switch", unit=u.id))
             return skills.press_switch(hand, app, u.id, on=m != "TurnOff", level=params.get("heat"))
         if m in ("Heat", "Boil"):
-            target = next(
-                (n.name for n in ins if n.name in w.bodies and w.bodies[n.name].spec.kind == "container"),
-                None,
-            )
-            return _heat(skills, target, params.get("heat", "high"), u)
+            return _heat(skills, _heated(w, ins), params.get("heat", "high"), u)
         if m in ("StirFry", "Fry", "Stir", "Mix"):
             return _stir_fry(skills, u, ins)
         if m == "Crack":  # "crack the eggs into the bowl": one after the other
@@ -383,8 +381,15 @@ def _wait(world: Any, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Objec
         states |= now - was  # what it gives (cooled, rested)
 
 
+def _heated(world: Any, ins: list[ObjectNode]) -> str | None:
+    """The vessel a Heat or Boil heats: the first container among its objects."""
+    return next((n.name for n in ins if n.name in world.bodies and world.bodies[n.name].spec.kind == "container"),
+                None)
+
+
 def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any:
-    """Heat (seed 000, 4.2): wait with the target on a burner that is on until it is hot."""
+    """Heat (seed 000, 4.2): wait with the target on a burner that is on until it is hot; a heat for
+    the text's time (no hand) lasts at least that time on the compressed clock (:data:`WAIT_CLOCK`)."""
     from executor.grasping import Wait
 
     w = skills.world
@@ -393,9 +398,11 @@ def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any
     for name, b in w.bodies.items():
         if b.spec.kind == "appliance":
             w.state.heat_level[name] = level
-    limit = w.time + max(4.0, min(15.0, u.duration))
+    # a heat for the text's time (no hand: heat.lp) lasts at least that time on the compressed clock
+    least = w.time + (min(max(u.duration / WAIT_CLOCK, 0.5), 10.0) if u.hand is None else 0.0)
+    limit = max(least, w.time + max(4.0, min(15.0, u.duration)))
     while w.time < limit:
-        if "hot" in w.state.states.get(target, ()):
+        if "hot" in w.state.states.get(target, ()) and w.time >= least:
             return
         yield Wait(0.2)
     raise EffectFailed(f"{target} did not get hot (is it on a burner that is on?)", unit=u.id, obj=target)

@@ -929,3 +929,22 @@ def test_lowering_the_heat_turns_the_burner_down_in_simulation() -> None:
     assert "on" in state.states["stove_burner"]
     levels = worlds[0].bodies["stove_burner"].spec.extra["heat"]
     assert levels["low"] < levels["high"]
+
+
+def test_heating_for_the_texts_time_runs_on_the_stove_without_a_hand() -> None:
+    """Heat with a time (heat.lp: no hand): the simulation heats the oil on the burner for at least the
+    time on the compressed clock (2 minutes: 2 s), then the pork fries in it."""
+    from reasoner.plan import plan_recipe
+    from reasoner.solve import SolveOptions
+
+    plan = plan_recipe("Heat oil in a frying pan over high heat for 2 minutes, and fry pork.", "paper-fry",
+                       options=SolveOptions(time_limit=10.0))
+    heat = next(u for u in plan.units if u.motion.motion == "Heat")
+    assert heat.hand is None
+    report = execute(plan, load_scene("paper-fry"), load_robot("dual-panda"), seed=0, time_limit=1.0)
+    assert report.success, report.summary()
+    ran = {u.id: u for u in report.units}[heat.id]
+    assert ran.hands == () and ran.status == "done"
+    assert ran.actual_end - ran.actual_start >= 120 / WAIT_CLOCK - 0.01
+    assert "no hand" in report.summary()
+    assert "fried" in {n["name"]: n for n in report.observed}["pork"]["state"]

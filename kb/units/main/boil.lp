@@ -6,6 +6,8 @@
 % liquid ("boil the potatoes and the water").  The water is asked for only where the scene has some
 % in a container to pour from: a FOON graph's pot often holds its water from the start, and its
 % scene then has none to pour.
+% A hand tends it for 10 s; with a time in the text ("boil for 10 minutes") the stove boils it for that
+% long by itself: no hand takes part, and the hands work on meanwhile.
 main_motion(boil).
 boils_in(I) :- instruction(I,boil), mention_isa(I,target,_), not mention_isa(I,target,container).
 boil_pot(I,target) :- instruction(I,boil), not boils_in(I).
@@ -19,10 +21,12 @@ default_needs(I,object,physical_object) :- instruction(I,boil).
 default_needs(I,target,pot) :- instruction(I,boil).
 default_needs(I,vessel,pot) :- boils_in(I).
 default_needs(I,heater,stove) :- instruction(I,boil).
-pre(I,free_hand) :- instruction(I,boil).
+handless(I) :- instruction(I,boil), text_duration(I,_).
+pre(I,free_hand) :- instruction(I,boil), not handless(I).
 pre(I,on(R,P)) :- boil_pot(I,P), ingredient_role(I,R).
 pre(I,on(target,vessel)) :- boils_in(I).
 pre(I,at_type(P,stove)) :- boil_pot(I,P).
 pre(I,state(heater,on)) :- instruction(I,boil).
 effect(I,state(R,boiled)) :- instruction(I,boil), ingredient_role(I,R).
-duration(I,10) :- instruction(I,boil).
+duration(I,S) :- instruction(I,boil), text_duration(I,S).
+duration(I,10) :- instruction(I,boil), not text_duration(I,_).
