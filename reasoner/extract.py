@@ -249,6 +249,26 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
             if origin not in needed_by or (is_main[t] and not is_main[needed_by[origin][0]]):
                 needed_by[origin] = (t, fluent)
 
+    # a sub-unit that establishes no input node may bring an object within the other arm's reach
+    # (planning.lp: no hand takes what lies beyond its arm): the first later unit of another hand that
+    # uses the object, or what lies on or in it (the plate the pork lies on, moved to the work space)
+    def reached_for(action: str, t: int, hand: str | None) -> tuple[int, str, str, str] | None:
+        moved = [name(f.arguments[0]) for f in facts_of[action]["add"]
+                 if f.name == "at" and name(f.arguments[1]) not in hands]
+        for later, _ in sorted(((u, a) for a, u in step_list if u > t)):
+            other = facts_of[label(action_at[later])]
+            by_hand = name(other["acting"][0]) if other["acting"] else None
+            if by_hand is None or by_hand == hand:
+                continue
+            used = [name(o) for o in other["uses"]]
+            for obj in moved:
+                if obj in used:
+                    return later, obj, obj, by_hand
+                on = next((u for u in used if u not in hands and world.object_node(u, later - 1).place == obj), None)
+                if on is not None:
+                    return later, on, f"{on} on/in {obj}", by_hand
+        return None
+
     horizon = max(times, default=0)
     ids = {t: f"u{i + 1}" for i, t in enumerate(sorted(times, key=lambda t: (times[t][0], t)))}
     units: list[FunctionalUnit] = []
@@ -271,6 +291,11 @@ def build_plan(solution: Solution, *, hands: tuple[str, ...], types: dict[str, s
                 later_motion = name(facts_of[label(action_at[later])]["motion"][0])
                 inserted_for = InsertedFor(ids[later], _node_for(fluent, world, later - 1),
                                            f"{motion_class(later_motion)} needs {describe_fluent(fluent)}")
+            elif (reached := reached_for(action, t, acting)) is not None:
+                later, obj, what, by_hand = reached
+                later_motion = name(facts_of[label(action_at[later])]["motion"][0])
+                inserted_for = InsertedFor(ids[later], world.object_node(obj, later - 1),
+                                           f"{motion_class(later_motion)} by the {by_hand} hand reaches {what} there")
             else:
                 hand_after = world.hand_node(acting, horizon)
                 inserted_for = InsertedFor("end", hand_after, "the robot ends with empty hands")

@@ -72,6 +72,20 @@ def test_every_inserted_unit_says_which_input_it_satisfies(potato: Plan, fry: Pl
     assert grasp.inserted_for.input == HandNode(cut.hand, "knife")
 
 
+def test_a_unit_that_brings_an_object_within_the_other_arms_reach_says_so() -> None:
+    """A sub-unit that establishes no input node may move an object where the other arm reaches it:
+    in paper-fry the left hand cannot reach the pork on its plate in the right storage, so the right
+    hand brings the plate to the work space first.  It is recorded for the unit that then reaches it,
+    not for the robot's end (reasoner/extract.py)."""
+    plan = plan_recipe("Fry the pork.", "paper-fry")
+    move = next(u for u in plan.sub_units if u.motion.motion == "PickAndPlace" and u.objects[0] == "plate")
+    later = plan.unit(move.inserted_for.unit)
+    assert later.hand != move.hand and "pork" in later.objects and later.start >= move.end
+    assert move.inserted_for.input in later.inputs
+    assert move.inserted_for.reason == f"PickAndPlace by the {later.hand} hand reaches pork on/in plate there"
+    assert all(u.motion.motion == "Release" for u in plan.sub_units if u.inserted_for.unit == "end")
+
+
 def test_fig19_fry_main_units(fry: Plan) -> None:
     assert _motions(fry.main_units) == Counter({"Pour": 1, "TurnOn": 1, "Heat(high)": 1, "StirFry": 1})
     pour = next(u for u in fry.main_units if u.motion.motion == "Pour")
