@@ -16,33 +16,17 @@ import argparse
 import collections
 import statistics
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import yaml  # noqa: E402
-
 from executor.program_sim import run_in_simulation  # noqa: E402
 from kb.demonstration import demonstrate_table_setting  # noqa: E402
-from kb.scene import _data_file  # noqa: E402
+from kb.scene import load_scene  # noqa: E402
 from reasoner.program_compile import compile_program  # noqa: E402
 from reasoner.segmentation import segment_trace  # noqa: E402
-
-
-def shifted_scene(folder: Path, dx: float) -> str:
-    """The table-setting scene with every place and object ``dx`` metres along the table's edge."""
-    data = yaml.safe_load(_data_file("scenes", "table-setting").read_text(encoding="utf-8"))
-    for place in data["places"].values():
-        place["center"][0] += dx
-    for obj in data["objects"].values():
-        obj["at"][0] += dx
-    data["name"] = f"table-setting{dx:+.1f}"
-    path = folder / f"{data['name']}.yaml"
-    path.write_text(yaml.safe_dump(data), encoding="utf-8")
-    return str(path)
 
 
 def main() -> None:
@@ -53,33 +37,33 @@ def main() -> None:
     trace, _ = demonstrate_table_setting(("plate", "saucer", "cup"), seed=1,
                                          hands={"plate": "left", "saucer": "right", "cup": "right"})
     macro = segment_trace(trace).macro
-    with tempfile.TemporaryDirectory() as tmp:
-        scenes = {"table-setting": "table-setting", "moved 0.5 m left": shifted_scene(Path(tmp), -0.5)}
-        print(f"{'robot':<11} {'scene':<17} {'passed':>7} {'program s':>10} {'physics s':>10} {'wall s':>7}  failures")
-        print("-" * 100)
-        for robot in args.robots.split(","):
-            program = compile_program(macro, robot)
-            for label, scene in scenes.items():
-                passed, times, physics, walls = 0, [], [], []
-                failures: collections.Counter[str] = collections.Counter()
-                for seed in range(args.seeds):
-                    t0 = time.perf_counter()
-                    run, _, sim = run_in_simulation(program, scene, seed=seed)
-                    walls.append(time.perf_counter() - t0)
-                    if run.success:
-                        passed += 1
-                        times.append(run.time)
-                        physics.append(sim)
-                    else:
-                        failures[run.message.split(":")[0][:40]] += 1
-                    print(f"  {robot} {label} seed {seed}: {run.status} in {run.time:.1f} s", file=sys.stderr)
+    base = load_scene("table-setting")
+    scenes = {"table-setting": base, "moved 0.5 m left": base.moved(-0.5)}
+    print(f"{'robot':<11} {'scene':<17} {'passed':>7} {'program s':>10} {'physics s':>10} {'wall s':>7}  failures")
+    print("-" * 100)
+    for robot in args.robots.split(","):
+        program = compile_program(macro, robot)
+        for label, scene in scenes.items():
+            passed, times, physics, walls = 0, [], [], []
+            failures: collections.Counter[str] = collections.Counter()
+            for seed in range(args.seeds):
+                t0 = time.perf_counter()
+                run, _, sim = run_in_simulation(program, scene, seed=seed)
+                walls.append(time.perf_counter() - t0)
+                if run.success:
+                    passed += 1
+                    times.append(run.time)
+                    physics.append(sim)
+                else:
+                    failures[run.message.split(":")[0][:40]] += 1
+                print(f"  {robot} {label} seed {seed}: {run.status} in {run.time:.1f} s", file=sys.stderr)
 
-                def med(values: list[float]) -> str:
-                    return f"{statistics.median(values):.1f}" if values else "-"
+            def med(values: list[float]) -> str:
+                return f"{statistics.median(values):.1f}" if values else "-"
 
-                why = ", ".join(f"{k} ({n})" for k, n in failures.most_common())
-                print(f"{robot:<11} {label:<17} {passed:>3}/{args.seeds:<3} {med(times):>10} {med(physics):>10} "
-                      f"{med(walls):>7}  {why}")
+            why = ", ".join(f"{k} ({n})" for k, n in failures.most_common())
+            print(f"{robot:<11} {label:<17} {passed:>3}/{args.seeds:<3} {med(times):>10} {med(physics):>10} "
+                  f"{med(walls):>7}  {why}")
 
 
 if __name__ == "__main__":

@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Generator, Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from executor.failures import ExecutionFailure
 from executor.program_run import Announcing, ProgramFailure, ProgramRun, run_program
@@ -46,6 +46,9 @@ from kb.macro import Condition
 from kb.program import Program, ProgramNode
 from kb.scene import Robot, Scene, load_robot, load_scene
 from kb.targets import Target, load_target
+
+if TYPE_CHECKING:
+    from executor.grasping import Spot
 
 __all__ = ["PyBulletRobot", "robot_for_target", "run_in_simulation"]
 
@@ -89,7 +92,7 @@ class PyBulletRobot(Announcing):
         self.at: dict[str, str] = {h: "home" for h in self.world.arms}
         self._grasp: dict[str, tuple[str, Any, Pose, Pose]] = {}  # hand -> (object, grasp, pose, grasp pose)
         # hand -> (place, ee goal, onto, spot)
-        self._place: dict[str, tuple[str, Pose, str | None, Any]] = {}
+        self._place: dict[str, tuple[str, Pose, str | None, Spot]] = {}
         self._let_go: dict[str, tuple[str, str | None]] = {}  # hand -> (object, onto) just released
         self._facts: frozenset[Condition] | None = None
         self.unit = "program"
@@ -314,7 +317,7 @@ class PyBulletRobot(Announcing):
         self._grasp.pop(hand, None)
         return d
 
-    def _above_spot(self, hand: str, held: str, where: str, first: Any = None) -> float:
+    def _above_spot(self, hand: str, held: str, where: str, first: Spot | None = None) -> float:
         """Above where ``held`` goes at ``where``: the spot ``first`` (one chosen before), else the first free
         spot the arm reaches above and straight down from (:meth:`Skills.reach_spot`)."""
         s = self.skills
@@ -380,7 +383,7 @@ class PyBulletRobot(Announcing):
 
         w = self.world
         platform = w.robot.platform
-        if platform is None or w.platform is None:
+        if platform is None:
             raise ProgramFailure(f"the robot {self.target.name} in the simulation stands on a fixed base: "
                                  f"it cannot drive to {to}", self.unit)
         for hand in w.arms:
@@ -415,7 +418,10 @@ class PyBulletRobot(Announcing):
         off = math.sqrt(max(0.0, platform.standoff ** 2 - dy ** 2))
         lo, hi = platform.rail
         stands = [min(max(at[0] + s * off, lo), hi) for s in (-1.0, 1.0)]
-        return min(stands, key=lambda x: (abs(math.hypot(x - at[0], dy) - platform.standoff), abs(x - w.platform_x)))
+        # (to the millimetre: both sides stand the standoff off where the rail allows, and rounding noise
+        # must not choose the longer drive)
+        return min(stands, key=lambda x: (round(abs(math.hypot(x - at[0], dy) - platform.standoff), 3),
+                                          abs(x - w.platform_x)))
 
     def _where(self, name: str) -> tuple[float, float]:
         """Where the robot believes a place or an object is (x, y): a place's centre; an object where it

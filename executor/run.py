@@ -81,10 +81,12 @@ class Executor:
         try:
             if self.on_world is not None:
                 self.on_world(world)
-            frames = Video(self.video_every) if video is not None else None
-            self._run(world, plan, report, frames)
+            frames = Video(self.video_every)
+            if video is not None:
+                world.watchers.append(frames)
+            self._run(world, plan, report)
             self._check(world, plan, report)
-            if video is not None and frames is not None:
+            if video is not None:
                 report.video = frames.write(video)
         except Exception as exc:  # noqa: BLE001 - a bug must still end in a report
             report.failure = report.failure or {
@@ -101,7 +103,7 @@ class Executor:
 
     # --- the schedule -----------------------------------------------------------------------------
 
-    def _run(self, world: Any, plan: Plan, report: ExecutionReport, frames: Video | None) -> None:
+    def _run(self, world: Any, plan: Plan, report: ExecutionReport) -> None:
         from executor.effects import update_heat
         from executor.grasping import Fingers, Move, Skills, Wait
         from executor.motion import trajectories_conflict
@@ -182,8 +184,6 @@ class Executor:
             steps += 1
             if steps % heat_every == 0:
                 update_heat(world, heat_every * (1 / 240))
-            if frames is not None:
-                frames(world)
             if world.time > self.max_sim_time:
                 failure = ExecutionFailure(f"simulated time exceeded {self.max_sim_time:.0f} s")
                 break
@@ -231,8 +231,10 @@ class Executor:
         ]
         hand = u.hand
         w = skills.world
-        if hand is None and m in ("Heat", "Boil"):  # the stove heats it for the text's time by itself
-            return _heat(skills, _heated(w, ins), params.get("heat", "high"), u)
+        if m in ("Heat", "Boil"):  # with no hand (heat.lp: a time in the text) the stove heats it by itself
+            target = next((n.name for n in ins if n.name in w.bodies and w.bodies[n.name].spec.kind == "container"),
+                          None)
+            return _heat(skills, target, params.get("heat", "high"), u)
         if hand is None:  # the food cools or rests by itself: nothing for the robot to do
             return _wait(w, u, ins, outs)
         transfer = m in TRANSFERS and params.get("foon") == "moves"
@@ -291,8 +293,6 @@ class Executor:
             if app is None:
                 return _failing(UnsupportedMotion(f"{u.id}: no appliance with a switch", unit=u.id))
             return skills.press_switch(hand, app, u.id, on=m != "TurnOff", level=params.get("heat"))
-        if m in ("Heat", "Boil"):
-            return _heat(skills, _heated(w, ins), params.get("heat", "high"), u)
         if m in ("StirFry", "Fry", "Stir", "Mix"):
             return _stir_fry(skills, u, ins)
         if m == "Crack":  # "crack the eggs into the bowl": one after the other
@@ -379,12 +379,6 @@ def _wait(world: Any, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Objec
         states = world.state.states.setdefault(n.name, set())
         states -= was - now  # what the unit undoes (hot no more)
         states |= now - was  # what it gives (cooled, rested)
-
-
-def _heated(world: Any, ins: list[ObjectNode]) -> str | None:
-    """The vessel a Heat or Boil heats: the first container among its objects."""
-    return next((n.name for n in ins if n.name in world.bodies and world.bodies[n.name].spec.kind == "container"),
-                None)
 
 
 def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any:

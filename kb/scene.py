@@ -12,7 +12,7 @@ z up, origin at the table's front edge midpoint.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -93,6 +93,13 @@ class Scene:
             if obj.name == name:
                 return obj
         raise KeyError(name)
+
+    def moved(self, dx: float) -> Scene:
+        """The same layout ``dx`` metres along the table's front edge (x): every place and every object
+        with a position of its own moves by it (what stands in or on another moves with that)."""
+        places = {n: replace(p, center=(p.center[0] + dx, p.center[1])) for n, p in self.places.items()}
+        objects = tuple(replace(o, at=(o.at[0] + dx, o.at[1])) if o.at is not None else o for o in self.objects)
+        return replace(self, name=f"{self.name}{dx:+.2f}", places=places, objects=objects)
 
     def position(self, name: str) -> tuple[float, float]:
         """Where an object or place is on the table: its own ``at``, else that of what holds it."""
@@ -322,8 +329,10 @@ def _platform(spec: Any, src: str) -> Platform | None:
             or rail[0] > rail[1]):
         raise SceneError(f"{src}: platform.rail: expected [x_min, x_max] in metres, x_min <= x_max; got {rail!r}")
     numbers = {}
-    for key, default in (("speed", 0.3), ("standoff", 0.55)):
-        value = spec.get(key, default)
+    for key in ("speed", "standoff"):  # absent: Platform's defaults
+        if key not in spec:
+            continue
+        value = spec[key]
         if isinstance(value, bool) or not isinstance(value, (int, float)) or value <= 0:
             unit = "m/s" if key == "speed" else "metres"
             raise SceneError(f"{src}: platform.{key}: expected a positive number ({unit}); got {value!r}")

@@ -65,23 +65,6 @@ def test_cli_runs_a_compiled_program_in_the_simulation(tmp_path, capsys):
     assert "not a sous program" in capsys.readouterr().err
 
 
-def _shifted_scene(tmp_path, dx):
-    """The table-setting scene with every place and object ``dx`` metres along the table's edge."""
-    import yaml
-
-    from kb.scene import _data_file
-
-    data = yaml.safe_load(_data_file("scenes", "table-setting").read_text(encoding="utf-8"))
-    for place in data["places"].values():
-        place["center"][0] += dx
-    for obj in data["objects"].values():
-        obj["at"][0] += dx
-    data["name"] = "table-setting-left"
-    path = tmp_path / "table-setting-left.yaml"
-    path.write_text(yaml.safe_dump(data), encoding="utf-8")
-    return str(path)
-
-
 def test_the_mobile_robot_drives_to_what_its_fixed_twin_cannot_reach(table_setting, tmp_path):
     """Seed 002, VI.B on the paper's kind of robot: albert's program drives its platform before each
     approach.  With everything moved 0.5 m to the left, the one fixed arm (panda) reaches no grasp of
@@ -92,9 +75,10 @@ def test_the_mobile_robot_drives_to_what_its_fixed_twin_cannot_reach(table_setti
     from executor.program_run import run_program
     from executor.program_sim import PyBulletRobot
     from executor.video import Video
-    from kb.scene import load_robot
+    from kb.scene import load_robot, load_scene
 
-    scene = _shifted_scene(tmp_path, -0.5)
+    scene = load_scene("table-setting").moved(-0.5)
+    assert scene.places["storage"].center == pytest.approx((-0.38, 0.25))
     fixed, places, _ = run_in_simulation(compile_program(table_setting, "panda"), scene, seed=0)
     assert fixed.status == "failed" and "no grasp pose of plate is reachable" in fixed.message
     assert places["plate"] == "storage"
