@@ -160,8 +160,9 @@ def update_heat(world: World, seconds: float = DT) -> None:
     kitchen clock).  What is in a pan takes its heat through contact: food touching the pan's bottom or
     the oil in the pan follows the pan's temperature (time constant 1 s), food in the pan touching
     neither (lifted on the spatula, lying on other food) warms slowly (4 s).  Food fries (Heat, Fry,
-    StirFry of seed 000, 4.2) while it is in a pan holding oil, touches the hot bottom or the oil, and
-    is at least ``FRY_TEMP`` hot; frying time accumulates over those moments only.
+    StirFry of seed 000, 4.2) while it is in a pan, touches the hot bottom or the oil in it, and is at
+    least ``FRY_TEMP`` hot (a dry pan sears it: "fry the pork" names no oil, and neither does the Fry
+    unit); frying time accumulates over those moments only.
     """
     st = world.state
     stoves = [n for n, b in world.bodies.items() if b.spec.kind == "appliance"]
@@ -194,7 +195,7 @@ def update_heat(world: World, seconds: float = DT) -> None:
                 continue
             contact = _touch(world, [body.id], [pan_id]) or _touch(world, [body.id], oil_ids)
             tn = _warm(world, n, t, seconds / (1.0 if contact else 4.0))
-            if contact and oil_ids and tn >= FRY_TEMP:
+            if contact and tn >= FRY_TEMP:
                 key = body.piece_of or n
                 st.cooked[key] = st.cooked.get(key, 0.0) + seconds
                 done = float(body.spec.extra.get("fry", {}).get("done", 3.0))

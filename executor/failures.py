@@ -45,6 +45,13 @@ class MotionPlanningFailed(ExecutionFailure):
     """RRT-Connect found no collision-free path within its attempts (new seeds, more time)."""
 
 
+class ArmInTheWay(MotionPlanningFailed):
+    """The goal (or start) configuration collides with the other arm where that arm stands now.
+
+    Seed 000, 3.3: the two hands share the work space, so the pose is free again once the other arm
+    has gone on; the executor waits for it (up to a bound) rather than failing at once."""
+
+
 class GraspFailed(ExecutionFailure):
     """The fingers closed but not both touch the object, so it does not count as held."""
 

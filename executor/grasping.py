@@ -13,6 +13,7 @@ simulation, interleaving the actions of both arms so that they move at the same 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable, Generator, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -23,6 +24,7 @@ import pybullet as p
 
 from executor.effects import crack, cut_in_half, in_container, peel, season, switch_stove
 from executor.failures import (
+    ArmInTheWay,
     EffectFailed,
     GraspFailed,
     IKUnsolvable,
@@ -135,8 +137,10 @@ def choose_grasp(
         with _twin_fingers(world, hand, g.opening):
             try:
                 q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
-            except IKUnsolvable:
-                rejected.append(f"{name}:{g.label}: grasp: no collision-free straight descent from the pre-grasp")
+            except IKUnsolvable as exc:
+                why = re.search(r"\((.*)\)$", str(exc))
+                rejected.append(f"{name}:{g.label}: grasp: no collision-free straight descent from the pre-grasp"
+                                + (f" ({why.group(1)})" if why and why.group(1) != "unreachable" else ""))
                 continue
         hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow, g.opening)
         if hit:
@@ -331,7 +335,7 @@ class Skills:
             path = prefix[:-1] + path
             return time_parameterise(hand, path, self.world.arms[hand].max_velocity, speed=self.speed)
 
-        traj = self._timed(unit, plan)
+        traj = yield from self._until_free(hand, unit, plan)
         yield Move(traj, replan=lambda: self._timed(unit, plan))
 
     def _back_off(
@@ -447,7 +451,7 @@ class Skills:
         return False
 
     def _until_free(self, hand: str, unit: str, fn: Callable[[], Any], timeout: float = 25.0) -> Any:
-        """Solve ``fn`` (grasp choice or IK); while it fails and the other arm is away, wait and retry.
+        """Solve ``fn`` (grasp choice, IK or a path); while it fails and the other arm is away, wait and retry.
 
         Seed 000, 3.3: two hands share the work space; a pose blocked by the other arm is free again
         once that arm has gone on.  It is tried again only once the other arm has moved (by 0.05 rad
@@ -459,7 +463,7 @@ class Skills:
         while True:
             try:
                 return self._timed(unit, fn)
-            except (IKUnsolvable, NoCollisionFreeGrasp):
+            except (IKUnsolvable, NoCollisionFreeGrasp, ArmInTheWay):
                 if not self._other_away(hand) or w.time > end:
                     raise
             others = {h: np.array(w.arm_q(h)) for h in w.arms if h != hand}

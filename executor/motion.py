@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pybullet as p
 
-from executor.failures import IKUnsolvable, MotionPlanningFailed
+from executor.failures import ArmInTheWay, IKUnsolvable, MotionPlanningFailed
 from executor.world import ARM_JOINTS, EE_LINK, FINGER_OPEN, FINGERS, ArmModel, Pose, World
 
 __all__ = [
@@ -383,14 +383,11 @@ def plan_path(
     from ompl import geometric as og
     from ompl import util as ou
 
-    if not checker.valid(goal):
-        raise MotionPlanningFailed(
-            f"goal configuration of the {checker.hand} arm is in collision ({checker.why(goal)})", unit=unit
-        )
-    if not checker.valid(start):
-        raise MotionPlanningFailed(
-            f"start configuration of the {checker.hand} arm is in collision ({checker.why(start)})", unit=unit
-        )
+    for end, q in (("goal", goal), ("start", start)):
+        if not checker.valid(q):
+            why = checker.why(q)
+            failure = ArmInTheWay if why.endswith("the other arm") else MotionPlanningFailed
+            raise failure(f"{end} configuration of the {checker.hand} arm is in collision ({why})", unit=unit)
     if _segment_valid(checker, start, goal):
         if stats is not None:
             stats.queries.append(0.0)

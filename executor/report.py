@@ -94,6 +94,7 @@ class ExecutionReport:
             f"  simulated {self.sim_time:.1f} s, motion planning {self.planning_time:.2f} s "
             f"({len(self.rrt_queries)} queries), wall {self.wall_time:.1f} s",
         ]
+        width = max([12, *(len(u.motion) for u in self.units)])  # "Heat(2 min, high)" is wider
         for u in self.units:
             act = (
                 f"{u.actual_start:6.2f}-{u.actual_end:6.2f}"
@@ -102,7 +103,7 @@ class ExecutionReport:
             )
             grasp = ", ".join(f"{k}:{v}" for k, v in u.grasps.items())
             lines.append(
-                f"  {u.id:>4} {u.motion:<12} {'+'.join(u.hands) or 'no hand':<11} planned {u.planned_start:5.1f}-"
+                f"  {u.id:>4} {u.motion:<{width}} {'+'.join(u.hands) or 'no hand':<11} planned {u.planned_start:5.1f}-"
                 f"{u.planned_end:5.1f}  actual {act}  plan {u.planning_time:5.2f}s  {u.status}"
                 + (f"  [{grasp}]" if grasp else "")
             )

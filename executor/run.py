@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from executor.failures import EffectFailed, ExecutionFailure, UnsupportedMotion
+from executor.failures import ArmInTheWay, EffectFailed, ExecutionFailure, UnsupportedMotion
 from executor.report import ExecutionReport, UnitReport
 from executor.video import Video
 from kb.model import FunctionalUnit, HandNode, ObjectNode, Plan
@@ -35,6 +35,24 @@ class _Active:
     action: Any = None
     t0: float = 0.0
     waiting_for: str | None = None
+    blocked: _Blocked | None = None
+
+
+@dataclass
+class _Blocked:
+    """A move whose goal the other arm occupies (ArmInTheWay): it is planned again once that arm has
+    moved (0.05 rad in some joint), until ``until`` (seed 000, 3.3: the hands share the work space)."""
+
+    until: float
+    arms: dict[str, tuple[float, ...]]
+
+    def moved(self, world: Any) -> bool:
+        return any(max(abs(a - b) for a, b in zip(world.arm_q(h), q, strict=True)) > 0.05
+                   for h, q in self.arms.items())
+
+
+ARM_WAIT = 25.0
+"""The longest a move waits, in simulated seconds, for the other arm to leave its goal."""
 
 
 @dataclass
@@ -191,15 +209,29 @@ class Executor:
                 act = a.action
                 el = world.time - a.t0
                 if isinstance(act, Move):
+                    if a.blocked is not None and not a.blocked.moved(world):
+                        if world.time > a.blocked.until:
+                            fail(a, ArmInTheWay(f"the other arm stayed where the {'+'.join(a.hands)} arm goes "
+                                                f"for {ARM_WAIT:g} s", unit=a.unit.id))
+                            break
+                        continue
+                    if a.waiting_for is not None and a.blocked is None and (
+                        a.waiting_for in active and isinstance(active[a.waiting_for].action, Move)
+                    ):
+                        continue
                     if a.waiting_for is not None:
-                        if a.waiting_for not in active or not isinstance(active[a.waiting_for].action, Move):
-                            a.waiting_for = None
-                            try:
-                                act.traj = act.replan() if act.replan else act.traj
-                            except ExecutionFailure as exc:
-                                fail(a, exc)
-                                break
-                            a.t0 = world.time
+                        try:
+                            act.traj = act.replan() if act.replan else act.traj
+                        except ArmInTheWay:  # the other arm stopped where this one goes: wait for it to go on
+                            others = {h: world.arm_q(h) for h in world.arms if h not in a.hands}
+                            until = a.blocked.until if a.blocked is not None else world.time + ARM_WAIT
+                            a.blocked = _Blocked(until, others)
+                            continue
+                        except ExecutionFailure as exc:
+                            fail(a, exc)
+                            break
+                        a.waiting_for = a.blocked = None
+                        a.t0 = world.time
                     elif el >= act.traj.duration + 0.15:
                         a.action = None
                 elif isinstance(act, Fingers | Wait) and el >= act.seconds:

@@ -105,8 +105,8 @@ Plate:
   support: {at: [0.0, 0.0], z: 0.012}
   inner_radius: 0.082
   grasps:
-    - {at: [0.0, -0.086, 0.016], rpy: [180, 0, 0], priority: 2}
-    - {at: [-0.086, 0.0, 0.016], rpy: [180, 0, 90], priority: 1}
+    - {at: [0.0, -0.086, 0.016], rpy: [180, 0, 0], priority: 2, opening: 0.04}
+    - {at: [-0.086, 0.0, 0.016], rpy: [180, 0, 90], priority: 1, opening: 0.04}
 FryingPan:
   kind: container
   mass: 0.8

@@ -948,3 +948,89 @@ def test_heating_for_the_texts_time_runs_on_the_stove_without_a_hand() -> None:
     assert ran.actual_end - ran.actual_start >= 120 / WAIT_CLOCK - 0.01
     assert "no hand" in report.summary()
     assert "fried" in {n["name"]: n for n in report.observed}["pork"]["state"]
+
+
+def test_fry_the_pork_moves_the_plate_with_the_pork_and_waits_for_the_arm_in_the_way() -> None:
+    """"Fry the pork." in the paper's kitchen: the planner has the right hand bring the plate with the
+    pork to the work space for the left hand (seed 000, 3.3).  Opened all the way, the fingers came
+    down on the pork at both of the plate's grasp poses; opened 4 cm (the plate's ``opening``) they
+    grip the rim beside it.  The left hand's move to the pan then met the right arm at the stove's
+    switch and failed; it now waits for the arm to go on (ArmInTheWay).  The pan holds no oil, and the
+    pork fries on its dry, hot bottom."""
+    from reasoner.plan import plan_recipe
+    from reasoner.solve import SolveOptions
+
+    plan = plan_recipe("Fry the pork.", "paper-fry", options=SolveOptions(time_limit=10.0))
+    plate_move = next(u for u in plan.units if any(n.name == "plate" for n in u.outputs if isinstance(n, ObjectNode)))
+    assert plate_move.hand == "right"
+    report = execute(plan, load_scene("paper-fry"), load_robot("dual-panda"), seed=0, time_limit=1.0)
+    assert report.success, report.summary()
+    assert report.mismatches == []
+    observed = {o["name"]: o for o in report.to_json()["observed"]}
+    assert observed["plate"]["place"] == "work_space"
+    assert observed["pork"]["place"] == "frying_pan" and "fried" in observed["pork"]["state"]
+    assert observed["oil"]["place"] == "oil_cup"  # no oil in the pan
+    assert next(u for u in report.units if u.id == plate_move.id).grasps["right"].startswith("plate:")
+
+
+def test_a_goal_the_other_arm_occupies_is_told_apart_from_one_that_is_in_collision() -> None:
+    """plan_path raises ArmInTheWay, which the executor waits out, only when the other arm where it
+    stands now is what the goal collides with; a goal in the table is a plain MotionPlanningFailed."""
+    import numpy as np
+    import pybullet as p
+
+    from executor.failures import ArmInTheWay, MotionPlanningFailed
+    from executor.motion import CollisionChecker, plan_path, solve_ik
+    from executor.world import ARM_JOINTS, HOME, World
+
+    world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
+    try:
+        ahead = ((0.0, 0.45, 0.25), (1.0, 0.0, 0.0, 0.0))  # both hands can reach the middle of the table
+        q_right = solve_ik(world, "right", ahead, HOME, checker=CollisionChecker(world, "right"),
+                           rng=np.random.default_rng(0))
+        q_left = solve_ik(world, "left", ahead, HOME, checker=CollisionChecker(world, "left"),
+                          rng=np.random.default_rng(0))
+        assert q_right is not None and q_left is not None
+        for j, v in zip(ARM_JOINTS, q_right, strict=True):  # the right arm stands there now
+            p.resetJointState(world.arms["right"].body, j, v, physicsClientId=world.sim)
+        checker = CollisionChecker(world, "left")
+        with pytest.raises(ArmInTheWay, match="the other arm"):
+            plan_path(checker, HOME, q_left, seed=0, time_limit=0.2, attempts=1)
+        down = ((-0.3, 0.45, -0.05), (1.0, 0.0, 0.0, 0.0))  # below the table's top
+        q_down = solve_ik(world, "left", down, HOME, rng=np.random.default_rng(0))
+        assert q_down is not None
+        with pytest.raises(MotionPlanningFailed) as caught:
+            plan_path(CollisionChecker(world, "left"), HOME, q_down, seed=0, time_limit=0.2, attempts=1)
+        assert not isinstance(caught.value, ArmInTheWay)
+    finally:
+        world.close()
+
+
+def test_food_fries_on_the_bottom_of_a_dry_hot_pan() -> None:
+    """A pan with no oil in it on a burner at high heat: the pork lying on its bottom fries once hot
+    (seed 000, 4.2; "fry the pork" names no oil)."""
+    import pybullet as p
+
+    from executor.effects import in_container, switch_stove
+    from executor.world import World
+
+    world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
+    try:
+        stove = world.bodies["stove_burner"].spec
+        (sx, sy, sz), _ = world.pose("stove_burner")
+        bx, by, bz = stove.support
+        pan = world.bodies["frying_pan"]
+        p.resetBasePositionAndOrientation(pan.id, (sx + bx, sy + by, sz + bz), (0, 0, 0, 1), physicsClientId=world.sim)
+        bottom = sz + bz + pan.spec.support[2]
+        pork = world.bodies["pork"]
+        p.resetBasePositionAndOrientation(
+            pork.id, (sx + bx, sy + by, bottom + 0.002), (0, 0, 0, 1), physicsClientId=world.sim
+        )
+        assert not any(in_container(world, i, "frying_pan") for i in world.particles["oil"])  # dry
+        switch_stove(world, "stove_burner", True, "high")
+        _heat_for(world, 1.0)
+        assert "fried" not in world.state.states["pork"]  # not hot yet
+        _heat_for(world, 6.0)
+        assert "fried" in world.state.states["pork"] and "raw" not in world.state.states["pork"]
+    finally:
+        world.close()
