@@ -16,6 +16,7 @@ rule(resource_allocation, mandatory).
 depends_on(resource_allocation, open_hand_before_grasp).
 depends_on(resource_allocation, localise_before_grasp).
 depends_on(resource_allocation, safe_arm_before_drive).
+depends_on(resource_allocation, drive_before_transport).
 depends_on(resource_allocation, exception_handling).
 
 % the global switch

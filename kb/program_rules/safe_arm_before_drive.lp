@@ -5,8 +5,9 @@
 %   C (condition): true
 %   A (action):    add, right before D, a move of every arm M of the robot to its safe pose
 % Reads: tcommand/2, manipulator/3.
-% Defines: rule/2, activated/2, insert/5, new_command/2, new_kind/2, new_param/3, new_manipulator/2.
+% Defines: rule/2, depends_on/2, activated/2, insert/5, new_command/2, new_kind/2, new_param/3, new_manipulator/2.
 rule(safe_arm_before_drive, mandatory).
+depends_on(safe_arm_before_drive, drive_before_transport).
 
 activated(safe_arm_before_drive, D) :- tcommand(D, drive).
 

@@ -66,6 +66,7 @@ mapping:
 rules:
   - localise_before_grasp
   - open_hand_before_grasp
+  - drive_before_transport
   - safe_arm_before_drive
   - exception_handling
   - resource_allocation

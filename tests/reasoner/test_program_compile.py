@@ -106,6 +106,38 @@ def test_two_pick_and_places_in_parallel_on_two_arms_serialised_on_one():
     assert arms == [frozenset({"left_arm"}), frozenset({"right_arm"})]
 
 
+def test_the_mobile_robot_drives_before_it_carries_the_object_not_after():
+    """drive_before_transport (albert's rule set): the EO mapping begins a place's approach with a drive
+    (approach@place), so the arm reached for the setting from where it had picked the object, then
+    folded and drove.  In a segment the transport now begins with the drive, after the fold that
+    safe_arm_before_drive adds for it, and the place's approach drives no more; a place on its own
+    keeps the mapping's drive."""
+    program = compile_program(example_source("table-setting"), "albert")
+    rules = program.stats["rules"]
+    assert rules["removed"]["drive_before_transport"] == 3 == rules["added"]["drive_before_transport"]
+    assert ["safe_arm_before_drive", "drive_before_transport"] in rules["consumes"]
+    assert rules["order"].index("drive_before_transport") < rules["order"].index("safe_arm_before_drive")
+    segments = [n for n in program.nodes() if n.kind == "segment"]
+    assert len(segments) == 3
+    targets = []
+    for segment in segments:
+        inside = {n.kind: n for n in segment.walk() if n.kind in ("transport", "place")}
+        first = [s.candidates[0] for s in inside["transport"].seats]
+        assert [n.command for n in first] == ["move_arm", "drive", "move_arm"]
+        fold, drive, carry = first
+        assert fold.param("goal") == "safe" and fold.origin == "safe_arm_before_drive"
+        target = carry.param("goal").removeprefix("above:")
+        assert drive.origin == "drive_before_transport" and drive.param("to") == target
+        assert drive.reads == (("to", f"pose_{target}"),) and "platform" in drive.resource_set()
+        assert not any(n.command == "drive" for n in inside["place"].walk())
+        targets.append(target)
+    assert sorted(targets) == ["saucer", "setting", "setting"]  # the cup goes on the saucer
+    alone = compile_program(generated_macro("place", 21), "albert")
+    assert "drive_before_transport" not in alone.stats["rules"]["applied"]
+    place = next(n for n in alone.nodes() if n.kind == "place")
+    assert [n.origin for n in place.walk() if n.command == "drive"] == ["eo_mapping"]
+
+
 def test_drop_idle_moves_removes_nodes():
     from dataclasses import replace
 
