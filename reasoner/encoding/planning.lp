@@ -41,6 +41,8 @@
 %   and, for sub-motions, action/1, motion/2, acting/2, support/2, pre/2, add/2, del/2, uses/2,
 %   duration/2 and prepares/2 (the unit only brings an object into position) directly.
 % Defines:
+%   brought_after(I,O), vessel_of(I,V)  what a later instruction brings, and the objects of the
+%                                  handless instruction I it must not go into before I is done
 %   after(I,J)                     instruction J (of the text, or implied by a later one) must
 %                                  follow text instruction I: they share an object
 %   role(I,R,O)                    the object that fills role R of instruction I
@@ -159,6 +161,13 @@ after(I,J) :- text(I), text(J), I < J, role(I,_,O), role(J,R,O), not instrument(
 after(I,K) :- implied_for(K,J), text(I), I < J, role(I,R,O), role(K,_,O), not instrument(I,R).
 after(I,K) :- implied_for(K,J), text(I), I < J, role(I,_,O), role(K,R,O), not instrument(K,R).
 
+% --- what a handless instruction works on: the stove heats the oil in the pan for the text's two
+% minutes by itself; what a later instruction of the text brings (the pork to fry) goes into the pan
+% after that, not with the oil.  A sub-unit does not put it into an object of such an instruction
+% until the instruction is done (a hand that works meanwhile is the point of handless units)
+brought_after(I,O) :- handless(I), text(I), text(J), I < J, role(J,_,O), not role(I,_,O).
+vessel_of(I,V) :- handless(I), text(I), role(I,_,V), brought_after(I,_).
+
 % --- reach: a hand does not put an object where its arm cannot reach (seed 000, Fig. 13) ---
 % back at its home: the object's own position in the scene; elsewhere on a place: its centre
 unreachable(A) :- acting(A,H), add(A,at(O,X)), origin(O,X), place(X), out_of_reach(H,O).
@@ -249,6 +258,8 @@ busy(t) :- occ(_,t).
 
 % check: every input node of the unit matches the configuration before it
 :- occ(A,t), pre(A,F), not holds(F,t-1).
+% nor puts what a later instruction brings into the vessel of a handless one still to come
+:- occ(A,t), not main_of(A,_), add(A,at(O,V)), vessel_of(I,V), brought_after(I,O), not holds(done(I),t-1).
 % nor takes an object from where the scene has it beyond its arm's reach (a pour into a far bowl
 % only reaches over it, with the source in the hand)
 :- occ(A,t), acting(A,H), add(A,at(O,_)), at_scene_pose(O,t-1), out_of_reach(H,O).
