@@ -325,7 +325,7 @@ class Executor:
             if app is None:
                 return _failing(UnsupportedMotion(f"{u.id}: no appliance with a switch", unit=u.id))
             return skills.press_switch(hand, app, u.id, on=m != "TurnOff", level=params.get("heat"))
-        if m in ("StirFry", "Fry", "Stir", "Mix"):
+        if m in ("StirFry", "Fry", "Stir", "Mix", "Flip"):  # Flip: the spatula turns the food in its pan
             return _stir_fry(skills, u, ins)
         if m == "Crack":  # "crack the eggs into the bowl": one after the other
             eggs = [n for n in moved if n.name in w.bodies]

@@ -98,6 +98,7 @@ class SOUS(DefinedNamespace):
     boiled: URIRef
     fried: URIRef
     stir_fried: URIRef
+    flipped: URIRef
     seasoned: URIRef
     on: URIRef
     off: URIRef

@@ -950,17 +950,17 @@ def test_heating_for_the_texts_time_runs_on_the_stove_without_a_hand() -> None:
     assert "fried" in {n["name"]: n for n in report.observed}["pork"]["state"]
 
 
-def test_fry_the_pork_moves_the_plate_with_the_pork_and_waits_for_the_arm_in_the_way() -> None:
-    """"Fry the pork." in the paper's kitchen: the planner has the right hand bring the plate with the
-    pork to the work space for the left hand (seed 000, 3.3).  Opened all the way, the fingers came
-    down on the pork at both of the plate's grasp poses; opened 4 cm (the plate's ``opening``) they
-    grip the rim beside it.  The left hand's move to the pan then met the right arm at the stove's
-    switch and failed; it now waits for the arm to go on (ArmInTheWay).  The pan holds no oil, and the
-    pork fries on its dry, hot bottom."""
+def test_fry_the_pork_then_flip_it_moves_the_plate_with_the_pork_and_waits_for_the_arm_in_the_way() -> None:
+    """"Fry the pork, then flip it." in the paper's kitchen: the planner has the right hand bring the
+    plate with the pork to the work space for the left hand (seed 000, 3.3).  Opened all the way, the
+    fingers came down on the pork at both of the plate's grasp poses; opened 4 cm (the plate's
+    ``opening``) they grip the rim beside it.  The left hand's move to the pan then met the right arm
+    at the stove's switch and failed; it now waits for the arm to go on (ArmInTheWay).  The pan holds
+    no oil, and the pork fries on its dry, hot bottom; the spatula then turns it (Flip)."""
     from reasoner.plan import plan_recipe
     from reasoner.solve import SolveOptions
 
-    plan = plan_recipe("Fry the pork.", "paper-fry", options=SolveOptions(time_limit=10.0))
+    plan = plan_recipe("Fry the pork, then flip it.", "paper-fry", options=SolveOptions(time_limit=10.0))
     plate_move = next(u for u in plan.units if any(n.name == "plate" for n in u.outputs if isinstance(n, ObjectNode)))
     assert plate_move.hand == "right"
     report = execute(plan, load_scene("paper-fry"), load_robot("dual-panda"), seed=0, time_limit=1.0)
@@ -971,6 +971,10 @@ def test_fry_the_pork_moves_the_plate_with_the_pork_and_waits_for_the_arm_in_the
     assert observed["pork"]["place"] == "frying_pan" and "fried" in observed["pork"]["state"]
     assert observed["oil"]["place"] == "oil_cup"  # no oil in the pan
     assert next(u for u in report.units if u.id == plate_move.id).grasps["right"].startswith("plate:")
+    flip = next(u for u in report.units if u.motion == "Flip")
+    assert flip.status == "done" and flip.actual_start >= max(
+        u.actual_end for u in report.units if u.motion == "StirFry")
+    assert "pork:flipped" in report.summary()  # the turning itself is not simulated: unverified
 
 
 def test_a_goal_the_other_arm_occupies_is_told_apart_from_one_that_is_in_collision() -> None:

@@ -1,13 +1,13 @@
 % FOON main motions that change a food (or a vessel) where it is, with a tool or the hand (seed 000,
 % 3.1: FOON's state-changing units): open (uncover, unwrap), cover (close, wrap), flip, grind, crack,
 % grate, squeeze, shape, roll, press, knead, mash, tear, pierce (poke), clean (wash, rinse, wipe),
-% divide (portion a dish with a knife).  Crack's main_motion/1 is in crack.lp, which replaces the shipped
-% library's crack.lp for FOON graphs (FOON cracks the egg where it is, or into the target it names).
+% divide (portion a dish with a knife).  Crack's and flip's main_motion/1 are in crack.lp and flip.lp,
+% which replace the shipped library's files of those names for FOON graphs (FOON cracks the egg where
+% it is, or into the target it names; it flips a food where it is).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
 main_motion(cover).
-main_motion(flip).
 main_motion(grind).
 main_motion(grate).
 main_motion(squeeze).
