@@ -59,8 +59,16 @@ UPRIGHT = 30.0
 PEEL_PITCH = math.radians(30.0)
 #: metres the peeler's blade runs below the top of the food (the skin it takes off)
 PEEL_DEPTH = 0.002
+#: simulated seconds an arm waits, at most, for the other arm to leave the pose it must reach
+ARM_WAIT = 25.0
 
-__all__ = ["FROM_SCENE", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
+
+def arms_moved(world: World, before: dict[str, tuple[float, ...]]) -> bool:
+    """Whether some arm of ``before`` (hand -> joint configuration) has moved since, by 0.05 rad in some
+    joint: only then is a pose it blocked worth trying again (the same world gives the same answer)."""
+    return any(float(np.max(np.abs(np.subtract(world.arm_q(h), q)))) > 0.05 for h, q in before.items())
+
+__all__ = ["ARM_WAIT", "FROM_SCENE", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
 
 
 @dataclass
@@ -450,7 +458,7 @@ class Skills:
                 return True
         return False
 
-    def _until_free(self, hand: str, unit: str, fn: Callable[[], Any], timeout: float = 25.0) -> Any:
+    def _until_free(self, hand: str, unit: str, fn: Callable[[], Any], timeout: float = ARM_WAIT) -> Any:
         """Solve ``fn`` (grasp choice, IK or a path); while it fails and the other arm is away, wait and retry.
 
         Seed 000, 3.3: two hands share the work space; a pose blocked by the other arm is free again
@@ -466,11 +474,9 @@ class Skills:
             except (IKUnsolvable, NoCollisionFreeGrasp, ArmInTheWay):
                 if not self._other_away(hand) or w.time > end:
                     raise
-            others = {h: np.array(w.arm_q(h)) for h in w.arms if h != hand}
+            others = {h: w.arm_q(h) for h in w.arms if h != hand}
             yield Wait(0.5)
-            while w.time <= end and all(
-                float(np.max(np.abs(np.array(w.arm_q(h)) - q))) < 0.05 for h, q in others.items()
-            ):
+            while w.time <= end and not arms_moved(w, others):
                 yield Wait(0.25)
 
     # --- skills --------------------------------------------------------------------------------------

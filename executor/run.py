@@ -41,18 +41,10 @@ class _Active:
 @dataclass
 class _Blocked:
     """A move whose goal the other arm occupies (ArmInTheWay): it is planned again once that arm has
-    moved (0.05 rad in some joint), until ``until`` (seed 000, 3.3: the hands share the work space)."""
+    moved (``arms_moved``), until ``until`` (seed 000, 3.3: the hands share the work space)."""
 
     until: float
     arms: dict[str, tuple[float, ...]]
-
-    def moved(self, world: Any) -> bool:
-        return any(max(abs(a - b) for a, b in zip(world.arm_q(h), q, strict=True)) > 0.05
-                   for h, q in self.arms.items())
-
-
-ARM_WAIT = 25.0
-"""The longest a move waits, in simulated seconds, for the other arm to leave its goal."""
 
 
 @dataclass
@@ -123,7 +115,7 @@ class Executor:
 
     def _run(self, world: Any, plan: Plan, report: ExecutionReport) -> None:
         from executor.effects import update_heat
-        from executor.grasping import Fingers, Move, Skills, Wait
+        from executor.grasping import ARM_WAIT, Fingers, Move, Skills, Wait, arms_moved
         from executor.motion import trajectories_conflict
 
         skills = Skills(world, seed=self.seed, time_limit=self.time_limit, attempts=self.attempts)
@@ -209,7 +201,7 @@ class Executor:
                 act = a.action
                 el = world.time - a.t0
                 if isinstance(act, Move):
-                    if a.blocked is not None and not a.blocked.moved(world):
+                    if a.blocked is not None and not arms_moved(world, a.blocked.arms):
                         if world.time > a.blocked.until:
                             fail(a, ArmInTheWay(f"the other arm stayed where the {'+'.join(a.hands)} arm goes "
                                                 f"for {ARM_WAIT:g} s", unit=a.unit.id))
