@@ -1,11 +1,12 @@
-"""Benchmark of the executor (seed 000, 3.4 and 4.2): both paper recipes over perturbed seeds.
+"""Benchmark of the executor (seed 000, 3.4 and 4.2): the paper recipes, and "Fry the pork, then flip
+it.", over perturbed seeds.
 
 Plans each recipe with the real planner (``reasoner.plan.plan_recipe``), then runs the plan over N
 seeds with the objects' start poses perturbed (+-3 cm, +-15 degrees).  Prints, per recipe, the success
 rate and failure reasons, the reasoner's planning time, the motion planning time per run (IK, grasp
 choice and RRT-Connect; median and p90) and the RRT-Connect time per query (median and p90, queries
 that needed the planner; straight-line joint moves are not counted).
-Usage: python bench/bench_executor.py [--seeds 20] [--recipes potato,fry]
+Usage: python bench/bench_executor.py [--seeds 20] [--recipes potato,fry,fry-flip]
 """
 
 from __future__ import annotations
@@ -26,6 +27,9 @@ from kb.scene import load_robot, load_scene  # noqa: E402
 RECIPES = {
     "potato": ("Cut a potato into half, and pour it into a bowl.", "paper-potato"),
     "fry": ("Heat oil in a frying pan over high heat, and fry pork.", "paper-fry"),
+    # the plate with the pork carried to the work space, the left arm waiting for the right one at the
+    # stove, a dry pan, and the spatula turning the pork over
+    "fry-flip": ("Fry the pork, then flip it.", "paper-fry"),
 }
 
 
@@ -41,7 +45,7 @@ def main() -> None:
 
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--recipes", default="potato,fry")
+    ap.add_argument("--recipes", default=",".join(RECIPES))
     ap.add_argument("--first-seed", type=int, default=0)
     args = ap.parse_args()
     robot = load_robot("dual-panda")
@@ -71,12 +75,12 @@ def main() -> None:
                 print(f"  {name} seed {seed}: {why} {msg}", flush=True)
         rows.append((name, len(plan.units), t_plan, ok, args.seeds, totals, walls, queries, reasons))
     print(
-        f"{'recipe':<8} {'units':>5} {'reasoner':>9} {'ok':>6} {'rate':>5} {'motion med':>10} "
+        f"{'recipe':<9} {'units':>5} {'reasoner':>9} {'ok':>6} {'rate':>5} {'motion med':>10} "
         f"{'motion p90':>10} {'rrt med':>8} {'rrt p90':>8} {'rrt n':>6} {'wall med':>8}  failures"
     )
     for name, n_units, t_plan, ok, n, totals, walls, queries, reasons in rows:
         print(
-            f"{name:<8} {n_units:>5} {t_plan:>8.2f}s {ok:>3}/{n:<2} {ok / n:>5.0%} "
+            f"{name:<9} {n_units:>5} {t_plan:>8.2f}s {ok:>3}/{n:<2} {ok / n:>5.0%} "
             f"{statistics.median(totals):>9.2f}s {_q(totals, 0.9):>9.2f}s "
             f"{_q(queries, 0.5):>7.3f}s {_q(queries, 0.9):>7.3f}s {len(queries):>6} "
             f"{statistics.median(walls):>7.1f}s  {dict(reasons) or '-'}"
