@@ -229,6 +229,17 @@ def _heat_for(world, seconds: float) -> None:
         update_heat(world, 12 * DT)
 
 
+def _pan_on_the_burner(world) -> tuple[float, float, float]:
+    """Stand the frying pan on the stove's burner; returns the burner's x, y and the pan's bottom z."""
+    import pybullet as p
+
+    (sx, sy, sz), _ = world.pose("stove_burner")
+    bx, by, bz = world.bodies["stove_burner"].spec.support
+    pan = world.bodies["frying_pan"]
+    p.resetBasePositionAndOrientation(pan.id, (sx + bx, sy + by, sz + bz), (0, 0, 0, 1), physicsClientId=world.sim)
+    return sx + bx, sy + by, sz + bz + pan.spec.support[2]
+
+
 def test_food_fries_only_touching_the_hot_pan_or_its_oil() -> None:
     """Seed 000, 4.2 (Fry/StirFry): pork held above the oil in a 240 C pan does not fry; lying on the
     pan's bottom in the oil it fries within its frying time."""
@@ -239,19 +250,14 @@ def test_food_fries_only_touching_the_hot_pan_or_its_oil() -> None:
 
     world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
     try:
-        stove = world.bodies["stove_burner"].spec
-        (sx, sy, sz), _ = world.pose("stove_burner")
-        bx, by, bz = stove.support
-        pan = world.bodies["frying_pan"]
-        p.resetBasePositionAndOrientation(pan.id, (sx + bx, sy + by, sz + bz), (0, 0, 0, 1), physicsClientId=world.sim)
-        bottom = sz + bz + pan.spec.support[2]
+        x, y, bottom = _pan_on_the_burner(world)
         for k, i in enumerate(world.particles["oil"]):
-            at = (sx + bx + 0.05 * (k % 3 - 1), sy + by + 0.03 * (k // 3 - 0.5), bottom + 0.009)
+            at = (x + 0.05 * (k % 3 - 1), y + 0.03 * (k // 3 - 0.5), bottom + 0.009)
             p.resetBasePositionAndOrientation(i, at, (0, 0, 0, 1), physicsClientId=world.sim)
         pork = world.bodies["pork"]
         p.changeDynamics(pork.id, -1, mass=0.0, physicsClientId=world.sim)  # held still, 4 cm up
         p.resetBasePositionAndOrientation(
-            pork.id, (sx + bx, sy + by, bottom + 0.04), (0, 0, 0, 1), physicsClientId=world.sim
+            pork.id, (x, y, bottom + 0.04), (0, 0, 0, 1), physicsClientId=world.sim
         )
         switch_stove(world, "stove_burner", True, "high")
         _heat_for(world, 6.0)
@@ -262,7 +268,7 @@ def test_food_fries_only_touching_the_hot_pan_or_its_oil() -> None:
         # let it down onto the pan's bottom, among the oil
         p.changeDynamics(pork.id, -1, mass=pork.spec.mass, physicsClientId=world.sim)
         p.resetBasePositionAndOrientation(
-            pork.id, (sx + bx, sy + by, bottom + 0.002), (0, 0, 0, 1), physicsClientId=world.sim
+            pork.id, (x, y, bottom + 0.002), (0, 0, 0, 1), physicsClientId=world.sim
         )
         _heat_for(world, 5.0)
         assert world.state.cooked["pork"] >= pork.spec.extra["fry"]["done"]
@@ -1020,15 +1026,10 @@ def test_food_fries_on_the_bottom_of_a_dry_hot_pan() -> None:
 
     world = World(load_scene("paper-fry"), load_robot("dual-panda"), seed=0)
     try:
-        stove = world.bodies["stove_burner"].spec
-        (sx, sy, sz), _ = world.pose("stove_burner")
-        bx, by, bz = stove.support
-        pan = world.bodies["frying_pan"]
-        p.resetBasePositionAndOrientation(pan.id, (sx + bx, sy + by, sz + bz), (0, 0, 0, 1), physicsClientId=world.sim)
-        bottom = sz + bz + pan.spec.support[2]
+        x, y, bottom = _pan_on_the_burner(world)
         pork = world.bodies["pork"]
         p.resetBasePositionAndOrientation(
-            pork.id, (sx + bx, sy + by, bottom + 0.002), (0, 0, 0, 1), physicsClientId=world.sim
+            pork.id, (x, y, bottom + 0.002), (0, 0, 0, 1), physicsClientId=world.sim
         )
         assert not any(in_container(world, i, "frying_pan") for i in world.particles["oil"])  # dry
         switch_stove(world, "stove_burner", True, "high")
