@@ -70,9 +70,19 @@ class Executor:
     on_step: Callable[[Any], None] | None = None
 
     def execute(self, plan: Plan, *, video: str | None = None) -> ExecutionReport:
-        """Carry out a plan and return the report; failures are recorded in it, never raised."""
+        """Carry out a plan and return the report; failures are recorded in it, never raised.
+
+        Raises ValueError before anything runs when the plan gives a unit to a hand the robot lacks
+        (a plan for two hands on a one-armed robot)."""
         from executor.world import World
 
+        missing = sorted({h for u in plan.units for h in u.occupied} - set(self.robot.hands))
+        if missing:
+            raise ValueError(
+                f"the plan gives units to the {' and '.join(missing)} hand, which the robot {self.robot.name} "
+                f"does not have (its hands: {', '.join(self.robot.hands)}); plan for this robot: "
+                f"sous plan --robot {self.robot.name}"
+            )
         wall0 = time.perf_counter()
         report = ExecutionReport(
             self.scene.name,

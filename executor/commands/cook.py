@@ -26,7 +26,7 @@ def _cook(args: argparse.Namespace) -> int:
     scene = args.scene or "kitchen"
     t0 = time.perf_counter()
     try:
-        plan = plan_recipe(args.text, scene)
+        plan = plan_recipe(args.text, scene, args.robot)  # for the robot that will run it
     except (PlanningError, ValueError, OSError):
         raise  # the user's to fix: the CLI prints `sous: message`, exit 2
     except Exception as exc:  # noqa: BLE001 - a planner bug still ends in a report, not a traceback

@@ -220,6 +220,25 @@ def test_cli_rejects_bad_input(tmp_path, capsys) -> None:
     assert capsys.readouterr().err.startswith("sous: ")
 
 
+def test_a_plan_for_two_hands_is_refused_on_a_one_armed_robot_and_cook_plans_for_the_robot_it_runs_on(
+        paper_potato_plan, tmp_path, capsys) -> None:
+    """`sous run PLAN --robot albert` with the paper's two-hand plan stopped inside the run with
+    "KeyError: 'left'"; it is refused before anything runs, naming the hand and what to do.  `sous cook
+    --robot albert` planned for the scene's robot (two hands) too; it now plans for albert's one."""
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(paper_potato_plan.to_json()))
+    assert main(["run", str(path), "--robot", "albert"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("sous: the plan gives units to the left hand, which the robot albert does not have")
+    assert "sous plan --robot albert" in err and "Traceback" not in err
+    with pytest.raises(ValueError, match="left hand"):
+        execute(paper_potato_plan, load_scene("paper-potato"), load_robot("albert"))
+    main(["cook", "Cut a potato into half.", "--scene", "paper-potato", "--robot", "albert", "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert data["plan"]["hands"] == ["right"]
+    assert {tuple(u["hands"]) for u in data["units"]} == {("right",)}
+
+
 def _heat_for(world, seconds: float) -> None:
     from executor.effects import update_heat
     from executor.world import DT
