@@ -32,6 +32,7 @@ from executor.failures import (
     NoCollisionFreeGrasp,
     ObjectDropped,
     ObjectNotPerceived,
+    UnsupportedMotion,
 )
 from executor.motion import (
     CollisionChecker,
@@ -59,6 +60,8 @@ UPRIGHT = 30.0
 PEEL_PITCH = math.radians(30.0)
 #: metres the peeler's blade runs below the top of the food (the skin it takes off)
 PEEL_DEPTH = 0.002
+#: radians a mobile robot's arm turns its first joint away from its camera head to look past what it holds
+LOOK_ASIDE = 1.2
 #: simulated seconds an arm waits, at most, for the other arm to leave the pose it must reach
 ARM_WAIT = 25.0
 
@@ -68,7 +71,7 @@ def arms_moved(world: World, before: dict[str, tuple[float, ...]]) -> bool:
     joint: only then is a pose it blocked worth trying again (the same world gives the same answer)."""
     return any(float(np.max(np.abs(np.subtract(world.arm_q(h), q)))) > 0.05 for h, q in before.items())
 
-__all__ = ["ARM_WAIT", "FROM_SCENE", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
+__all__ = ["ARM_WAIT", "FROM_SCENE", "Drive", "Move", "Fingers", "Wait", "Skills", "choose_grasp", "grasp_world_pose"]
 
 
 @dataclass
@@ -92,7 +95,15 @@ class Wait:
     seconds: float
 
 
-Action = Move | Fingers | Wait
+@dataclass
+class Drive:
+    """Drive the mobile platform along the table's edge until its centre stands at ``x`` (seed 002,
+    VI.B), at the platform's speed; the arms ride on it as they are."""
+
+    x: float
+
+
+Action = Move | Fingers | Wait | Drive
 SkillGen = Generator[Action, Any, Any]
 
 
@@ -273,19 +284,20 @@ class Skills:
         return hold.name if hold else None
 
     def perceive(self, name: str, unit: str) -> Pose:
-        from executor.perception import default_cameras
+        from executor.perception import default_cameras, head_camera
 
         # look first with the camera over where the object was last seen (or stands in the scene)
-        x = self.known.get(name, (None,))[0]
-        if x is None:
+        at = self.known.get(name)
+        if at is None:
             base = name.split("#")[0]
-            x = (
-                self.world.scene.position(base)[0]
-                if base in {o.name for o in self.world.scene.objects}
-                else 0.0
-            )
+            xy = (self.world.scene.position(base) if base in {o.name for o in self.world.scene.objects}
+                  else (0.0, 0.0))
+            at = (xy[0], xy[1], 0.0)
+        x = at[0]
         cams = sorted(default_cameras(), key=lambda c: abs(c.target[0] - x))
-        det = perceive_object(self.world, name, cams[:1]) or perceive_object(self.world, name, cams[1:])
+        head = head_camera(self.world, at)  # a mobile robot's own camera: when neither scene camera sees it
+        det = (perceive_object(self.world, name, cams[:1]) or perceive_object(self.world, name, cams[1:])
+               or (perceive_object(self.world, name, (head,)) if head is not None else None))
         if det is not None:
             self.known[name] = det.pose[0]
             pose, marker = det.pose, det.marker
@@ -429,6 +441,33 @@ class Skills:
         q = solve_ik(w, hand, at_home, HOME, checker=checker, rng=self.rng)
         return q if q is not None else HOME
 
+    def come_within_reach(self, hand: str, name: str, unit: str) -> SkillGen:
+        """On a mobile robot, drive to where the arm stands ``standoff`` from ``name`` (a place's centre,
+        an object where it was last seen, else where the scene lays it), the arm folded home first as
+        safe_arm_before_drive folds it in a program (seed 002, IV.C and VI.B); a fixed robot stays.
+
+        Only a platform under one arm drives here: under two, the other arm's unit would be carried off
+        in the middle of its motion."""
+        w = self.world
+        if w.robot.platform is None:
+            return
+        if len(w.arms) > 1:
+            raise UnsupportedMotion(f"the platform of {w.robot.name} carries {len(w.arms)} arms; plans drive "
+                                    "a platform under one arm only", unit=unit)
+        if name in w.scene.places:
+            at = w.scene.places[name].center
+        else:
+            seen = self.known.get(name)
+            at = (seen[0], seen[1]) if seen is not None else w.scene.position(name.split("#")[0])
+        goal = w.stand_for(at)
+        if abs(goal - w.platform_x) < 0.02:
+            return
+        yield from self.go_home(hand, unit)
+        yield Drive(goal)
+        held = self.held(hand)
+        if held is not None:
+            self.check_held(hand, held, unit)
+
     def look_again_from_home(self, hand: str, unit: str, look: Callable[[], Any]) -> Generator[Any, Any, Any]:
         """``look()`` (a perception), and if no camera sees the object, again with the arm home:
         the arm and what it carries can hide an object from the cameras (seed 000, 3.4: poses from
@@ -437,6 +476,16 @@ class Skills:
             return look()
         except ObjectNotPerceived:
             yield from self.go_home(hand, unit)
+            if self.world.robot.platform is None or self.world.robot.platform.head is None:
+                return look()
+        try:
+            return look()
+        except ObjectNotPerceived:
+            # the camera head looks past the arm; what the hand holds at home can still hide the
+            # object from it: swing the arm aside (its first joint turned away from the head) and look
+            q = list(self._home_holding(hand))
+            q[0] += LOOK_ASIDE
+            yield from self.goto(hand, tuple(q), unit)
             return look()
 
     def check_held(self, hand: str, name: str, unit: str) -> None:
@@ -484,6 +533,7 @@ class Skills:
     def pick(self, hand: str, name: str, unit: str, *, lift: float = 0.12) -> SkillGen:
         """Perceive, choose a grasp by priority, approach, close, verify both fingers, lift."""
         w = self.world
+        yield from self.come_within_reach(hand, name, unit)
         pose = self.perceive(name, unit)
         rejected: list[str] = []
         grasp, q_pre, q_grasp, gpose = yield from self._until_free(
@@ -703,6 +753,7 @@ class Skills:
         """PickAndPlace (seed 000, 4.2): pick an object and put it on a place or into/onto an object."""
         if self.held(hand) != name:
             yield from self.pick(hand, name, unit)
+        yield from self.come_within_reach(hand, target, unit)
         spot, onto = yield from self.look_again_from_home(hand, unit, lambda: self.spot_on(name, target, unit))
         yield from self.place_at(hand, spot, unit, onto=onto)
         self.world.reserved.pop(name, None)
@@ -741,6 +792,7 @@ class Skills:
         contents = self._carried_in(shaker)
         if self.held(hand) != shaker:
             yield from self.pick(hand, shaker, unit, lift=0.1)
+        yield from self.come_within_reach(hand, target, unit)
         tpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(target, unit))
         top = tpose[0][2] + w.bodies[target].spec.height if target in w.bodies else tpose[0][2]
         hold = w.holds[hand]
@@ -778,7 +830,9 @@ class Skills:
 
         The pick is undone: the object goes to the pose it was perceived in when the hand took it
         (the robot's own knowledge, not the simulator's), so the hand comes down to where it closed."""
-        stood = self.picked[self.world.holds[hand].name]
+        name = self.world.holds[hand].name
+        stood = self.picked[name]
+        yield from self.come_within_reach(hand, name, unit)
         back = ((stood[0][0], stood[0][1], stood[0][2] + 0.002), stood[1])
         yield from self.place_at(hand, [Spot(back)], unit, onto=None)
         yield from self.go_home(hand, unit)
@@ -795,6 +849,7 @@ class Skills:
         place = (
             target if target and target in self.world.scene.places else self.world.scene.object(name).place
         )
+        yield from self.come_within_reach(hand, place, unit)
         spot, onto = self.spot_on(name, place, unit)
         yield from self.place_at(hand, spot, unit, onto=onto)
         self.world.reserved.pop(name, None)
@@ -806,6 +861,7 @@ class Skills:
         knife = self.held(hand)
         if knife is None:
             raise EffectFailed(f"the {hand} hand holds no knife to cut {food}", unit=unit, obj=food)
+        yield from self.come_within_reach(hand, food, unit)
         fpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(food, unit))
         fyaw = p.getEulerFromQuaternion(fpose[1])[2]
         spec = w.bodies[knife].spec
@@ -882,6 +938,7 @@ class Skills:
         peeler = self.held(hand)
         if peeler is None:
             raise EffectFailed(f"the {hand} hand holds no peeler to peel {food}", unit=unit, obj=food)
+        yield from self.come_within_reach(hand, food, unit)
         fpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(food, unit))
         fspec = w.bodies[food].spec
         x0, x1, y0, y1 = fspec.footprint()
@@ -950,6 +1007,7 @@ class Skills:
         contents = self._carried_in(source)
         if self.held(hand) != source:
             yield from self.pick(hand, source, unit, lift=0.1)
+        yield from self.come_within_reach(hand, target, unit)
         tpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(target, unit))
         tspec = w.bodies[target].spec
         sspec = w.bodies[source].spec
@@ -1176,6 +1234,7 @@ class Skills:
     ) -> SkillGen:
         """TurnOn / TurnOff (seed 000, 4.2): press the appliance's switch with the closed fingers."""
         w = self.world
+        yield from self.come_within_reach(hand, appliance, unit)
         spose = self.perceive(appliance, unit)
         sw = w.bodies[appliance].spec.extra.get("switch")
         if not sw:
@@ -1236,6 +1295,7 @@ class Skills:
         tool = self.held(hand)
         if tool is None:
             raise EffectFailed(f"the {hand} hand holds no spatula to stir {pan}", unit=unit, obj=pan)
+        yield from self.come_within_reach(hand, pan, unit)
         ppose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(pan, unit))
         bottom = ppose[0][2] + (w.bodies[pan].spec.support or (0, 0, 0.006))[2]
         blade = w.bodies[tool].spec.extra.get("blade", {"at": [0.095, 0, 0]})["at"]

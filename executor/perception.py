@@ -69,6 +69,20 @@ def default_cameras() -> tuple[Camera, ...]:
     )
 
 
+def head_camera(world: World, at: tuple[float, float, float] | None = None) -> Camera | None:
+    """A mobile robot's camera head (``Platform.head``) where the platform stands now (seed 002, V:
+    the robot's active camera head), gazing at ``at`` (else straight ahead), or None.  It looks from
+    the robot's side of the table, where the scene cameras (across the table) see least: the far
+    edge of the stove.  Gazing at what it looks for, it sees it closer up (a narrower view)."""
+    platform = world.robot.platform
+    if platform is None or platform.head is None:
+        return None
+    (ex, ey, ez), (tx, ty, tz) = platform.head
+    x = world.platform_x
+    target, fov = ((x + tx, ty, tz), 60.0) if at is None else (at, 45.0)
+    return Camera("head", (x + ex, ey, ez), target, fov=fov, width=1280, height=960)
+
+
 @dataclass(frozen=True)
 class Detection:
     """An object's perceived pose: from a marker (id, corner pixels) or from depth (marker id -1)."""

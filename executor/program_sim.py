@@ -392,7 +392,7 @@ class PyBulletRobot(Announcing):
                 raise ProgramFailure(f"the {hand} arm is out ({out:.2f} rad from its safe configuration) "
                                      f"when the platform drives to {to}: fold it first "
                                      f"(the rule safe_arm_before_drive)", self.unit)
-        goal = self._stand_for(self._where(to))
+        goal = w.stand_for(self._where(to))
         t0 = w.time
         step = platform.speed * DT
         while abs(goal - w.platform_x) > 1e-9:
@@ -405,23 +405,6 @@ class PyBulletRobot(Announcing):
                 except ExecutionFailure as exc:
                     raise ProgramFailure(f"{type(exc).__name__}: {exc} while the platform drove", self.unit) from None
         return w.time - t0
-
-    def _stand_for(self, at: tuple[float, float]) -> float:
-        """Where on its rail the platform stops for a point ``at`` of the table: the arms' centre
-        ``standoff`` from it, on the side nearer to where the platform stands (the shorter drive); on
-        the rail's end nearest to that when the rail ends first."""
-        w = self.world
-        platform = w.robot.platform
-        assert platform is not None
-        bases_y = sum(a.base[1] for a in w.arms.values()) / len(w.arms)
-        dy = abs(at[1] - bases_y)
-        off = math.sqrt(max(0.0, platform.standoff ** 2 - dy ** 2))
-        lo, hi = platform.rail
-        stands = [min(max(at[0] + s * off, lo), hi) for s in (-1.0, 1.0)]
-        # (to the millimetre: both sides stand the standoff off where the rail allows, and rounding noise
-        # must not choose the longer drive)
-        return min(stands, key=lambda x: (round(abs(math.hypot(x - at[0], dy) - platform.standoff), 3),
-                                          abs(x - w.platform_x)))
 
     def _where(self, name: str) -> tuple[float, float]:
         """Where the robot believes a place or an object is (x, y): a place's centre; an object where it

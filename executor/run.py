@@ -125,8 +125,9 @@ class Executor:
 
     def _run(self, world: Any, plan: Plan, report: ExecutionReport) -> None:
         from executor.effects import update_heat
-        from executor.grasping import ARM_WAIT, Fingers, Move, Skills, Wait, arms_moved
+        from executor.grasping import ARM_WAIT, Drive, Fingers, Move, Skills, Wait, arms_moved
         from executor.motion import trajectories_conflict
+        from executor.world import DT
 
         skills = Skills(world, seed=self.seed, time_limit=self.time_limit, attempts=self.attempts)
         self._skills = skills
@@ -198,6 +199,9 @@ class Executor:
                 if isinstance(act, Move) and a.waiting_for is None:
                     q, qd = act.traj.sample(world.time - a.t0)
                     world.set_arm_target(act.traj.hand, tuple(q), tuple(qd))
+                elif isinstance(act, Drive):  # the platform drives on by one step at its speed
+                    step = world.robot.platform.speed * DT
+                    world.move_platform(max(-step, min(step, act.x - world.platform_x)))
             world.step()
             if self.on_step is not None:
                 self.on_step(world)
@@ -237,6 +241,8 @@ class Executor:
                     elif el >= act.traj.duration + 0.15:
                         a.action = None
                 elif isinstance(act, Fingers | Wait) and el >= act.seconds:
+                    a.action = None
+                elif isinstance(act, Drive) and abs(act.x - world.platform_x) < 1e-9:
                     a.action = None
         for u in report.units:
             u.planning_time = skills.unit_planning.get(u.id, 0.0)

@@ -228,6 +228,23 @@ class World:
         """Where the mobile platform's centre stands along the table's front edge (x, metres)."""
         return sum(a.base[0] for a in self.arms.values()) / len(self.arms)
 
+    def stand_for(self, at: tuple[float, float]) -> float:
+        """Where on its rail the platform stops for a point ``at`` of the table (seed 002, VI.B): the
+        arms' centre ``standoff`` from it, on the side nearer to where the platform stands (the shorter
+        drive); on the rail's end nearest to that when the rail ends first."""
+        platform = self.robot.platform
+        if platform is None:
+            raise ValueError(f"the robot {self.robot.name} has no mobile platform")
+        bases_y = sum(a.base[1] for a in self.arms.values()) / len(self.arms)
+        dy = abs(at[1] - bases_y)
+        off = math.sqrt(max(0.0, platform.standoff ** 2 - dy ** 2))
+        lo, hi = platform.rail
+        stands = [min(max(at[0] + s * off, lo), hi) for s in (-1.0, 1.0)]
+        # (to the millimetre: both sides stand the standoff off where the rail allows, and rounding noise
+        # must not choose the longer drive)
+        return min(stands, key=lambda x: (round(abs(math.hypot(x - at[0], dy) - platform.standoff), 3),
+                                          abs(x - self.platform_x)))
+
     def move_platform(self, dx: float) -> None:
         """Move the mobile platform, and every arm on it, by ``dx`` along the table's front edge, in the
         simulation and the planning twin (seed 002, VI.B: the robot drives).  The arms keep their joint

@@ -138,12 +138,14 @@ class Platform:
     ``rail``: the x range (table frame, metres) the platform's centre (the mean of its arm bases'
     x) may stand at; ``speed``: how fast it drives (m/s); ``standoff``: how far (in the table
     plane) from the arms' centre what it drives to then lies, if the rail allows (an arm reaches
-    worse right in front of its base than at arm's length).
+    worse right in front of its base than at arm's length); ``head``: the camera head on the platform,
+    its eye and the point it looks at (table frame; x relative to the platform's centre), or None.
     """
 
     rail: tuple[float, float]
     speed: float = 0.3
     standoff: float = 0.55
+    head: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
 
 
 @dataclass(frozen=True)
@@ -316,14 +318,15 @@ def load_robot(name_or_path: str | Path) -> Robot:
 
 
 def _platform(spec: Any, src: str) -> Platform | None:
-    """A robot description's ``platform: {rail: [x_min, x_max], speed: m/s, standoff: m}`` (absent: fixed bases)."""
+    """A robot description's ``platform: {rail: [x_min, x_max], speed: m/s, standoff: m, head: {eye: [x, y, z],
+    target: [x, y, z]}}`` (absent: fixed bases; ``head`` optional)."""
     if spec is None:
         return None
     if not isinstance(spec, dict):
         raise SceneError(f"{src}: platform: expected a mapping with rail: [x_min, x_max] and speed (m/s)")
-    unknown = sorted(set(spec) - {"rail", "speed", "standoff"})
+    unknown = sorted(set(spec) - {"rail", "speed", "standoff", "head"})
     if unknown:
-        raise SceneError(f"{src}: platform.{unknown[0]}: unknown key; a platform has rail, speed and standoff")
+        raise SceneError(f"{src}: platform.{unknown[0]}: unknown key; a platform has rail, speed, standoff and head")
     rail = spec.get("rail")
     if (not isinstance(rail, list) or len(rail) != 2 or not all(isinstance(v, (int, float)) for v in rail)
             or rail[0] > rail[1]):
@@ -337,7 +340,20 @@ def _platform(spec: Any, src: str) -> Platform | None:
             unit = "m/s" if key == "speed" else "metres"
             raise SceneError(f"{src}: platform.{key}: expected a positive number ({unit}); got {value!r}")
         numbers[key] = float(value)
-    return Platform((float(rail[0]), float(rail[1])), **numbers)
+    head = spec.get("head")
+    if head is not None:
+        def point(key: str) -> tuple[float, float, float]:
+            v = head.get(key) if isinstance(head, dict) else None
+            if (not isinstance(v, list) or len(v) != 3
+                    or not all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in v)):
+                raise SceneError(f"{src}: platform.head.{key}: expected [x, y, z] in metres (x relative to the "
+                                 f"platform's centre); got {v!r}")
+            return float(v[0]), float(v[1]), float(v[2])
+
+        if not isinstance(head, dict) or set(head) != {"eye", "target"}:
+            raise SceneError(f"{src}: platform.head: expected {{eye: [x, y, z], target: [x, y, z]}}; got {head!r}")
+        head = (point("eye"), point("target"))
+    return Platform((float(rail[0]), float(rail[1])), **numbers, head=head)
 
 
 def _distances(scene: Scene, robot: Robot) -> dict[tuple[str, str], float]:

@@ -7,4 +7,10 @@
 name: albert
 arms:
   right: {base: [0.40, -0.10, 0.0], model: franka_panda/panda.urdf, reach: 0.85}
-platform: {rail: [-0.60, 0.60], speed: 0.3, standoff: 0.55}
+# head: the stereo camera head on a mast beside the arm (45 cm to its right), looking past it at the
+# table ahead of the platform
+platform:
+  rail: [-0.60, 0.60]
+  speed: 0.3
+  standoff: 0.55
+  head: {eye: [0.45, -0.30, 1.40], target: [0.0, 0.50, 0.0]}

@@ -1058,3 +1058,33 @@ def test_food_fries_on_the_bottom_of_a_dry_hot_pan() -> None:
         assert "fried" in world.state.states["pork"] and "raw" not in world.state.states["pork"]
     finally:
         world.close()
+
+
+def test_albert_drives_its_platform_to_cook_the_paper_potato_recipe() -> None:
+    """The one-armed mobile robot runs a recipe's plan, not only programs: before it works on an
+    object or a place out of its arm's reach it folds the arm and drives along the table
+    (``Skills.come_within_reach``).  On its fixed start the arm reaches no grasp of the cutting board
+    in the left storage (the first unit failed); now every unit is done and the final state matches."""
+    from reasoner.plan import plan_recipe
+    from reasoner.solve import SolveOptions
+
+    albert = load_robot("albert")
+    plan = plan_recipe("Cut a potato into half, and pour it into a bowl.", "paper-potato", albert,
+                       options=SolveOptions(time_limit=10.0))
+    assert plan.hands == ("right",)
+    stands: list[float] = []  # where the platform stood, each time it had moved a centimetre
+
+    def watch(world) -> None:
+        if not stands or abs(world.platform_x - stands[-1]) > 0.01:
+            stands.append(world.platform_x)
+
+    executor = Executor(load_scene("paper-potato"), albert, seed=0, time_limit=1.0, on_step=watch)
+    report = executor.execute(plan)
+    assert report.success, report.summary()
+    assert report.mismatches == []
+    start = albert.arms[0].base[0]
+    assert min(stands) < start - 0.5  # it drove to the left storage and back
+    board = load_scene("paper-potato").object("cutting_board")
+    assert board.place == "left_storage"
+    observed = {o["name"]: o for o in report.to_json()["observed"]}
+    assert observed["potato"]["place"] == "bowl" and "cut_half" in observed["potato"]["state"]
