@@ -26,8 +26,8 @@ def reasons(plan) -> dict[str, str]:
 
 
 def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
-    text = "Flip the salad. Cut a potato into half, and pour it into a bowl."
-    with pytest.raises(PlanningError, match="no functional unit for motion Flip"):
+    text = "Drain the salad. Cut a potato into half, and pour it into a bowl."
+    with pytest.raises(PlanningError, match="no functional unit for motion Drain"):
         plan_recipe(text, "paper-potato", options=FAST)
     plan = plan_partial(read_recipe(text), "paper-potato", options=FAST)
     # the paper's plan (Fig. 17) for the rest: "it" still is the potato after the numbers moved
@@ -35,7 +35,7 @@ def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
     assert plan.makespan == 19 and plan.optimal
     pour = next(u for u in plan.main_units if u.motion.motion == "Pour")
     assert "potato" in pour.objects and "bowl" in pour.objects
-    assert reasons(plan) == {"Flip the salad": "no functional unit does Flip (verb 'flip')"}
+    assert reasons(plan) == {"Drain the salad": "no functional unit does Drain (verb 'drain')"}
     assert plan.stats["skipped"][0]["instruction"] == 0
     assert plan.stats["instructions_read"] == 3
     assert pour.source.text == "pour it into a bowl"  # spans still point into the whole text
@@ -90,7 +90,7 @@ def test_the_planner_names_what_it_cannot_do_and_the_rest_is_planned() -> None:
 
 
 def test_the_planners_reason_counts_the_readers_instructions() -> None:
-    plan = plan_partial(read_recipe("Flip the salad. Cut the tomato into slices. Serve immediately."),
+    plan = plan_partial(read_recipe("Drain the salad. Cut the tomato into slices. Serve immediately."),
                         "kitchen", options=FAST)
     assert motions(plan) == ["Cut"]
     # the planner saw the serving as its second instruction; the text has it third
@@ -101,8 +101,8 @@ def test_the_planners_reason_counts_the_readers_instructions() -> None:
 
 def test_nothing_left_to_plan_says_why() -> None:
     with pytest.raises(PlanningError, match="nothing to plan: every instruction of the recipe is left out "
-                                            r"\('Flip the salad': no functional unit does Flip"):
-        plan_partial(read_recipe("Flip the salad. Cover the cake."), "kitchen", options=FAST)
+                                            r"\('Drain the salad': no functional unit does Drain"):
+        plan_partial(read_recipe("Drain the salad. Cover the cake."), "kitchen", options=FAST)
     with pytest.raises(RecipeError):  # strict: the first unknown word stops the plan
         plan_text("Chop the gochugaru. Cut a potato into half.", "paper-potato", options=FAST)
 
