@@ -34,7 +34,13 @@ class ExecutionFailure(Exception):
 
 
 class IKUnsolvable(ExecutionFailure):
-    """No joint configuration reaches a pose (seed 000, 3.4: try the next grasp pose)."""
+    """No joint configuration reaches a pose (seed 000, 3.4: try the next grasp pose); ``why``: what
+    the nearest configuration collides with, when one reaches it ("arm touches pork")."""
+
+    def __init__(self, message: str, *, unit: str | None = None, obj: str | None = None,
+                 why: str | None = None) -> None:
+        super().__init__(message, unit=unit, obj=obj)
+        self.why = why
 
 
 class NoCollisionFreeGrasp(ExecutionFailure):

@@ -13,7 +13,6 @@ simulation, interleaving the actions of both arms so that they move at the same 
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable, Generator, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -157,9 +156,8 @@ def choose_grasp(
             try:
                 q_grasp = cartesian_path(world, hand, q_pre, interpolate_poses(pre, pose, 0.01), checker=touch)[-1]
             except IKUnsolvable as exc:
-                why = re.search(r"\((.*)\)$", str(exc))
                 rejected.append(f"{name}:{g.label}: grasp: no collision-free straight descent from the pre-grasp"
-                                + (f" ({why.group(1)})" if why and why.group(1) != "unreachable" else ""))
+                                + (f" ({exc.why})" if exc.why else ""))
                 continue
         hit = _approach_hits(world, hand, name, pose, q_grasp, approach, held, allow, g.opening)
         if hit:
@@ -287,12 +285,7 @@ class Skills:
         from executor.perception import default_cameras, head_camera
 
         # look first with the camera over where the object was last seen (or stands in the scene)
-        at = self.known.get(name)
-        if at is None:
-            base = name.split("#")[0]
-            xy = (self.world.scene.position(base) if base in {o.name for o in self.world.scene.objects}
-                  else (0.0, 0.0))
-            at = (xy[0], xy[1], 0.0)
+        at = self._believed_at(name)
         x = at[0]
         cams = sorted(default_cameras(), key=lambda c: abs(c.target[0] - x))
         head = head_camera(self.world, at)  # a mobile robot's own camera: when neither scene camera sees it
@@ -315,6 +308,16 @@ class Skills:
             "marker": marker,
         }
         return pose
+
+    def _believed_at(self, name: str) -> tuple[float, float, float]:
+        """Where the robot believes an object is: where it was last seen, else where the scene lays it
+        (a piece of a cut food where its whole was; the table's middle for an object the scene lacks)."""
+        seen = self.known.get(name)
+        if seen is not None:
+            return seen
+        base = name.split("#")[0]
+        x, y = self.world.scene.position(base) if base in {o.name for o in self.world.scene.objects} else (0.0, 0.0)
+        return x, y, 0.0
 
     def goto(
         self, hand: str, q_goal: tuple[float, ...], unit: str, *, allow: set[str] | None = None
@@ -454,11 +457,7 @@ class Skills:
         if len(w.arms) > 1:
             raise UnsupportedMotion(f"the platform of {w.robot.name} carries {len(w.arms)} arms; plans drive "
                                     "a platform under one arm only", unit=unit)
-        if name in w.scene.places:
-            at = w.scene.places[name].center
-        else:
-            seen = self.known.get(name)
-            at = (seen[0], seen[1]) if seen is not None else w.scene.position(name.split("#")[0])
+        at = w.scene.places[name].center if name in w.scene.places else self._believed_at(name)[:2]
         goal = w.stand_for(at)
         if abs(goal - w.platform_x) < 0.02:
             return

@@ -517,9 +517,10 @@ def cartesian_path(
             )
             if nq2 is None or float(np.max(np.abs(np.subtract(nq2, q)))) > max_jump:
                 free = solve_ik(world, hand, pose, q, restarts=0)
-                why = checker.why(free) if free is not None and checker is not None else "unreachable"
+                why = checker.why(free) if free is not None and checker is not None else None
                 raise IKUnsolvable(
-                    f"no IK along the straight-line motion of the {hand} hand ({why})", unit=unit
+                    f"no IK along the straight-line motion of the {hand} hand ({why or 'unreachable'})",
+                    unit=unit, why=why,
                 )
             nq = nq2
         out.append(nq)
