@@ -6,7 +6,7 @@ seeds with the objects' start poses perturbed (+-3 cm, +-15 degrees).  Prints, p
 rate and failure reasons, the reasoner's planning time, the motion planning time per run (IK, grasp
 choice and RRT-Connect; median and p90) and the RRT-Connect time per query (median and p90, queries
 that needed the planner; straight-line joint moves are not counted).
-Usage: python bench/bench_executor.py [--seeds 20] [--recipes potato,fry,fry-flip]
+Usage: python bench/bench_executor.py [--seeds 20] [--recipes potato,fry,fry-flip] [--robot albert]
 """
 
 from __future__ import annotations
@@ -47,13 +47,14 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--recipes", default=",".join(RECIPES))
     ap.add_argument("--first-seed", type=int, default=0)
+    ap.add_argument("--robot", default="dual-panda", help="the robot planned for and run (kb/robots)")
     args = ap.parse_args()
-    robot = load_robot("dual-panda")
+    robot = load_robot(args.robot)
     rows = []
     for name in args.recipes.split(","):
         text, scene_name = RECIPES[name]
         t0 = time.perf_counter()
-        plan = plan_recipe(text, scene_name)
+        plan = plan_recipe(text, scene_name, robot)
         t_plan = time.perf_counter() - t0
         scene = load_scene(scene_name)
         ok, totals, walls, queries, reasons = 0, [], [], [], collections.Counter()
