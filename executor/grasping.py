@@ -59,8 +59,6 @@ UPRIGHT = 30.0
 PEEL_PITCH = math.radians(30.0)
 #: metres the peeler's blade runs below the top of the food (the skin it takes off)
 PEEL_DEPTH = 0.002
-#: radians a mobile robot's arm turns its first joint away from its camera head to look past what it holds
-LOOK_ASIDE = 1.2
 #: simulated seconds an arm waits, at most, for the other arm to leave the pose it must reach
 ARM_WAIT = 25.0
 
@@ -475,16 +473,6 @@ class Skills:
             return look()
         except ObjectNotPerceived:
             yield from self.go_home(hand, unit)
-            if self.world.robot.platform is None or self.world.robot.platform.head is None:
-                return look()
-        try:
-            return look()
-        except ObjectNotPerceived:
-            # the camera head looks past the arm; what the hand holds at home can still hide the
-            # object from it: swing the arm aside (its first joint turned away from the head) and look
-            q = list(self._home_holding(hand))
-            q[0] += LOOK_ASIDE
-            yield from self.goto(hand, tuple(q), unit)
             return look()
 
     def check_held(self, hand: str, name: str, unit: str) -> None:
