@@ -148,6 +148,7 @@ class CollisionChecker:
         self.held_twin = world.bodies[held].twin if held is not None and held in world.bodies else -1
         self.table_allowed = "table" in allow
         self.checks = 0
+        self.by_other_arm = False  # set by each check (see why)
         # Broad phase: the obstacles, the other arm and the table stand still while this checker plans
         # (a snapshot of the twin taken above), so their bounding boxes are computed once; an exact
         # distance query runs only for the pairs whose boxes come within the margin.
@@ -175,7 +176,8 @@ class CollisionChecker:
         return p.getClosestPoints(a, b, margin, linkIndexA=link_a, physicsClientId=self.c)
 
     def why(self, q: Iterable[float]) -> str:
-        """What a configuration collides with (for failure messages)."""
+        """What a configuration collides with (for failure messages); ``by_other_arm`` then says whether
+        that is the other arm (or what it holds touching it) where it stands now."""
         self.reason = ""
         self.valid(q, explain=True)
         return self.reason
@@ -200,6 +202,7 @@ class CollisionChecker:
 
     def _valid(self, q: Iterable[float]) -> bool:
         self._last = ""
+        self.by_other_arm = False
         self.set_q(self.hand, q)
         arm, c, m = self.arm.twin, self.c, self.margin
         held = self.held_twin
@@ -227,6 +230,7 @@ class CollisionChecker:
         for other, box in self.other_boxes:
             if _overlap(arm_box, box, m + 0.01) and self._near(arm, other, m + 0.01):
                 self._last = "the other arm"
+                self.by_other_arm = True
                 return False
         for ob, box in self.obstacle_boxes:
             if _overlap(arm_box, box, m) and self._near(arm, ob, m):
@@ -244,6 +248,7 @@ class CollisionChecker:
             for other, box in self.other_boxes:
                 if _overlap(held_box, box, m) and self._near(held, other, m):
                     self._last = f"held {self.held} touches the other arm"
+                    self.by_other_arm = True
                     return False
             for ob, box in self.obstacle_boxes:
                 if _overlap(held_box, box, 0.0) and self._near(held, ob, 0.0):
@@ -386,7 +391,7 @@ def plan_path(
     for end, q in (("goal", goal), ("start", start)):
         if not checker.valid(q):
             why = checker.why(q)
-            failure = ArmInTheWay if why.endswith("the other arm") else MotionPlanningFailed
+            failure = ArmInTheWay if checker.by_other_arm else MotionPlanningFailed
             raise failure(f"{end} configuration of the {checker.hand} arm is in collision ({why})", unit=unit)
     if _segment_valid(checker, start, goal):
         if stats is not None:

@@ -343,7 +343,7 @@ def _platform(spec: Any, src: str) -> Platform | None:
     head = spec.get("head")
     if head is not None:
         def point(key: str) -> tuple[float, float, float]:
-            v = head.get(key) if isinstance(head, dict) else None
+            v = head.get(key)
             if (not isinstance(v, list) or len(v) != 3
                     or not all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in v)):
                 raise SceneError(f"{src}: platform.head.{key}: expected [x, y, z] in metres (x relative to the "
