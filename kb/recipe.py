@@ -167,7 +167,7 @@ _PRONOUNS = frozenset("it them they this these those everything all one ones".sp
 _PREPOSITIONS = frozenset(
     "into in inside to onto on over with using from for at until till about around approximately "
     "through under off by across along between within without onto upon atop beside near per via "
-    "toward towards throughout alongside below above against out after before".split()
+    "toward towards throughout alongside below above against out after before among amongst".split()
 )
 _DIRECTIONAL = frozenset("into onto to inside atop in on over".split())
 _CONJUNCTIONS = frozenset("and or then plus".split())
@@ -274,7 +274,8 @@ _CUT_SHAPES = frozenset(
     "half halves quarter quarters third thirds piece pieces cube cubes slice slices strip strips wedge "
     "wedges ring rings chunk chunks round rounds matchstick matchsticks dice stick sticks bit bits "
     "square squares triangle triangles segment segments floret florets julienne batons baton "
-    "shred shreds crescent crescents coin coins".split()
+    "shred shreds crescent crescents coin coins ball balls log logs rectangle rectangles circle circles "
+    "disc discs disk disks patty patties rope ropes oval ovals portion portions".split()
 )
 _PRODUCTS = frozenset("slice piece half chunk cube wedge strip ring round mixture batter".split())
 """Nouns for what a step makes of its food: "the slices" are the sliced tomato (Reader.resolve)."""
@@ -1123,7 +1124,7 @@ class _Reader:
                 self.report_unknown_object(mention)
             args.params.append((prep, mention.text))
             return
-        if prep in _DIRECTIONAL or prep in ("under", "through", "upon"):
+        if prep in _DIRECTIONAL or prep in ("under", "through", "upon", "between", "among", "amongst"):
             directional = prep in ("into", "onto", "to", "inside", "atop")
             pronoun = mention.cls is None and mention.head in _PRONOUNS and prep in _DIRECTIONAL
             if args.target is None and (

@@ -100,6 +100,14 @@ class SOUS(DefinedNamespace):
     stir_fried: URIRef
     flipped: URIRef
     seasoned: URIRef
+    covered: URIRef
+    coated: URIRef
+    spread: URIRef
+    rolled: URIRef
+    marinated: URIRef
+    drained: URIRef
+    dried: URIRef
+    divided: URIRef
     on: URIRef
     off: URIRef
     clean: URIRef

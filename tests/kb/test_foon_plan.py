@@ -189,7 +189,8 @@ def test_divide_portions_the_dish_with_a_knife() -> None:
         "Divide", "sandwich", "knife", "cutting board")
     plan = plan_foon(graph, hands=2, options=SolveOptions(time_limit=4))
     assert [u.motion.motion for u in plan.main_units] == ["Divide"]
-    assert "portioned" in {n.name: n for n in plan.final}["sandwich"].state
+    # FOON's "portioned" is the ontology's state divided (its altLabel)
+    assert "divided" in {n.name: n for n in plan.final}["sandwich"].state
 
 
 # -- translation cases found in FOON-111 and the course FOON (each a kind of input, planned for real) --

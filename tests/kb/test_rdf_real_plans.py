@@ -31,7 +31,7 @@ FOON_0047 = Path(__file__).resolve().parents[2] / "../shared/data/foon/FOON-111/
 
 def _foon_plan() -> dict:
     """FOON-111 0047 (when the data is here): objects and states the ontology lacks (the sheet, a
-    grinder; empty, wrapped) and units with two results."""
+    grinder; the state empty: wrapped is the ontology's covered) and units with two results."""
     if not FOON_0047.exists():
         return {}
     from kb.foon import read_foon
@@ -57,10 +57,11 @@ def test_a_foon_plan_declares_the_terms_the_ontology_lacks(real_plans) -> None:
     plan = real_plans["foon"]
     terms = {name: (iri, parent) for name, iri, parent in plan.extension}
     assert terms["Sheet"] == (FOONX_IRI + "Sheet", "Container")
-    assert terms["wrapped"] == (FOONX_IRI + "Wrapped", "ObjectState")
+    assert terms["empty"] == (FOONX_IRI + "Empty", "ObjectState")
+    assert "wrapped" not in terms  # the ontology's covered (its altLabel)
     graph = plan_to_graph(plan, "foon")
     assert (URIRef(FOONX_IRI + "Sheet"), RDFS.subClassOf, SOUS.Container) in graph
-    assert (URIRef(FOONX_IRI + "Wrapped"), RDF.type, SOUS.ObjectState) in graph
+    assert (URIRef(FOONX_IRI + "Empty"), RDF.type, SOUS.ObjectState) in graph
     # a unit with two results keeps both
     twice = [u for u in plan.units if [k for k, _ in u.motion.params].count("result") > 1]
     assert twice and graph_to_plan(graph).unit(twice[0].id).motion.params == twice[0].motion.params

@@ -26,8 +26,8 @@ def reasons(plan) -> dict[str, str]:
 
 
 def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
-    text = "Drain the salad. Cut a potato into half, and pour it into a bowl."
-    with pytest.raises(PlanningError, match="no functional unit for motion Drain"):
+    text = "Press the salad. Cut a potato into half, and pour it into a bowl."
+    with pytest.raises(PlanningError, match="no functional unit for motion Press"):
         plan_recipe(text, "paper-potato", options=FAST)
     plan = plan_partial(read_recipe(text), "paper-potato", options=FAST)
     # the paper's plan (Fig. 17) for the rest: "it" still is the potato after the numbers moved
@@ -35,7 +35,7 @@ def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
     assert plan.makespan == 19 and plan.optimal
     pour = next(u for u in plan.main_units if u.motion.motion == "Pour")
     assert "potato" in pour.objects and "bowl" in pour.objects
-    assert reasons(plan) == {"Drain the salad": "no functional unit does Drain (verb 'drain')"}
+    assert reasons(plan) == {"Press the salad": "no functional unit does Press (verb 'press')"}
     assert plan.stats["skipped"][0]["instruction"] == 0
     assert plan.stats["instructions_read"] == 3
     assert pour.source.text == "pour it into a bowl"  # spans still point into the whole text
@@ -51,12 +51,12 @@ def test_an_unknown_word_leaves_its_instruction_and_what_acts_on_its_product_out
 
 
 def test_what_names_a_left_out_steps_product_names_its_objects_as_they_were() -> None:
-    # no unit covers: the potato is not covered, and "it" is the potato as it was
-    plan = plan_partial(read_recipe("Cover the potato. Cut it into half."), "paper-potato", options=FAST)
+    # no unit presses: the potato is not pressed, and "it" is the potato as it was
+    plan = plan_partial(read_recipe("Press the potato. Cut it into half."), "paper-potato", options=FAST)
     assert motions(plan) == ["Cut"]
     cut = plan.main_units[0]
     assert "potato" in cut.objects and cut.source.text == "Cut it into half"
-    assert list(reasons(plan)) == ["Cover the potato"]
+    assert list(reasons(plan)) == ["Press the potato"]
 
 
 def test_objects_the_scene_lacks_are_left_out_or_stocked() -> None:
@@ -90,7 +90,7 @@ def test_the_planner_names_what_it_cannot_do_and_the_rest_is_planned() -> None:
 
 
 def test_the_planners_reason_counts_the_readers_instructions() -> None:
-    plan = plan_partial(read_recipe("Drain the salad. Cut the tomato into slices. Serve immediately."),
+    plan = plan_partial(read_recipe("Press the salad. Cut the tomato into slices. Serve immediately."),
                         "kitchen", options=FAST)
     assert motions(plan) == ["Cut"]
     # the planner saw the serving as its second instruction; the text has it third
@@ -101,8 +101,8 @@ def test_the_planners_reason_counts_the_readers_instructions() -> None:
 
 def test_nothing_left_to_plan_says_why() -> None:
     with pytest.raises(PlanningError, match="nothing to plan: every instruction of the recipe is left out "
-                                            r"\('Drain the salad': no functional unit does Drain"):
-        plan_partial(read_recipe("Drain the salad. Cover the cake."), "kitchen", options=FAST)
+                                            r"\('Press the salad': no functional unit does Press"):
+        plan_partial(read_recipe("Press the salad. Knead the cake."), "kitchen", options=FAST)
     with pytest.raises(RecipeError):  # strict: the first unknown word stops the plan
         plan_text("Chop the gochugaru. Cut a potato into half.", "paper-potato", options=FAST)
 
@@ -120,7 +120,9 @@ def test_a_real_web_recipe_plans_in_part() -> None:
     assert {"Flour", "Sugar", "Butter", "Ricotta", "Oven", "BakingSheet"} <= stocked
     assert len(plan.main_units) >= 8 and {"Mix", "Place"} <= set(motions(plan))
     left = plan.stats["skipped"]
-    assert any("no functional unit does Cover" in s["reason"] for s in left)
+    assert any("no functional unit does Prepare" in s["reason"] for s in left)
+    # "cover the bowl with some plastic wrap", "frost the cookies by dipping them into the glaze"
+    assert {"Cover", "Coat", "Spread"} <= set(motions(plan))
     # every instruction the reader found is planned (the source of a main unit) or left out, not both
     reading = read_recipe(" ".join(recipe["steps"]))
     planned = {u.source.start for u in plan.main_units if u.source is not None}

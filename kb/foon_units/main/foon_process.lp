@@ -3,7 +3,8 @@
 % grate, squeeze, shape, roll, press, knead, mash, tear, pierce (poke), clean (wash, rinse, wipe),
 % divide (portion a dish with a knife).  Crack's and flip's main_motion/1 are in crack.lp and flip.lp,
 % which replace the shipped library's files of those names for FOON graphs (FOON cracks the egg where
-% it is, or into the target it names; it flips a food where it is).
+% it is, or into the target it names; it flips a food where it is); this file replaces the shipped
+% units of cover, roll and divide (FOON's output node gives the states).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
@@ -20,6 +21,9 @@ main_motion(tear).
 main_motion(pierce).
 main_motion(clean).
 main_motion(divide).
+replaces(cover).
+replaces(roll).
+replaces(divide).
 foon_process_motion(open).
 foon_process_motion(cover).
 foon_process_motion(flip).

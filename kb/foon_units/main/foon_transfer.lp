@@ -1,7 +1,8 @@
 % FOON main motions that move food with a tool or the hand (seed 000, 3.1: FOON's units whose output
 % puts an ingredient in another container): scoop, remove (scrape, discard, pull), take, drain, fill,
-% spread (brush), coat (dip, spray, rub).  FOON-111 uses them; the shipped library has no unit for
-% them but remove (from the heat, to a dish), which this file replaces for FOON graphs.
+% spread (brush), coat (dip, spray, rub).  FOON-111 uses them; this file replaces the shipped library's
+% units of them (remove from the heat to a dish; scoop, drain, fill, spread and coat as a text says
+% them) for FOON graphs, whose output nodes say where the food lands.
 % Roles: object, object2 ... (the food), tool (when the FOON unit names a utensil), target (the
 % container it goes into, or it is worked in).
 % Parameters: foon = moves (the food lands in the target; else it is already there),
@@ -14,6 +15,11 @@ main_motion(fill).
 main_motion(spread).
 main_motion(coat).
 replaces(remove).
+replaces(scoop).
+replaces(drain).
+replaces(fill).
+replaces(spread).
+replaces(coat).
 foon_transfer_motion(scoop).
 foon_transfer_motion(remove).
 foon_transfer_motion(take).
