@@ -277,7 +277,7 @@ class Executor:
             return _heat(skills, target, params.get("heat", "high"), u)
         if hand is None:  # the food cools or rests by itself: nothing for the robot to do
             return _wait(w, u, ins, outs)
-        transfer = m in TRANSFERS and params.get("foon") == "moves"
+        transfer = (m in TRANSFERS and params.get("foon") == "moves") or m in HAND_TRANSFERS
         poured = [n for n in moved if n.name in w.particles and in_place[n.name] in w.bodies]
         if poured and (m in ("PickAndPlace", "Place") or transfer):
             # a liquid goes from its container to the target as the container is poured (seed 000, 4.2)
@@ -367,6 +367,13 @@ TRANSFERS = frozenset({"Scoop", "Remove", "Take", "Drain", "Fill", "Spread", "Co
 """FOON's motions that move food with a tool or the hand (``kb/foon_units/main/foon_transfer.lp``): with
 ``foon: moves`` the food lands in the target.  A liquid is poured there from its container, a solid
 food carried there by a free hand; with a tool, the food is not simulated on it (UnsupportedMotion)."""
+
+
+HAND_TRANSFERS = frozenset({"Fill", "Garnish", "Divide", "Cover"})
+"""Text motions whose unit moves what it names with a free hand (``kb/units/main``: fill the pot with
+water, garnish a plate with basil, divide the salad among plates, cover the pot with its lid): done as a
+transfer, a liquid poured from its container, anything else picked and placed; the states they give
+(``covered``, ``divided``) the final-state check reports unverified."""
 
 
 def _blocking_move(a: _Active, move: Any, active: Iterable[_Active],

@@ -1088,3 +1088,20 @@ def test_albert_drives_its_platform_to_cook_the_paper_potato_recipe() -> None:
     assert board.place == "left_storage"
     observed = {o["name"]: o for o in report.to_json()["observed"]}
     assert observed["potato"]["place"] == "bowl" and "cut_half" in observed["potato"]["state"]
+
+
+def test_filling_a_bowl_with_oil_pours_it_and_a_garnish_is_put_on_by_hand() -> None:
+    """Fill and Garnish (kb/units/main/fill.lp, garnish.lp) move what they name with a free hand: the
+    oil is poured from its cup into the bowl the other hand set out, and the potato is carried
+    onto the bowl; the final-state check finds both where the plan has them."""
+    cup = SceneObject("oil_cup", "Cup", "right_storage", (), (0.36, 0.42))
+    plan, report = _cooked_in_paper_potato("Fill the bowl with oil.", cup, SceneObject("oil", "Oil", "oil_cup", ()))
+    [fill] = plan.main_units
+    assert fill.motion.motion == "Fill"
+    assert report.success, report.failure
+    seen = {o["name"]: o for o in report.observed}
+    assert seen["oil"]["place"] == "bowl" and seen["oil_cup"]["place"] == "right_storage"
+    plan, report = _cooked_in_paper_potato("Garnish the bowl with the potato.")
+    assert [u.motion.motion for u in plan.main_units] == ["Garnish"]
+    assert report.success, report.failure
+    assert {o["name"]: o["place"] for o in report.observed}["potato"] == "bowl"
