@@ -108,6 +108,7 @@ class SOUS(DefinedNamespace):
     drained: URIRef
     dried: URIRef
     divided: URIRef
+    lined: URIRef
     on: URIRef
     off: URIRef
     clean: URIRef

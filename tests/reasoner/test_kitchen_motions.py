@@ -132,3 +132,23 @@ def test_marinating_takes_no_hand_and_the_text_s_time() -> None:
     assert marinate.hand is None and marinate.duration == 3600
     assert chop.start < marinate.end  # the hands chop while the chicken marinates
     assert "marinated" in final["chicken"].state and "chopped" in final["onion"].state
+
+
+def test_the_parchment_is_laid_in_the_tray_not_the_tray_put_somewhere() -> None:
+    """Line is a kind of Place in the ontology, but what "line the tray with parchment" puts is the liner."""
+    plan, final = _plan("Line a baking tray with parchment paper.")
+    line = _main(plan, "Line")
+    assert final["parchment_paper"].place == "baking_sheet" and "lined" in final["baking_sheet"].state
+    assert final["baking_sheet"].place == "work_space"
+    assert _objects(line) >= {"baking_sheet", "parchment_paper"}
+
+
+def test_storing_puts_the_food_in_the_container_the_text_names_and_nothing_else_is_a_store() -> None:
+    import pytest
+
+    from kb.model import PlanningError
+
+    plan, final = _plan("Store the cookies in an airtight container.")
+    assert final["cookie"].place == "storage_container"
+    with pytest.raises(PlanningError, match="store.*no duration"):
+        plan_text("Store the potato.", "kitchen", options=FAST)
