@@ -287,6 +287,8 @@ _QUANTITY_MODIFIERS = frozenset(
     "about approximately around roughly nearly almost ~ additional more extra".split()
 )
 _SKIP_IN_NP = frozenset("more additional extra another".split())
+_APPROXIMATORS = frozenset("about approximately around roughly".split())
+"""Words that hedge an amount; right after a preposition they start no phrase of their own."""
 
 # motion word the reader falls back to for verbless steps ("1 cup flour to the bowl", "pepper to taste")
 _IMPLIED_ADD = "add"
@@ -1039,6 +1041,8 @@ class _Reader:
         for i in region:
             tok = sent[i]
             word = tok.norm
+            if word in _APPROXIMATORS and prep is not None and not current:
+                continue  # "with about an inch of water": the amount is hedged, the phrase goes on
             if (
                 word in _PREPOSITIONS
                 and not (word == "out" and current)

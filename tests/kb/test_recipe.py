@@ -124,6 +124,20 @@ def test_quantities_units_and_partitives() -> None:
         assert word(text, m.span) == m.text
 
 
+def test_a_hedged_amount_after_a_preposition_stays_in_its_phrase() -> None:
+    """"with about an inch of water": "about" hedges the amount and starts no phrase of its own; shapes
+    ("into 12 balls", "into portions") are a manner, and "among"/"between" name a target."""
+    (fill,) = read_recipe("Fill a medium pot with about an inch of water.").instructions
+    assert [(m.cls, m.quantity) for m in fill.objects] == [("Pot", "a"), ("Water", "an inch")]
+    assert fill.params == ()
+    (roll,) = read_recipe("Roll the dough into 12 small balls.").instructions
+    assert roll.target is None and roll.params == (("manner", "12 small balls"),)
+    (divide,) = read_recipe("Divide the kale between two bowls.").instructions
+    assert divide.target is not None and divide.target.cls == "Bowl"
+    (wrap,) = read_recipe("Wrap the foil around the pan.").instructions
+    assert wrap.params == (("around", "the pan"),)  # a place, not an amount
+
+
 def test_participle_clause_is_a_mix_instruction() -> None:
     text = "Add the two eggs one at a time, mixing well after each addition."
     add, mix = read_recipe(text).instructions
