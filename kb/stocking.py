@@ -14,7 +14,7 @@ an earlier step), in the scene's storage spaces, laid out by their props (:func:
 The scene's own objects keep their names, classes and states, and where they stand when they stand
 apart (the new ones keep clear of them; a place grows where they do not fit).  Where they do not (a
 scene laid out for planning only, like the shipped kitchen), its storage is laid out anew with the new
-objects, so that the stocked scene can be simulated.
+objects (or alone, when the scene lacks nothing), so that the stocked scene can be simulated.
 """
 
 from __future__ import annotations
@@ -109,11 +109,13 @@ def stock_scene(scene: Scene, classes: Iterable[str], vocabulary: Any, *, name: 
             standing[obj.place].append(obj)
             side += 1
         added.append(obj)
-    if not added:
-        return scene, []
     stored = [o for o in scene.objects if o.place in STORAGE and o.at is not None]
-    # a scene laid out for planning only (the shipped kitchen): its storage is laid out anew
-    again = {o.name for o in stored} if not _apart(stored) else set()
+    apart = _apart(stored)
+    if not added and apart:
+        return scene, []
+    # a scene laid out for planning only (the shipped kitchen): its storage is laid out anew, with
+    # nothing to add as well, so that a stocked scene always loads in the simulation
+    again = {o.name for o in stored} if not apart else set()
     laid = {place: [o for o in stored if o.name in again and o.place == place] + objs
             for place, objs in standing.items()}
     laid = {place: objs for place, objs in laid.items() if objs}

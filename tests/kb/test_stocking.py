@@ -57,10 +57,19 @@ def test_stocking_puts_in_what_the_kitchen_lacks() -> None:
         assert abs(obj.at[1] - place.center[1]) <= place.size[1] / 2 + 1e-9
 
 
-def test_a_scene_that_has_everything_is_left_as_it_is() -> None:
+def test_a_scene_that_has_everything_is_left_as_it_is_or_only_laid_out_for_the_simulation() -> None:
+    potato = load_scene("paper-potato")
+    scene, added = stock_scene(potato, ["Potato", "Knife", "Bowl", "Food"], Vocabulary.default())
+    assert scene is potato and added == []
+    # the shipped kitchen is laid out for planning only: stocked with nothing, its storage is laid out
+    # anew all the same, so that the stocked scene loads in the simulation
     kitchen = load_scene("kitchen")
-    scene, added = stock_scene(kitchen, ["Potato", "Knife", "Bowl", "Food"], Vocabulary.default())
-    assert scene is kitchen and added == []
+    scene, added = stock_scene(kitchen, ["Potato", "Knife", "Bowl"], Vocabulary.default())
+    assert added == [] and scene.name == "kitchen+stocked"
+    assert [(o.name, o.type, o.place) for o in scene.objects] == [(o.name, o.type, o.place) for o in kitchen.objects]
+    standing = [o for o in scene.objects if o.place in ("left_storage", "right_storage") and o.at is not None]
+    for a, b in itertools.combinations(standing, 2):
+        assert (a.at[0] - b.at[0]) ** 2 + (a.at[1] - b.at[1]) ** 2 > 0.03 ** 2, (a.name, b.name)
 
 
 def test_a_scene_laid_out_apart_keeps_its_layout() -> None:
