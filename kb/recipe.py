@@ -275,7 +275,7 @@ _CUT_SHAPES = frozenset(
     "wedges ring rings chunk chunks round rounds matchstick matchsticks dice stick sticks bit bits "
     "square squares triangle triangles segment segments floret florets julienne batons baton "
     "shred shreds crescent crescents coin coins ball balls log logs rectangle rectangles circle circles "
-    "disc discs disk disks patty patties rope ropes oval ovals portion portions".split()
+    "disc discs disk disks patty patties rope ropes oval ovals portion portions loaf loaves".split()
 )
 _PRODUCTS = frozenset("slice piece half chunk cube wedge strip ring round mixture batter".split())
 """Nouns for what a step makes of its food: "the slices" are the sliced tomato (Reader.resolve)."""
@@ -921,7 +921,10 @@ class _Reader:
                         or rest[0] in ("off", "out")
                         and sent[j + 1].norm in _DETERMINERS
                     ):
-                        consumed = {j}
+                        # "take the pan off the heat": the particle also heads the phrase after it
+                        # (from the heat), so it stays in the verb's arguments
+                        heads = rest[0] in ("off", "out") and j + 1 < n and sent[j + 1].norm in _DETERMINERS
+                        consumed = set() if heads else {j}
                         ok = True
                         break
             elif not ok and len(rest) > 1:
@@ -1043,9 +1046,10 @@ class _Reader:
             word = tok.norm
             if word in _APPROXIMATORS and prep is not None and not current:
                 continue  # "with about an inch of water": the amount is hedged, the phrase goes on
+            out_of = word == "out" and i + 1 < len(sent) and sent[i + 1].norm == "of"  # "out of the oven"
             if (
                 word in _PREPOSITIONS
-                and not (word == "out" and current)
+                and not (word == "out" and current and not out_of)
                 and not (word == "in" and current and sent[current[-1]].kind == "num")
             ):
                 # "out of" is one preposition; "over high heat" and friends are handled per phrase

@@ -109,6 +109,9 @@ class SOUS(DefinedNamespace):
     dried: URIRef
     divided: URIRef
     lined: URIRef
+    kneaded: URIRef
+    shaped: URIRef
+    pressed: URIRef
     on: URIRef
     off: URIRef
     clean: URIRef

@@ -138,6 +138,18 @@ def test_a_hedged_amount_after_a_preposition_stays_in_its_phrase() -> None:
     assert wrap.params == (("around", "the pan"),)  # a place, not an amount
 
 
+def test_a_particle_that_heads_the_phrase_after_it_stays_a_preposition() -> None:
+    """"take the pan off the heat" is Remove (take off) from the heat, not a pan-off-the-heat; "take the
+    cookies out of the oven" takes them from the oven, while "spread them out" keeps its particle."""
+    (take,) = read_recipe("Take the pan off the heat.").instructions
+    assert take.motion == "Remove" and [m.cls for m in take.objects] == ["FryingPan"]
+    assert take.params == (("from", "the heat"),)
+    (out,) = read_recipe("Take the cookies out of the oven.").instructions
+    assert [m.text for m in out.objects] == ["the cookies"] and out.params == (("from", "the oven"),)
+    (spread,) = read_recipe("Spread them out onto a baking sheet.").instructions
+    assert ("manner", "out") in spread.params and spread.target.cls == "BakingSheet"
+
+
 def test_participle_clause_is_a_mix_instruction() -> None:
     text = "Add the two eggs one at a time, mixing well after each addition."
     add, mix = read_recipe(text).instructions

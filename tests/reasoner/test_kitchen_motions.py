@@ -152,3 +152,30 @@ def test_storing_puts_the_food_in_the_container_the_text_names_and_nothing_else_
     assert final["cookie"].place == "storage_container"
     with pytest.raises(PlanningError, match="store.*no duration"):
         plan_text("Store the potato.", "kitchen", options=FAST)
+
+
+def test_dough_is_kneaded_for_the_text_s_time_and_shaped_on_the_tray_it_names() -> None:
+    plan, final = _plan("Knead the dough for 2 minutes.")
+    knead = _main(plan, "Knead")
+    assert knead.duration == 120 and knead.hand is not None and final["dough"].place == "work_space"
+    assert "kneaded" in final["dough"].state
+    plan, final = _plan("Shape the dough into a loaf on the baking sheet.")
+    shape = _main(plan, "Shape")
+    assert ("manner", "loaf") in shape.motion.params  # a shape, not a loaf of bread to fetch
+    assert final["dough"].place == "baking_sheet" and "shaped" in final["dough"].state
+    assert not any(n.type == "Bread" for n in plan.initial)
+
+
+def test_a_crust_is_pressed_into_the_pie_plate_and_flour_sifted_into_the_bowl() -> None:
+    _, final = _plan("Press the graham crackers into the pie plate.")
+    [crackers] = [n for n in final.values() if n.type == "Cracker"]
+    assert "pressed" in crackers.state and final[crackers.place].type == "CakePan"  # the pie plate
+    plan, final = _plan("Sift the flour into the bowl.")
+    assert [u.motion.motion for u in plan.main_units] == ["Place"] and final["flour"].place == "bowl"
+
+
+def test_taking_the_pan_off_the_heat_turns_the_stove_off_under_it() -> None:
+    plan, final = _plan("Heat oil in a frying pan. Take the pan off the heat.")
+    off = plan.main_units[-1]
+    assert off.motion.motion == "TurnOff" and off.source.text == "Take the pan off the heat"
+    assert final["frying_pan"].place == "stove" and "off" in final["stove_burner"].state

@@ -4,7 +4,7 @@
 % divide (portion a dish with a knife).  Crack's and flip's main_motion/1 are in crack.lp and flip.lp,
 % which replace the shipped library's files of those names for FOON graphs (FOON cracks the egg where
 % it is, or into the target it names; it flips a food where it is); this file replaces the shipped
-% units of cover, roll and divide (FOON's output node gives the states).
+% units of cover, roll, divide, knead, shape and press (FOON's output node gives the states).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
@@ -24,6 +24,9 @@ main_motion(divide).
 replaces(cover).
 replaces(roll).
 replaces(divide).
+replaces(knead).
+replaces(shape).
+replaces(press).
 foon_process_motion(open).
 foon_process_motion(cover).
 foon_process_motion(flip).
