@@ -26,8 +26,8 @@ def reasons(plan) -> dict[str, str]:
 
 
 def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
-    text = "Press the salad. Cut a potato into half, and pour it into a bowl."
-    with pytest.raises(PlanningError, match="no functional unit for motion Press"):
+    text = "Taste the salad. Cut a potato into half, and pour it into a bowl."
+    with pytest.raises(PlanningError, match="no functional unit for motion Taste"):
         plan_recipe(text, "paper-potato", options=FAST)
     plan = plan_partial(read_recipe(text), "paper-potato", options=FAST)
     # the paper's plan (Fig. 17) for the rest: "it" still is the potato after the numbers moved
@@ -35,7 +35,7 @@ def test_strict_planning_refuses_what_partial_planning_leaves_out() -> None:
     assert plan.makespan == 19 and plan.optimal
     pour = next(u for u in plan.main_units if u.motion.motion == "Pour")
     assert "potato" in pour.objects and "bowl" in pour.objects
-    assert reasons(plan) == {"Press the salad": "no functional unit does Press (verb 'press')"}
+    assert reasons(plan) == {"Taste the salad": "no functional unit does Taste (verb 'taste')"}
     assert plan.stats["skipped"][0]["instruction"] == 0
     assert plan.stats["instructions_read"] == 3
     assert pour.source.text == "pour it into a bowl"  # spans still point into the whole text
@@ -51,12 +51,12 @@ def test_an_unknown_word_leaves_its_instruction_and_what_acts_on_its_product_out
 
 
 def test_what_names_a_left_out_steps_product_names_its_objects_as_they_were() -> None:
-    # no unit presses: the potato is not pressed, and "it" is the potato as it was
-    plan = plan_partial(read_recipe("Press the potato. Cut it into half."), "paper-potato", options=FAST)
+    # no unit tastes: the potato is not changed, and "it" is the potato as it was
+    plan = plan_partial(read_recipe("Taste the potato. Cut it into half."), "paper-potato", options=FAST)
     assert motions(plan) == ["Cut"]
     cut = plan.main_units[0]
     assert "potato" in cut.objects and cut.source.text == "Cut it into half"
-    assert list(reasons(plan)) == ["Press the potato"]
+    assert list(reasons(plan)) == ["Taste the potato"]
 
 
 def test_objects_the_scene_lacks_are_left_out_or_stocked() -> None:
@@ -90,7 +90,7 @@ def test_the_planner_names_what_it_cannot_do_and_the_rest_is_planned() -> None:
 
 
 def test_the_planners_reason_counts_the_readers_instructions() -> None:
-    plan = plan_partial(read_recipe("Press the salad. Cut the tomato into slices. Serve immediately."),
+    plan = plan_partial(read_recipe("Taste the salad. Cut the tomato into slices. Serve immediately."),
                         "kitchen", options=FAST)
     assert motions(plan) == ["Cut"]
     # the planner saw the serving as its second instruction; the text has it third
@@ -101,8 +101,8 @@ def test_the_planners_reason_counts_the_readers_instructions() -> None:
 
 def test_nothing_left_to_plan_says_why() -> None:
     with pytest.raises(PlanningError, match="nothing to plan: every instruction of the recipe is left out "
-                                            r"\('Press the salad': no functional unit does Press"):
-        plan_partial(read_recipe("Press the salad. Knead the cake."), "kitchen", options=FAST)
+                                            r"\('Taste the salad': no functional unit does Taste"):
+        plan_partial(read_recipe("Taste the salad. Measure the cake."), "kitchen", options=FAST)
     with pytest.raises(RecipeError):  # strict: the first unknown word stops the plan
         plan_text("Chop the gochugaru. Cut a potato into half.", "paper-potato", options=FAST)
 

@@ -204,10 +204,10 @@ def test_scene_file_errors_name_the_key(capsys, tmp_path: Path) -> None:
 
 def test_plan_partial_in_a_stocked_kitchen(capsys, tmp_path: Path) -> None:
     recipe = tmp_path / "recipe.txt"
-    recipe.write_text("Melt the butter in a frying pan over medium heat. Press the chicken on a plate.\n"
+    recipe.write_text("Melt the butter in a frying pan over medium heat. Taste the chicken on a plate.\n"
                       "Cut the tomato into slices.\n")
     code, _, err = run(capsys, "plan", str(recipe), "--time-limit", "5")
-    assert code == 2 and "no functional unit for motion Press" in err and "Traceback" not in err
+    assert code == 2 and "no functional unit for motion Taste" in err and "Traceback" not in err
     out_dir = tmp_path / "plan"
     code, out, err = run(capsys, "plan", str(recipe), "--partial", "--stock", "--time-limit", "5",
                          "--out", str(out_dir))
@@ -215,12 +215,12 @@ def test_plan_partial_in_a_stocked_kitchen(capsys, tmp_path: Path) -> None:
     assert "scene kitchen+stocked" in out
     assert "Heat(medium)     butter, frying_pan, stove_burner" in out
     assert "left out (1 pieces of the text; the reader found 3 instructions):" in out
-    assert ("text 50-78 'Press the chicken on a plate': no functional unit does Press (verb 'press')"
+    assert ("text 50-78 'Taste the chicken on a plate': no functional unit does Taste (verb 'taste')"
             in out)
     # the stocked scene is written beside the plan, for `sous run`
     scene = yaml.safe_load((out_dir / "scene.yaml").read_text())
     assert scene["objects"]["butter"]["type"] == "Butter"
     data = json.loads((out_dir / "plan.json").read_text())
-    assert data["stats"]["skipped"] == [{"text": "Press the chicken on a plate", "span": [50, 78],
-                                         "reason": "no functional unit does Press (verb 'press')",
+    assert data["stats"]["skipped"] == [{"text": "Taste the chicken on a plate", "span": [50, 78],
+                                         "reason": "no functional unit does Taste (verb 'taste')",
                                          "instruction": 1}]
