@@ -179,3 +179,16 @@ def test_taking_the_pan_off_the_heat_turns_the_stove_off_under_it() -> None:
     off = plan.main_units[-1]
     assert off.motion.motion == "TurnOff" and off.source.text == "Take the pan off the heat"
     assert final["frying_pan"].place == "stove" and "off" in final["stove_burner"].state
+
+
+def test_a_pot_is_covered_with_the_lid_the_text_leaves_unsaid_when_the_kitchen_has_one() -> None:
+    from kb.scene import load_scene
+    from kb.stocking import stock_scene
+    from ontology.vocabulary import Vocabulary
+    from reasoner.plan import plan_recipe
+
+    kitchen, added = stock_scene(load_scene("kitchen"), ["Lid"], Vocabulary.default())
+    assert [o.type for o in added] == ["Lid"]
+    plan = plan_recipe("Cover the pot.", kitchen, options=FAST)
+    final = {n.name: n for n in plan.final}
+    assert final["lid"].place == "pot" and "covered" in final["pot"].state
