@@ -370,8 +370,8 @@ food carried there by a free hand; with a tool, the food is not simulated on it 
 
 
 HAND_TRANSFERS = frozenset({"Fill", "Garnish", "Divide", "Cover"})
-"""Text motions whose unit moves what it names with a free hand (``kb/units/main``: fill the pot with
-water, garnish a plate with basil, divide the salad among plates, cover the pot with its lid): done as a
+"""Text motions whose unit moves what it names with a free hand (``kb/units/main``: fill the bowl with
+oil, garnish a plate with basil, divide the salad among plates, cover the pot with its lid): done as a
 transfer, a liquid poured from its container, anything else picked and placed; the states they give
 (``covered``, ``divided``) the final-state check reports unverified."""
 

@@ -270,7 +270,7 @@ _HEAT_NOUNS = {
     "speed": "speed",
     "temperature": "heat",
 }
-_CUT_SHAPES = frozenset(
+_SHAPES = frozenset(  # what a food is cut, rolled, shaped or divided into: "into half", "into balls"
     "half halves quarter quarters third thirds piece pieces cube cubes slice slices strip strips wedge "
     "wedges ring rings chunk chunks round rounds matchstick matchsticks dice stick sticks bit bits "
     "square squares triangle triangles segment segments floret florets julienne batons baton "
@@ -1281,7 +1281,7 @@ class _Reader:
         if not content:
             return False
         last = content[-1]
-        if last not in _CUT_SHAPES:
+        if last not in _SHAPES:
             return False
         if last in ("half", "halves") and len(content) <= 2:
             args.params.append(("manner", "half"))
