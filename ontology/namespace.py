@@ -112,6 +112,8 @@ class SOUS(DefinedNamespace):
     kneaded: URIRef
     shaped: URIRef
     pressed: URIRef
+    mashed: URIRef
+    squeezed: URIRef
     on: URIRef
     off: URIRef
     clean: URIRef

@@ -27,7 +27,7 @@ OBJECT_TYPES = {"Food": FOODS, "Seasoning": SEASONINGS, "Tool": TOOLS, "Containe
 MAIN_MOTIONS = "Cut Peel Pour Place Mix Stir Heat Boil Fry StirFry TurnOn TurnOff Season".split()
 SUB_MOTIONS = "PickAndPlace Grasp Release HandOver".split()
 STATES = ("whole cut_half sliced chopped diced peeled mixed stirred hot boiled fried stir_fried flipped seasoned "
-          "covered coated spread rolled marinated drained dried divided lined kneaded shaped pressed "
+          "covered coated spread rolled marinated drained dried divided lined kneaded shaped pressed mashed squeezed "
           "on off clean dirty raw cooled rested").split()
 PLACES = {"left_storage": "StorageSpace", "right_storage": "StorageSpace", "work_space": "WorkSpace",
           "stove": "StoveArea"}
@@ -178,7 +178,7 @@ def test_every_class_and_individual_has_label_synonym_and_comment(core: Graph) -
     terms = {t for t in terms if isinstance(t, URIRef)}
     contract = (1 + sum(len(m) + 1 for m in OBJECT_TYPES.values()) + 4 + 1 + 1 + 3 + len(MAIN_MOTIONS)
                 + len(SUB_MOTIONS) + len(GRAPH_CLASSES) + len(PLACES) + len(STATES) + len(HANDS))
-    assert len(terms) == contract == 109
+    assert len(terms) == contract == 111
     for term in terms:
         label = _english_label(core, term)
         assert label == label.lower(), f"{term}: label {label!r} is not lower case"

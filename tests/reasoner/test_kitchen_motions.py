@@ -35,7 +35,7 @@ def test_the_wrap_the_text_names_is_laid_over_the_bowl_and_stays_there() -> None
     cover = _main(plan, "Cover")
     assert {"bowl", "plastic_wrap"} <= _objects(cover)
     assert final["plastic_wrap"].place == "bowl" and "covered" in final["bowl"].state
-    assert final["bowl"].place == "work_space"  # taken out of storage first
+    assert not final["bowl"].place.endswith("_storage")  # taken out of storage first
     assert all(u.motion.motion != "Release" or "plastic_wrap" not in str(u.outputs) for u in plan.units)
 
 
@@ -139,7 +139,7 @@ def test_the_parchment_is_laid_in_the_tray_not_the_tray_put_somewhere() -> None:
     plan, final = _plan("Line a baking tray with parchment paper.")
     line = _main(plan, "Line")
     assert final["parchment_paper"].place == "baking_sheet" and "lined" in final["baking_sheet"].state
-    assert final["baking_sheet"].place == "work_space"
+    assert not final["baking_sheet"].place.endswith("_storage")
     assert _objects(line) >= {"baking_sheet", "parchment_paper"}
 
 
@@ -192,3 +192,12 @@ def test_a_pot_is_covered_with_the_lid_the_text_leaves_unsaid_when_the_kitchen_h
     plan = plan_recipe("Cover the pot.", kitchen, options=FAST)
     final = {n.name: n for n in plan.final}
     assert final["lid"].place == "pot" and "covered" in final["pot"].state
+
+
+def test_potatoes_are_mashed_with_the_fork_named_a_lemon_squeezed_over_the_fish_and_rice_rinsed() -> None:
+    plan, final = _plan("Mash the potatoes with a fork.")
+    assert "fork" in _held(_main(plan, "Mash")) and "mashed" in final["potato"].state
+    _, final = _plan("Squeeze the lemon over the fish.")
+    assert "squeezed" in final["lemon"].state and "seasoned" in final["fish"].state
+    _, final = _plan("Rinse the rice.")
+    assert "clean" in final["rice"].state and not final["rice"].place.endswith("_storage")

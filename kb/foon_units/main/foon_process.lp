@@ -4,7 +4,8 @@
 % divide (portion a dish with a knife).  Crack's and flip's main_motion/1 are in crack.lp and flip.lp,
 % which replace the shipped library's files of those names for FOON graphs (FOON cracks the egg where
 % it is, or into the target it names; it flips a food where it is); this file replaces the shipped
-% units of cover, roll, divide, knead, shape and press (FOON's output node gives the states).
+% units of cover, roll, divide, knead, shape, press, mash, squeeze and clean (FOON's output node gives
+% the states).
 % Roles: object, object2 ... (what changes), tool (when named), target (the container it is in or
 % lands in).  Parameters: foon = moves, result = the states the FOON unit's output gives.
 main_motion(open).
@@ -27,6 +28,9 @@ replaces(divide).
 replaces(knead).
 replaces(shape).
 replaces(press).
+replaces(mash).
+replaces(squeeze).
+replaces(clean).
 foon_process_motion(open).
 foon_process_motion(cover).
 foon_process_motion(flip).
