@@ -914,16 +914,15 @@ class _Reader:
                 for j in range(i + 2, min(n, i + 8)):
                     if sent[j].text in ",;.":
                         break
+                    # "take the pan off the heat": the particle also heads the phrase after it (from
+                    # the heat), so it stays in the verb's arguments
+                    heads = rest[0] in ("off", "out") and j + 1 < n and sent[j + 1].norm in _DETERMINERS
                     if sent[j].norm == rest[0] and (
                         j + 1 >= n
                         or sent[j + 1].text in ",;."
                         or sent[j + 1].norm in ("to", "and", "for", "until")
-                        or rest[0] in ("off", "out")
-                        and sent[j + 1].norm in _DETERMINERS
+                        or heads
                     ):
-                        # "take the pan off the heat": the particle also heads the phrase after it
-                        # (from the heat), so it stays in the verb's arguments
-                        heads = rest[0] in ("off", "out") and j + 1 < n and sent[j + 1].norm in _DETERMINERS
                         consumed = set() if heads else {j}
                         ok = True
                         break

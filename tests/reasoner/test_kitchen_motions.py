@@ -36,7 +36,7 @@ def test_the_wrap_the_text_names_is_laid_over_the_bowl_and_stays_there() -> None
     assert {"bowl", "plastic_wrap"} <= _objects(cover)
     assert final["plastic_wrap"].place == "bowl" and "covered" in final["bowl"].state
     assert not final["bowl"].place.endswith("_storage")  # taken out of storage first
-    assert all(u.motion.motion != "Release" or "plastic_wrap" not in str(u.outputs) for u in plan.units)
+    assert not any(u.motion.motion == "Release" and "plastic_wrap" in _held(u) for u in plan.units)
 
 
 def test_a_pot_covered_with_no_cover_named_and_no_lid_at_hand_moves_nothing_else() -> None:
@@ -56,7 +56,7 @@ def test_butter_is_spread_on_the_bread_with_the_knife() -> None:
 def test_the_pork_is_brushed_with_oil_from_its_cup() -> None:
     """"brush X with Y": X is the surface, Y the stuff; with no pastry brush in the kitchen, a spoon."""
     plan, final = _plan("Brush the pork with oil.")
-    assert "spoon" not in _held(_main(_plan("Spread the butter on the pork.")[0], "Spread"))  # a knife
+    assert _held(_main(_plan("Spread the butter on the pork.")[0], "Spread")) == {"knife"}
     brush = _main(plan, "Spread")
     assert "spoon" in _held(brush)
     assert final["oil"].place == "pork" and "coated" in final["pork"].state

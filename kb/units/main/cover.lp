@@ -7,8 +7,7 @@
 % given (no object of the scene is moved).
 main_motion(cover).
 default_needs(I,object,physical_object) :- instruction(I,cover).
-scene_has_lid :- isa(_,lid).
-default_needs(I,tool,lid) :- instruction(I,cover), scene_has_lid.
+default_needs(I,tool,lid) :- instruction(I,cover), isa(_,lid).
 pre(I,free_hand) :- instruction(I,cover).
 pre(I,accessible(R)) :- instruction(I,cover), ingredient_role(I,R).
 % the cover is put on like a placed object: it lies loose somewhere first, and stays on the object

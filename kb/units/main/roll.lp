@@ -7,8 +7,7 @@
 main_motion(roll).
 rolls(I) :- instruction(I,roll).
 default_needs(I,object,food) :- rolls(I).
-scene_has_pin :- isa(_,rolling_pin).
-default_needs(I,tool,rolling_pin) :- rolls(I), scene_has_pin, not param(I,manner,_).
+default_needs(I,tool,rolling_pin) :- rolls(I), isa(_,rolling_pin), not param(I,manner,_).
 rolls_with(I) :- rolls(I), role_of(I,tool).
 pre(I,held(tool)) :- rolls_with(I).
 pre(I,free_hand) :- rolls(I), not rolls_with(I).

@@ -18,10 +18,9 @@ stuff(I,object2) :- surface_first(I), mention(I,object2,_).
 surface(I,target) :- spreads(I), not surface_first(I), mention(I,target,_).
 surface(I,object) :- surface_first(I).
 default_needs(I,object,physical_object) :- spreads(I).
-scene_has_brush :- isa(_,pastry_brush).
 default_needs(I,tool,knife) :- spreads(I), not brushes(I).
-default_needs(I,tool,pastry_brush) :- brushes(I), scene_has_brush.
-default_needs(I,tool,spoon) :- brushes(I), not scene_has_brush.
+default_needs(I,tool,pastry_brush) :- brushes(I), isa(_,pastry_brush).
+default_needs(I,tool,spoon) :- brushes(I), not isa(_,pastry_brush).
 pre(I,held(tool)) :- spreads(I).
 pre(I,accessible(R)) :- stuff(I,R).
 pre(I,accessible(R)) :- surface(I,R).
