@@ -1,4 +1,5 @@
-"""Grasping and the manipulation skills built on it: pick, place, pour, cut, press, stir.
+"""Grasping and the manipulation skills built on it: pick, place, pour, cut, press, stir
+(working food with a tool's end -- peel, spread, mash -- is :mod:`executor.working`).
 
 Seed 000, 3.4: several grasp poses per tool with priorities (Fig. 14); the executor perceives the tool,
 takes the highest-priority grasp pose whose IK solves without collision, then plans with RRT-Connect.
@@ -21,7 +22,7 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-from executor.effects import crack, cut_in_half, in_container, peel, season, switch_stove
+from executor.effects import crack, cut_in_half, in_container, season, switch_stove
 from executor.failures import (
     ArmInTheWay,
     EffectFailed,
@@ -55,10 +56,6 @@ from kb.props import FINGERS_OPEN, GraspPose
 FROM_SCENE = -2
 #: degrees a container carried with something in it may tilt on the way (:meth:`Skills.goto`)
 UPRIGHT = 30.0
-#: radians the peeler's blade is tilted down (its handle raised behind it) while it runs along a food
-PEEL_PITCH = math.radians(30.0)
-#: metres the peeler's blade runs below the top of the food (the skin it takes off)
-PEEL_DEPTH = 0.002
 #: simulated seconds an arm waits, at most, for the other arm to leave the pose it must reach
 ARM_WAIT = 25.0
 
@@ -356,7 +353,7 @@ class Skills:
             path = prefix[:-1] + path
             return time_parameterise(hand, path, self.world.arms[hand].max_velocity, speed=self.speed)
 
-        traj = yield from self._until_free(hand, unit, plan)
+        traj = yield from self.until_free(hand, unit, plan)
         yield Move(traj, replan=lambda: self._timed(unit, plan))
 
     def _back_off(
@@ -494,7 +491,7 @@ class Skills:
                 return True
         return False
 
-    def _until_free(self, hand: str, unit: str, fn: Callable[[], Any], timeout: float = ARM_WAIT) -> Any:
+    def until_free(self, hand: str, unit: str, fn: Callable[[], Any], timeout: float = ARM_WAIT) -> Any:
         """Solve ``fn`` (grasp choice, IK or a path); while it fails and the other arm is away, wait and retry.
 
         Seed 000, 3.3: two hands share the work space; a pose blocked by the other arm is free again
@@ -523,7 +520,7 @@ class Skills:
         yield from self.come_within_reach(hand, name, unit)
         pose = self.perceive(name, unit)
         rejected: list[str] = []
-        grasp, q_pre, q_grasp, gpose = yield from self._until_free(
+        grasp, q_pre, q_grasp, gpose = yield from self.until_free(
             hand,
             unit,
             lambda: choose_grasp(
@@ -614,8 +611,8 @@ class Skills:
         w = self.world
         hold = w.holds[hand]
         name = hold.name
-        allow = {"table"} | ({onto} if onto else set()) | set(self._contents(onto))
-        q_pre, spot, ee_goal = yield from self._until_free(
+        allow = {"table"} | ({onto} if onto else set()) | set(self.contents(onto))
+        q_pre, spot, ee_goal = yield from self.until_free(
             hand, unit, lambda: self.reach_spot(hand, spots, allow, unit)
         )
         if spot.footprint is not None:  # the spot is taken while the object goes there
@@ -647,7 +644,8 @@ class Skills:
             w.finger_collisions(hand, name, False)
             yield Wait(0.2)
 
-    def _contents(self, container: str | None) -> list[str]:
+    def contents(self, container: str | None) -> list[str]:
+        """What lies in a container now (the potato in the bowl); nothing for None."""
         if container is None:
             return []
         w = self.world
@@ -916,76 +914,6 @@ class Skills:
         yield Wait(0.05)  # contacts (the fingers' on the knife) are found again at the next steps
         self.check_held(hand, knife, unit)
 
-    def peel(self, hand: str, food: str, unit: str, *, strokes: int = 2) -> SkillGen:
-        """Peel (kb/units/main/peel.lp): run the held peeler's blade along the top of the food, from
-        end to end of its long axis, ``strokes`` times side by side, the handle raised behind the
-        blade (PEEL_PITCH); the food is then peeled (:func:`executor.effects.peel`) if the blade
-        ran the whole way and the food stayed where it lay."""
-        w = self.world
-        peeler = self.held(hand)
-        if peeler is None:
-            raise EffectFailed(f"the {hand} hand holds no peeler to peel {food}", unit=unit, obj=food)
-        yield from self.come_within_reach(hand, food, unit)
-        fpose = yield from self.look_again_from_home(hand, unit, lambda: self.perceive(food, unit))
-        fspec = w.bodies[food].spec
-        x0, x1, y0, y1 = fspec.footprint()
-        top = fpose[0][2] + fspec.height
-        edge = tuple(w.bodies[peeler].spec.extra.get("blade", {"at": [0.05, 0.0, 0.0]})["at"])
-        fyaw = p.getEulerFromQuaternion(fpose[1])[2]
-        checker = CollisionChecker(w, hand, held=peeler)
-        board = support_of(w, w.bodies[food].id)
-        allow = {food, "table"} | ({board} if board else set())
-
-        def blade_at(x: float, y: float, yaw: float, dz: float = 0.0) -> Pose:
-            """The hand's pose with the blade's edge at (x, y) of the food's frame, on its top."""
-            c, s = math.cos(fyaw), math.sin(fyaw)
-            at = (fpose[0][0] + c * x - s * y, fpose[0][1] + s * x + c * y, top + dz)
-            orn = p.getQuaternionFromEuler((0.0, PEEL_PITCH, yaw))
-            tool = compose((at, tuple(orn)), invert(((edge[0], edge[1], edge[2]), (0, 0, 0, 1))))
-            return compose(tool, invert(w.holds[hand].in_ee))  # type: ignore[arg-type]
-
-        lanes = [y0 + (y1 - y0) * (k + 1) / (strokes + 1) for k in range(strokes)]
-        start_x, end_x = x0 + 0.2 * (x1 - x0), x1 - 0.2 * (x1 - x0)
-        for flip in (0.0, math.pi):  # along the long axis one way or the other, whichever the arm holds
-            sx, ex = (start_x, end_x) if flip == 0.0 else (end_x, start_x)
-            yaw = fyaw + flip
-            above = blade_at(sx, lanes[0], yaw, 0.03)
-            q_above = solve_ik(w, hand, above, HOME, checker=checker, rng=self.rng)
-            if q_above is not None:
-                break
-        else:
-            raise IKUnsolvable(f"the {hand} hand cannot hold the peeler above {food}", unit=unit, obj=food)
-        yield from self.goto(hand, q_above, unit)
-        self.check_held(hand, peeler, unit)
-        before = w.pose(food)[0]
-        # the blade takes off the skin, which is not simulated: it runs through the top of the food
-        # without pushing it (as the knife goes down its cut), and the path it ran is checked
-        w.pair_collisions(peeler, food, False)
-        try:
-            for lane in lanes:
-                down = interpolate_poses(w.ee_pose(hand), blade_at(sx, lane, yaw, 0.03), 0.01)
-                down += interpolate_poses(down[-1], blade_at(sx, lane, yaw, -PEEL_DEPTH), 0.005)
-                yield from self.straight(hand, down, unit, allow=allow, speed=0.15)
-                end = blade_at(ex, lane, yaw, -PEEL_DEPTH)
-                yield from self.straight(hand, interpolate_poses(w.ee_pose(hand), end, 0.005), unit,
-                                         allow=allow, speed=0.1, check=False)
-                off = math.dist(w.ee_pose(hand)[0], end[0])
-                if off > 0.01:
-                    raise EffectFailed(f"the peeler stopped {off * 100:.0f} cm short of the end of {food}",
-                                       unit=unit, obj=food)
-                up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.04), 0.01)
-                yield from self.straight(hand, up, unit, allow=allow, check=False)
-        finally:
-            w.pair_collisions(peeler, food, True)
-        yield Wait(0.05)  # contacts (the fingers' on the peeler) are found again at the next steps
-        self.check_held(hand, peeler, unit)
-        moved = math.dist(before[:2], w.pose(food)[0][:2])
-        if moved > 0.02:
-            raise EffectFailed(f"{food} was pushed {moved * 100:.0f} cm while it was peeled", unit=unit, obj=food)
-        peel(w, food)
-        up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.06), 0.02)
-        yield from self.straight(hand, up, unit, allow=allow, check=False)
-
     def pour(
         self, hand: str, source: str, target: str, unit: str, *, tilt_deg: float | None = None
     ) -> SkillGen:
@@ -1006,7 +934,7 @@ class Skills:
         checker = CollisionChecker(w, hand, held=source, allow=contents)
         # the top of what is already in the target (pork in the pan): the level source must clear it
         top = rim
-        for n in self._contents(target):
+        for n in self.contents(target):
             for i in w.ids_of(n):
                 top = max(top, p.getAABB(i, physicsClientId=w.sim)[1][2])
         radius = tspec.inner_radius or 0.05
@@ -1238,7 +1166,7 @@ class Skills:
                 raise IKUnsolvable(f"cannot reach the switch of {appliance}", unit=unit, obj=appliance)
             return q
 
-        q = yield from self._until_free(hand, unit, reach)
+        q = yield from self.until_free(hand, unit, reach)
         yield from self.goto(hand, q, unit)
         yield from self.straight(
             hand,
@@ -1289,7 +1217,7 @@ class Skills:
         arm_base = w.arms[hand].base
         yaw0 = math.atan2(ppose[0][1] - arm_base[1], ppose[0][0] - arm_base[0])
         toward = (-math.cos(yaw0), -math.sin(yaw0))
-        allow = {pan} | set(self._contents(pan))
+        allow = {pan} | set(self.contents(pan))
 
         def stir_poses(shift: float, pitch_deg: float, dyaw: float) -> list[Pose]:
             orn = tuple(p.getQuaternionFromEuler((0, math.radians(pitch_deg), yaw0 + math.radians(dyaw))))
@@ -1327,7 +1255,7 @@ class Skills:
                 f"cannot stir in {pan} with {tool} in the {hand} hand (out of reach)", unit=unit, obj=tool
             )
 
-        q, path, pts = yield from self._until_free(hand, unit, plan_stir)
+        q, path, pts = yield from self.until_free(hand, unit, plan_stir)
         yield from self.goto(hand, q, unit)
         yield from self.straight(hand, path, unit, allow=allow, speed=0.2, check=False)
         # the tool out of the vessel and the arm home, the tool still in the hand: an arm left over

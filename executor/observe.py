@@ -25,6 +25,14 @@ STATE_FAMILIES: tuple[frozenset[str], ...] = (
     frozenset({"hot"}),
     frozenset({"seasoned"}),
     frozenset({"peeled"}),
+    # worked by a tool's end or the fingertips (executor.working): given when the end ran its path
+    frozenset({"spread"}),
+    frozenset({"coated"}),
+    frozenset({"rolled"}),
+    frozenset({"kneaded"}),
+    frozenset({"mashed"}),
+    frozenset({"pressed"}),
+    frozenset({"dried"}),
 )
 """States the executor can observe; a planned state outside these families is reported unverified."""
 

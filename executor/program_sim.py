@@ -273,7 +273,7 @@ class PyBulletRobot(Announcing):
         w = self.world
 
         def gen() -> Generator[Any, Any, None]:
-            grasp, q_pre, _q, gpose = yield from self.skills._until_free(
+            grasp, q_pre, _q, gpose = yield from self.skills.until_free(
                 hand, self.unit,
                 lambda: choose_grasp(w, hand, obj, pose, unit=self.unit, rng=self.skills.rng, rejected=rejected))
             self._grasp[hand] = (obj, grasp, pose, gpose)
@@ -330,7 +330,7 @@ class PyBulletRobot(Announcing):
         allow = {"table"} | ({onto} if onto else set())
 
         def gen() -> Generator[Any, Any, None]:
-            q_pre, spot, ee_goal = yield from s._until_free(hand, self.unit,
+            q_pre, spot, ee_goal = yield from s.until_free(hand, self.unit,
                                                             lambda: s.reach_spot(hand, spots, allow, self.unit))
             self._place[hand] = (where, ee_goal, onto, spot)
             yield from s.goto(hand, q_pre, self.unit)

@@ -259,6 +259,8 @@ class Executor:
     # --- grounding units into skills ---------------------------------------------------------------
 
     def _unit_gen(self, skills: Any, u: FunctionalUnit) -> Any:
+        from executor.working import WORKS, peel_with, work
+
         m = u.motion.motion
         params = dict(u.motion.params)
         ins = [n for n in u.inputs if isinstance(n, ObjectNode)]
@@ -282,6 +284,8 @@ class Executor:
         if poured and (m in ("PickAndPlace", "Place") or transfer):
             # a liquid goes from its container to the target as the container is poured (seed 000, 4.2)
             return _in_turn(skills.pour(hand, in_place[n.name], n.place, u.id) for n in poured)
+        if m in WORKS:  # spread, roll, knead, mash, press, pat dry, scoop: with a tool's end or the fingertips
+            return work(skills, u, ins, outs, moved)
         holding = any(isinstance(n, HandNode) and n.hand == hand and n.holding for n in u.inputs)
         if transfer and moved and not holding:
             # the hand takes the food to the target (scoop it, take it, spread it on)
@@ -317,8 +321,9 @@ class Executor:
             foods = [n.name for n in ins if w.bodies.get(n.name) is not None and w.bodies[n.name].spec.kind == "food"]
             if not foods:
                 return _failing(UnsupportedMotion(f"{u.id}: nothing to {m.lower()}", unit=u.id))
-            skill = skills.cut if m == "Cut" else skills.peel
-            return _in_turn(skill(hand, food, u.id) for food in foods)
+            if m == "Cut":
+                return _in_turn(skills.cut(hand, food, u.id) for food in foods)
+            return _in_turn(peel_with(skills, hand, food, u.id) for food in foods)
         if m == "Pour":
             content = next((n for n in outs if n.name in in_place and n.place != in_place[n.name]), None)
             if content is None:
@@ -365,8 +370,8 @@ class Executor:
 
 TRANSFERS = frozenset({"Scoop", "Remove", "Take", "Drain", "Fill", "Spread", "Coat"})
 """FOON's motions that move food with a tool or the hand (``kb/foon_units/main/foon_transfer.lp``): with
-``foon: moves`` the food lands in the target.  A liquid is poured there from its container, a solid
-food carried there by a free hand; with a tool, the food is not simulated on it (UnsupportedMotion)."""
+``foon: moves`` the food lands in the target.  A liquid is poured there from its container; a solid
+food is carried there by a free hand, or on the tool's end (scoop, spread: :mod:`executor.working`)."""
 
 
 HAND_TRANSFERS = frozenset({"Fill", "Garnish", "Divide", "Cover"})
@@ -418,14 +423,10 @@ def _wait(world: Any, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Objec
     then the objects take the states the unit gives them; the simulation does not model those
     (``cooled``, ``rested``: the final-state check reports them unverified)."""
     from executor.grasping import Wait
+    from executor.working import give_states
 
     yield Wait(min(max(u.duration / WAIT_CLOCK, 0.5), 10.0))
-    before = {n.name: set(n.state) for n in ins}
-    for n in outs:
-        was, now = before.get(n.name, set()), set(n.state)
-        states = world.state.states.setdefault(n.name, set())
-        states -= was - now  # what the unit undoes (hot no more)
-        states |= now - was  # what it gives (cooled, rested)
+    give_states(world, ins, outs)  # what the unit undoes (hot no more) and gives (cooled, rested)
 
 
 def _heat(skills: Any, target: str | None, level: str, u: FunctionalUnit) -> Any:

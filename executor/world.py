@@ -131,6 +131,8 @@ class World:
         self.particles: dict[str, list[int]] = {}
         self.pieces: dict[str, list[str]] = {}
         self.holds: dict[str, Hold] = {}
+        # food stuck on a tool's end -> (the tool, the constraint) (executor.working.carry_on_end)
+        self.stuck: dict[str, tuple[str, int]] = {}
         # spots of places taken by objects on their way there (x, y, half extents; executor.grasping)
         self.reserved: dict[str, tuple[float, float, float, float]] = {}
         self.state = WorldState()
@@ -702,6 +704,27 @@ class World:
             return None
         p.removeConstraint(hold.constraint, physicsClientId=self.sim)
         return hold.name
+
+    def stick(self, name: str, to: str) -> None:
+        """Keep a food on a tool's end (a spoonful, the butter on a knife) with a fixed constraint at
+        their current relative pose; the two do not collide while it holds (the end is in the food)."""
+        a, b = self.bodies[to].id, self.bodies[name].id
+        ta, tb = p.getBasePositionAndOrientation(a, physicsClientId=self.sim), \
+            p.getBasePositionAndOrientation(b, physicsClientId=self.sim)
+        inv = p.invertTransform(*ta)
+        rel = p.multiplyTransforms(inv[0], inv[1], *tb)
+        cid = p.createConstraint(a, -1, b, -1, p.JOINT_FIXED, (0, 0, 0), rel[0], (0, 0, 0), rel[1], (0, 0, 0, 1),
+                                 physicsClientId=self.sim)
+        p.changeConstraint(cid, maxForce=50, physicsClientId=self.sim)
+        self.pair_collisions(name, to, False)
+        self.stuck[name] = (to, cid)
+
+    def unstick(self, name: str) -> None:
+        """Let go of a food stuck on a tool (:meth:`stick`): it falls from the end.  The two still pass
+        through each other until ``pair_collisions`` turns their contact back on (the end is in the food)."""
+        to, cid = self.stuck.pop(name, (None, -1))
+        if to is not None:
+            p.removeConstraint(cid, physicsClientId=self.sim)
 
     def holder_of(self, name: str) -> str | None:
         for hand, hold in self.holds.items():

@@ -180,6 +180,35 @@ Pork:
   grasps:
     - {at: [0.0, 0.0, 0.02], rpy: [180, 0, 0], priority: 2}
     - {at: [0.0, 0.0, 0.02], rpy: [180, 0, 180], priority: 1}
+Bread:   # a thick slice, flat on top: what is spread on it stays there
+  kind: food
+  mass: 0.05
+  friction: 0.8
+  parts:
+    - {box: [0.10, 0.07, 0.025], at: [0.0, 0.0, 0.0125], color: [0.90, 0.75, 0.50, 1]}
+  cut: {axis: x, gap: 0.012}
+  grasps:
+    - {at: [0.0, 0.0, 0.016], rpy: [180, 0, 0], priority: 2}
+    - {at: [0.0, 0.0, 0.016], rpy: [180, 0, 180], priority: 1}
+Butter:   # a pat
+  kind: food
+  mass: 0.03
+  friction: 0.9
+  parts:
+    - {box: [0.04, 0.03, 0.016], at: [0.0, 0.0, 0.008], color: [0.98, 0.92, 0.55, 1]}
+  grasps:
+    - {at: [0.0, 0.0, 0.010], rpy: [180, 0, 0], priority: 2}
+    - {at: [0.0, 0.0, 0.010], rpy: [180, 0, 180], priority: 1}
+Dough:   # a ball pressed flat underneath
+  kind: food
+  mass: 0.2
+  friction: 0.9
+  parts:
+    - {ellipsoid: [0.045, 0.035, 0.03], at: [0.0, 0.0, 0.02], color: [0.95, 0.90, 0.75, 1]}
+  cut: {axis: x, gap: 0.012}
+  grasps:
+    - {at: [0.0, 0.0, 0.025], rpy: [180, 0, 0], priority: 2}
+    - {at: [0.0, 0.0, 0.025], rpy: [180, 0, 180], priority: 1}
 Oil:
   kind: liquid
   mass: 0.004
