@@ -67,6 +67,11 @@ def _q(values: list[float], q: float) -> float:
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
 
 
+def _s(seconds: float, width: int) -> str:
+    """Seconds to 3 places, or "-" where there were none (no RRT-Connect query: straight moves only)."""
+    return f"{'-':>{width}} " if seconds != seconds else f"{seconds:>{width}.3f}s"
+
+
 def main() -> None:
     from reasoner.plan import plan_recipe
 
@@ -110,7 +115,7 @@ def main() -> None:
         print(
             f"{name:<9} {n_units:>5} {t_plan:>8.2f}s {ok:>3}/{n:<2} {ok / n:>5.0%} "
             f"{statistics.median(totals):>9.2f}s {_q(totals, 0.9):>9.2f}s "
-            f"{_q(queries, 0.5):>7.3f}s {_q(queries, 0.9):>7.3f}s {len(queries):>6} "
+            f"{_s(_q(queries, 0.5), 7)} {_s(_q(queries, 0.9), 7)} {len(queries):>6} "
             f"{statistics.median(walls):>7.1f}s  {dict(reasons) or '-'}"
         )
 

@@ -190,15 +190,15 @@ Bread:   # a thick slice, flat on top: what is spread on it stays there
   grasps:
     - {at: [0.0, 0.0, 0.016], rpy: [180, 0, 0], priority: 2}
     - {at: [0.0, 0.0, 0.016], rpy: [180, 0, 180], priority: 1}
-Butter:   # a pat
+Butter:   # a pat; opened 5 cm, the fingers come down 1 cm beside it, clear of the bread it lies by
   kind: food
   mass: 0.03
   friction: 0.9
   parts:
     - {box: [0.04, 0.03, 0.016], at: [0.0, 0.0, 0.008], color: [0.98, 0.92, 0.55, 1]}
   grasps:
-    - {at: [0.0, 0.0, 0.010], rpy: [180, 0, 0], priority: 2}
-    - {at: [0.0, 0.0, 0.010], rpy: [180, 0, 180], priority: 1}
+    - {at: [0.0, 0.0, 0.010], rpy: [180, 0, 0], priority: 2, opening: 0.05}
+    - {at: [0.0, 0.0, 0.010], rpy: [180, 0, 180], priority: 1, opening: 0.05}
 Dough:   # a ball pressed flat underneath
   kind: food
   mass: 0.2
