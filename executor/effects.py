@@ -8,14 +8,16 @@ same place; heating follows a first-order law towards the burner's temperature f
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import pybullet as p
 
 from executor.world import DT, World
+from kb.model import ObjectNode
 from kb.props import PropSpec
 
 __all__ = ["cut_in_half", "crack", "season", "switch_stove", "update_heat", "in_container", "rim_height", "HOT",
-           "FRY_TEMP"]
+           "FRY_TEMP", "give_states"]
 
 HOT = 120.0
 """Degrees C above which a pan (or what is in it) counts as ``hot``."""
@@ -236,3 +238,14 @@ def _set_hot(world: World, name: str, temp: float) -> None:
         states.add("hot")
     elif temp < HOT - 20:
         states.discard("hot")
+
+
+def give_states(world: World, ins: Sequence[ObjectNode], outs: Sequence[ObjectNode]) -> None:
+    """The objects take the states the unit gives them and lose the ones it undoes (seed 000, 3.1.1:
+    a unit's input and output nodes)."""
+    before = {n.name: set(n.state) for n in ins}
+    for n in outs:
+        was, now = before.get(n.name, set()), set(n.state)
+        states = world.state.states.setdefault(n.name, set())
+        states -= was - now
+        states |= now - was

@@ -422,8 +422,8 @@ def _wait(world: Any, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Objec
     duration on the compressed clock (:data:`WAIT_CLOCK`, from 0.5 s to 10 s) while the hands work,
     then the objects take the states the unit gives them; the simulation does not model those
     (``cooled``, ``rested``: the final-state check reports them unverified)."""
+    from executor.effects import give_states
     from executor.grasping import Wait
-    from executor.working import give_states
 
     yield Wait(min(max(u.duration / WAIT_CLOCK, 0.5), 10.0))
     give_states(world, ins, outs)  # what the unit undoes (hot no more) and gives (cooled, rested)

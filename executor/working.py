@@ -28,7 +28,7 @@ from typing import Any
 
 import pybullet as p
 
-from executor.effects import in_container, peel
+from executor.effects import give_states, in_container, peel
 from executor.failures import EffectFailed, IKUnsolvable, UnsupportedMotion
 from executor.grasping import Fingers, SkillGen, Skills, Wait
 from executor.motion import CollisionChecker, compose, interpolate_poses, invert, offset, solve_ik
@@ -37,9 +37,7 @@ from executor.world import FINGERS, HOME, Pose, World
 from kb.model import FunctionalUnit, HandNode, ObjectNode
 from kb.props import PropSpec
 
-__all__ = [
-    "WORKS", "Work", "work", "give_states", "working_end", "run_along", "press_down", "carry_on_end", "peel_with",
-]
+__all__ = ["WORKS", "Work", "work", "working_end", "run_along", "press_down", "carry_on_end", "peel_with"]
 
 #: radians the working end is tilted down (the handle raised behind it) while it works a food
 PITCH = math.radians(30.0)
@@ -49,6 +47,8 @@ PEEL_DEPTH = 0.002
 FINGERTIPS = 0.012
 #: metres a worked food may be pushed before the working counts as failed
 STAY = 0.02
+#: metres a tool's end sinks into a food it carries (a spoonful, the butter on a knife)
+CARRY_DEPTH = 0.004
 
 @dataclass(frozen=True)
 class Work:
@@ -68,7 +68,7 @@ WORKS: dict[str, Work] = {
     "Mash": Work("down", 3, 0.008, "mashed"),
     "Press": Work("down", 2, 0.006, "pressed"),
     "Dry": Work("down", 2, 0.002, "patted dry"),
-    "Scoop": Work("carry", 1, 0.004, "scooped"),
+    "Scoop": Work("carry", 1, CARRY_DEPTH, "scooped"),
 }
 """The units (``kb/units/main``) the movements ground; a unit's hand holds its tool, or works bare."""
 
@@ -299,7 +299,8 @@ def press_down(skills: Skills, hand: str, name: str, unit: str, *, presses: int,
     _stayed(w, body, before, unit, doing)
 
 
-def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *, depth: float) -> SkillGen:
+def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *,
+                 depth: float = CARRY_DEPTH) -> SkillGen:
     """The held tool's end sinks ``depth`` into the top of ``food``, which then sticks to it (a
     spoonful, the butter on a knife), and sets it down on ``target`` (an object's support, or a free
     spot of a place), turned as the arm can; the food must then lie on or in the target."""
@@ -401,7 +402,7 @@ def work(skills: Skills, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Ob
     works bare).  What the unit moves goes on the tool's end to its target (the spoonful; the butter
     the knife then spreads along the bread), or, with a bare hand, is put there first (pressed into
     the pan); then each food whose state the unit changes is worked.  The foods then take the
-    states the unit gives them (:func:`give_states`)."""
+    states the unit gives them (:func:`executor.effects.give_states`)."""
     w = skills.world
     hand = u.hand
     assert hand is not None
@@ -413,7 +414,7 @@ def work(skills: Skills, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Ob
         raise UnsupportedMotion(f"{u.id}: a liquid is not {how.doing} with a tool in the simulation", unit=u.id)
     for n in moved:
         if skills.held(hand) is not None:  # on the tool's end
-            yield from carry_on_end(skills, hand, n.name, n.place, u.id, depth=WORKS["Scoop"].depth)
+            yield from carry_on_end(skills, hand, n.name, n.place, u.id)
         else:
             yield from skills.pick_and_place(hand, n.name, n.place, u.id)
     worked = _changed(ins, outs)
@@ -436,14 +437,3 @@ def _changed(ins: list[ObjectNode], outs: list[ObjectNode]) -> list[str]:
     """The objects whose states the unit changes (what it works), in the unit's order."""
     before = {n.name: set(n.state) for n in ins}
     return [n.name for n in outs if n.name in before and set(n.state) != before[n.name]]
-
-
-def give_states(world: World, ins: list[ObjectNode], outs: list[ObjectNode]) -> None:
-    """The objects take the states the unit gives them and lose the ones it undoes (seed 000, 3.1.1:
-    a unit's input and output nodes)."""
-    before = {n.name: set(n.state) for n in ins}
-    for n in outs:
-        was, now = before.get(n.name, set()), set(n.state)
-        states = world.state.states.setdefault(n.name, set())
-        states -= was - now
-        states |= now - was

@@ -708,13 +708,10 @@ class World:
     def stick(self, name: str, to: str) -> None:
         """Keep a food on a tool's end (a spoonful, the butter on a knife) with a fixed constraint at
         their current relative pose; the two do not collide while it holds (the end is in the food)."""
-        a, b = self.bodies[to].id, self.bodies[name].id
-        ta, tb = p.getBasePositionAndOrientation(a, physicsClientId=self.sim), \
-            p.getBasePositionAndOrientation(b, physicsClientId=self.sim)
-        inv = p.invertTransform(*ta)
-        rel = p.multiplyTransforms(inv[0], inv[1], *tb)
-        cid = p.createConstraint(a, -1, b, -1, p.JOINT_FIXED, (0, 0, 0), rel[0], (0, 0, 0), rel[1], (0, 0, 0, 1),
-                                 physicsClientId=self.sim)
+        inv = p.invertTransform(*self.pose(to))
+        rel = p.multiplyTransforms(*inv, *self.pose(name))
+        cid = p.createConstraint(self.bodies[to].id, -1, self.bodies[name].id, -1, p.JOINT_FIXED, (0, 0, 0), rel[0],
+                                 (0, 0, 0), rel[1], (0, 0, 0, 1), physicsClientId=self.sim)
         p.changeConstraint(cid, maxForce=50, physicsClientId=self.sim)
         self.pair_collisions(name, to, False)
         self.stuck[name] = (to, cid)
