@@ -49,7 +49,7 @@ from executor.motion import (
 )
 from executor.observe import support_of
 from executor.perception import perceive_object
-from executor.world import HOME, Pose, World
+from executor.world import FINGERS, HOME, Pose, World
 from kb.props import FINGERS_OPEN, GraspPose
 
 #: ``marker`` of a perception record whose pose came from the scene (a fixed appliance, marker occluded)
@@ -693,7 +693,7 @@ class Skills:
         round -- where the arm cannot come down with its grasp, a turn of the object often lets it."""
         w = self.world
         region = w.scene.places[place]
-        footprint = w.bodies[name].spec.footprint()
+        footprint = self._footprint_in_hand(name)
         boxes = []
         for other, b in w.bodies.items():
             if other == name or w.holder_of(other) is not None:
@@ -733,6 +733,23 @@ class Skills:
                       for rank, (_, x, y) in enumerate(kept)]
         found.sort(key=lambda item: item[:2])
         return [spot for _, _, spot in found[:count]]
+
+    def _footprint_in_hand(self, name: str) -> tuple[float, float, float, float]:
+        """An object's footprint in its frame (xmin, xmax, ymin, ymax), and, while a hand holds it, the
+        fingers' around it: a spot beside another food must leave room for the fingers that come down
+        with it (a pat of butter is narrower than the fingers holding it)."""
+        w = self.world
+        x0, x1, y0, y1 = w.bodies[name].spec.footprint()
+        hand = w.holder_of(name)
+        if hand is None:
+            return x0, x1, y0, y1
+        inv = p.invertTransform(*w.pose(name))
+        for j in FINGERS:
+            lo, hi = p.getAABB(w.arms[hand].body, j, physicsClientId=w.sim)
+            for corner in ((a, b, c) for a in (lo[0], hi[0]) for b in (lo[1], hi[1]) for c in (lo[2], hi[2])):
+                x, y, _ = p.multiplyTransforms(*inv, corner, (0, 0, 0, 1))[0]
+                x0, x1, y0, y1 = min(x0, x), max(x1, x), min(y0, y), max(y1, y)
+        return x0, x1, y0, y1
 
     def pick_and_place(self, hand: str, name: str, target: str, unit: str) -> SkillGen:
         """PickAndPlace (seed 000, 4.2): pick an object and put it on a place or into/onto an object."""
