@@ -37,7 +37,7 @@ from executor.world import FINGERS, HOME, Pose, World
 from kb.model import FunctionalUnit, HandNode, ObjectNode
 from kb.props import PropSpec
 
-__all__ = ["WORKS", "Work", "work", "working_end", "run_along", "press_down", "carry_on_end", "peel_with"]
+__all__ = ["WORKS", "Work", "work", "bodies_of", "working_end", "run_along", "press_down", "carry_on_end", "peel_with"]
 
 #: radians the working end is tilted down (the handle raised behind it) while it works a food
 PITCH = math.radians(30.0)
@@ -94,14 +94,15 @@ def _end_pose(world: World, hand: str, at: tuple[float, float, float], yaw: floa
     return compose(tool, invert(hold.in_ee))
 
 
-def _worked_body(world: World, name: str) -> str:
-    """The body that is worked: the food itself, or the largest of its pieces once it is cut."""
+def bodies_of(world: World, name: str) -> list[str]:
+    """The bodies a unit works when it names ``name``: the food itself, or each of its pieces once it
+    is cut (the halves of a potato are mashed one after the other)."""
     if name in world.bodies:
-        return name
+        return [name]
     pieces = [n for n in world.pieces.get(name, ()) if n in world.bodies]
     if not pieces:
         raise EffectFailed(f"{name} is not in the simulation", obj=name)
-    return max(pieces, key=lambda n: world.bodies[n].spec.height)
+    return pieces
 
 
 def _surface(world: World, name: str, pose: Pose) -> tuple[tuple[float, float, float, float],
@@ -206,16 +207,16 @@ def _above(skills: Skills, hand: str, candidates: Iterable[tuple[Pose, Any]], wh
 
 def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, depth: float,
               doing: str = "worked", over: Iterable[str] = ()) -> SkillGen:
-    """Run the working end through the top of ``name``, ``depth`` below it, from end to end of its
+    """Run the working end through the top of the body ``name``, ``depth`` below it, from end to end of its
     long axis (the middle 60 %), ``strokes`` times side by side; either way along, whichever the arm
     holds (seed 000, 4.2, as the peeler runs along a potato).  ``over``: what lies on it and is
     worked too (the butter the knife spreads over the bread): the end passes through it, and it too
     must stay where it lay."""
     w = skills.world
-    yield from skills.come_within_reach(hand, name, unit)
-    body = _worked_body(w, name)
+    body = name
+    yield from skills.come_within_reach(hand, body, unit)
     pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
-    over = [_worked_body(w, n) for n in over]
+    over = list(over)
     before = {n: w.pose(n)[0] for n in (body, *over)}  # where they lay when seen
     (x0, x1, y0, y1), height = _surface(w, body, pose)
     fyaw = p.getEulerFromQuaternion(pose[1])[2]
@@ -259,11 +260,11 @@ def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, 
 
 def press_down(skills: Skills, hand: str, name: str, unit: str, *, presses: int, depth: float,
                doing: str = "worked") -> SkillGen:
-    """Bring the working end down into the top of ``name``, ``depth`` below it, at ``presses`` spots
+    """Bring the working end down into the top of the body ``name``, ``depth`` below it, at ``presses`` spots
     along its long axis, and up again between them (a masher's or the fingertips' presses)."""
     w = skills.world
-    yield from skills.come_within_reach(hand, name, unit)
-    body = _worked_body(w, name)
+    body = name
+    yield from skills.come_within_reach(hand, body, unit)
     pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
     before = w.pose(body)[0]  # where it lay when seen
     (x0, x1, y0, y1), height = _surface(w, body, pose)
@@ -310,7 +311,7 @@ def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *
         raise EffectFailed(f"the {hand} hand holds no tool to carry {food} on", unit=unit, obj=food)
     if food in w.particles:
         raise UnsupportedMotion(f"{unit}: a liquid ({food}) is not carried on a tool in the simulation", unit=unit)
-    body = _worked_body(w, food)
+    body = food
     yield from skills.come_within_reach(hand, body, unit)
     pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
     (x0, x1, y0, y1), height = _surface(w, body, pose)
@@ -389,7 +390,8 @@ def peel_with(skills: Skills, hand: str, food: str, unit: str, *, strokes: int =
     (:func:`executor.effects.peel`)."""
     if skills.held(hand) is None:
         raise EffectFailed(f"the {hand} hand holds no peeler to peel {food}", unit=unit, obj=food)
-    yield from run_along(skills, hand, food, unit, strokes=strokes, depth=PEEL_DEPTH, doing="peeled")
+    for body in bodies_of(skills.world, food):
+        yield from run_along(skills, hand, body, unit, strokes=strokes, depth=PEEL_DEPTH, doing="peeled")
     peel(skills.world, food)
 
 
@@ -413,20 +415,23 @@ def work(skills: Skills, u: FunctionalUnit, ins: list[ObjectNode], outs: list[Ob
     if any(n.name in w.particles for n in moved):
         raise UnsupportedMotion(f"{u.id}: a liquid is not {how.doing} with a tool in the simulation", unit=u.id)
     for n in moved:
-        if skills.held(hand) is not None:  # on the tool's end
-            yield from carry_on_end(skills, hand, n.name, n.place, u.id)
+        if skills.held(hand) is not None:  # on the tool's end, piece by piece
+            for body in bodies_of(w, n.name):
+                yield from carry_on_end(skills, hand, body, n.place, u.id)
         else:
             yield from skills.pick_and_place(hand, n.name, n.place, u.id)
     worked = _changed(ins, outs)
     if how.movement == "along":
         # the surface a stuff was spread onto, with the stuff on it; else each food where it lies
-        onto = {n.place: [m.name for m in moved if m.place == n.place] for n in moved if n.place in w.bodies}
+        onto = {n.place: [b for m in moved if m.place == n.place for b in bodies_of(w, m.name)]
+                for n in moved if n.place in w.bodies}
         for name, over in (onto.items() if onto else ((n, []) for n in worked)):
-            yield from run_along(skills, hand, name, u.id, strokes=how.times, depth=how.depth, doing=how.doing,
-                                 over=over)
+            for body in bodies_of(w, name):
+                yield from run_along(skills, hand, body, u.id, strokes=how.times, depth=how.depth,
+                                     doing=how.doing, over=over)
     elif how.movement == "down":
-        for name in worked:
-            yield from press_down(skills, hand, name, u.id, presses=how.times, depth=how.depth, doing=how.doing)
+        for body in (b for name in worked for b in bodies_of(w, name)):
+            yield from press_down(skills, hand, body, u.id, presses=how.times, depth=how.depth, doing=how.doing)
     if skills.held(hand) is None:
         yield Fingers(hand, 0.08, 0.3)
     give_states(w, ins, outs)

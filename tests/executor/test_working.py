@@ -186,3 +186,25 @@ def test_a_food_pushed_away_while_it_is_mashed_is_not_mashed() -> None:
     assert report.failure["type"] == "EffectFailed" and report.failure["object"] == "potato"
     assert report.failure["unit"] == next(u.id for u in plan.main_units)
     assert {"object": "potato", "field": "state", "planned": "mashed", "observed": "none"} in report.mismatches
+
+
+def test_a_cut_potato_is_mashed_half_by_half() -> None:
+    """"Cut the potato into half, then mash it": the Mash unit names the potato, which is two pieces by
+    then; the fingertips come down into each half, and the potato is mashed (and still cut in half)."""
+    pressed: dict[str, float] = {}
+
+    def watch(world) -> None:
+        pieces = world.pieces.get("potato", [])
+        if not pieces or world.holds.get("left") is not None:
+            return
+        arm = world.arms["left"].body
+        for piece in pieces:
+            pts = p.getClosestPoints(arm, world.bodies[piece].id, 0.01, linkIndexA=9, physicsClientId=world.sim)
+            if pts:
+                pressed[piece] = min(pressed.get(piece, 1.0), min(pt[8] for pt in pts))
+
+    plan, report = _cook("Cut the potato into half, then mash it.", _scene(), watch)
+    assert [u.motion.motion for u in plan.main_units] == ["Cut", "Mash"]
+    assert report.success, report.summary()
+    assert "mashed" in _seen(report)["potato"]["state"] and "cut_half" in _seen(report)["potato"]["state"]
+    assert len(pressed) == 2 and all(d < 0.0 for d in pressed.values())  # a fingertip in each half
