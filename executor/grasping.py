@@ -410,7 +410,9 @@ class Skills:
         speed: float = 0.25,
         check: bool = True,
     ) -> SkillGen:
-        """A straight-line (Cartesian) motion of the grasp point through ``poses``."""
+        """A straight-line (Cartesian) motion of the grasp point through ``poses``.  One that the other
+        arm stands in the way of waits for it to move on and is planned again (:meth:`until_free`; seed
+        000, 3.3: the two hands share the work space, as two arms setting things out there at once)."""
         held = self.held(hand)
 
         def plan() -> Trajectory:
@@ -418,7 +420,13 @@ class Skills:
             path = cartesian_path(self.world, hand, self.world.arm_q(hand), poses, checker=checker, unit=unit)
             return time_parameterise(hand, path, self.world.arms[hand].max_velocity, speed=speed)
 
-        yield Move(self._timed(unit, plan))
+        try:
+            traj = self._timed(unit, plan)
+        except IKUnsolvable as e:
+            if "other arm" not in (e.why or ""):
+                raise
+            traj = yield from self.until_free(hand, unit, plan)
+        yield Move(traj)
 
     def go_home(self, hand: str, unit: str) -> SkillGen:
         """To HOME; holding a container with something in it, to where HOME holds the hand, the
