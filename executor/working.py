@@ -31,7 +31,7 @@ import pybullet as p
 from executor.effects import give_states, in_container, peel
 from executor.failures import EffectFailed, IKUnsolvable, UnsupportedMotion
 from executor.grasping import Fingers, SkillGen, Skills, Wait
-from executor.motion import CollisionChecker, compose, interpolate_poses, invert, offset, solve_ik
+from executor.motion import CollisionChecker, cartesian_path, compose, interpolate_poses, invert, offset, solve_ik
 from executor.observe import support_of
 from executor.world import FINGERS, HOME, Pose, World
 from kb.model import FunctionalUnit, HandNode, ObjectNode
@@ -205,6 +205,20 @@ def _above(skills: Skills, hand: str, candidates: Iterable[tuple[Pose, Any]], wh
     raise IKUnsolvable(f"the {hand} hand cannot bring its working end above {what}", unit=unit, obj=what)
 
 
+def _over(skills: Skills, hand: str, pose: Pose, allow: set[str], what: str, unit: str) -> SkillGen:
+    """To ``pose``, above the next lane or spot: in a straight line, else (where the arm cannot go
+    straight there: a mobile arm near the edge of its reach) by RRT-Connect to its IK solution."""
+    w = skills.world
+    if math.dist(w.ee_pose(hand)[0], pose[0]) < 0.002:
+        return
+    try:
+        yield from skills.straight(hand, interpolate_poses(w.ee_pose(hand), pose, 0.01), unit, allow=allow)
+    except IKUnsolvable:
+        q, _ = yield from skills.until_free(
+            hand, unit, lambda: _above(skills, hand, [(pose, None)], what, unit, allow=allow))
+        yield from skills.goto(hand, q, unit, allow=allow)
+
+
 def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, depth: float,
               doing: str = "worked", over: Iterable[str] = ()) -> SkillGen:
     """Run the working end through the top of the body ``name``, ``depth`` below it, from end to end of its
@@ -229,26 +243,44 @@ def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, 
 
     lanes = [y0 + (y1 - y0) * (k + 1) / (strokes + 1) for k in range(strokes)]
     start, end = x0 + 0.2 * (x1 - x0), x1 - 0.2 * (x1 - x0)
-    ways = [(start, end, fyaw), (end, start, fyaw + math.pi)]
+    # one end to the other or back, the tool pointing along the stroke or turned up to a quarter round
+    # from it (a mobile arm near the edge of its reach can follow the stroke only so)
+    turns = [math.radians(d) for d in (0, 30, -30, 60, -60, 90, -90)]
+    ways = [(a, b, fyaw + back + turn) for turn in turns for a, b, back in ((start, end, 0.0), (end, start, math.pi))]
+    def lane(sx: float, ex: float, y: float, yaw: float) -> list[Pose]:
+        """Down from above the lane's start into the food, then along the top, ``depth`` under it all
+        the way (it falls away from a round food's middle)."""
+        down = interpolate_poses(end_at(sx, y, yaw, 0.03), end_at(sx, y, yaw, -depth), 0.005)
+        n = max(2, math.ceil(abs(ex - sx) / 0.005))
+        return down + [end_at(sx + (ex - sx) * k / n, y, yaw, -depth) for k in range(1, n + 1)]
+
+    def first_lane() -> tuple[tuple[float, ...], tuple[float, float, float]]:
+        """The way along (one end to the other, or back) whose whole first lane the arm can follow."""
+        failure: IKUnsolvable | None = None
+        for sx, ex, yaw in ways:
+            try:
+                q, _ = _above(skills, hand, [(end_at(sx, lanes[0], yaw, 0.03), None)], body, unit)
+                cartesian_path(w, hand, q, lane(sx, ex, lanes[0], yaw), unit=unit)
+            except IKUnsolvable as e:
+                failure = e
+                continue
+            return q, (sx, ex, yaw)
+        assert failure is not None
+        raise failure
+
     yield from _bare(skills, hand)
-    q, (sx, ex, yaw) = yield from skills.until_free(
-        hand, unit, lambda: _above(skills, hand, ((end_at(a, lanes[0], yaw, 0.03), (a, b, yaw))
-                                                  for a, b, yaw in ways), body, unit))
+    q, (sx, ex, yaw) = yield from skills.until_free(hand, unit, first_lane)
     yield from skills.goto(hand, q, unit)
     tool = skills.held(hand)
     if tool is not None:
         skills.check_held(hand, tool, unit)
     allow = {body, "table", *over} | _on_which(w, body) | set(skills.contents(body))
     with _passing_through(w, hand, {body, *over} | set(skills.contents(body))):
-        for lane in lanes:
-            down = interpolate_poses(w.ee_pose(hand), end_at(sx, lane, yaw, 0.03), 0.01)
-            down += interpolate_poses(down[-1], end_at(sx, lane, yaw, -depth), 0.005)
-            yield from skills.straight(hand, down, unit, allow=allow, speed=0.15)
-            # along the top, ``depth`` under it all the way (it falls away from a round food's middle)
-            n = max(2, math.ceil(abs(ex - sx) / 0.005))
-            along = [end_at(sx + (ex - sx) * k / n, lane, yaw, -depth) for k in range(n + 1)]
-            yield from skills.straight(hand, along, unit, allow=allow, speed=0.1, check=False)
-            _worked(w, hand, along[-1], body, unit)
+        for y in lanes:
+            yield from _over(skills, hand, end_at(sx, y, yaw, 0.03), allow, body, unit)
+            path = lane(sx, ex, y, yaw)
+            yield from skills.straight(hand, path, unit, allow=allow, speed=0.1, check=False)
+            _worked(w, hand, path[-1], body, unit)
             up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.04), 0.01)
             yield from skills.straight(hand, up, unit, allow=allow, check=False)
     yield Wait(0.05)  # contacts (the fingers' on the tool) are found again at the next steps
@@ -288,8 +320,8 @@ def press_down(skills: Skills, hand: str, name: str, unit: str, *, presses: int,
     allow = {body, "table"} | _on_which(w, body) | set(skills.contents(body))
     with _passing_through(w, hand, {body} | set(skills.contents(body))):
         for x in spots:
-            path = interpolate_poses(w.ee_pose(hand), end_at(x, yaw, 0.03), 0.01)
-            path += interpolate_poses(path[-1], end_at(x, yaw, -depth), 0.004)
+            yield from _over(skills, hand, end_at(x, yaw, 0.03), allow, body, unit)
+            path = interpolate_poses(w.ee_pose(hand), end_at(x, yaw, -depth), 0.004)
             yield from skills.straight(hand, path, unit, allow=allow, speed=0.15, check=False)
             _worked(w, hand, path[-1], body, unit)
             up = interpolate_poses(w.ee_pose(hand), end_at(x, yaw, 0.03), 0.01)
@@ -352,6 +384,7 @@ def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *
 def _set_down(skills: Skills, hand: str, body: str, target: str, unit: str) -> SkillGen:
     """Take the food stuck on the tool's end over the target and lower it to just above its spot."""
     w = skills.world
+    yield from skills.come_within_reach(hand, target, unit)  # a mobile robot drives there, the food on the end
     spots, onto = yield from skills.look_again_from_home(hand, unit, lambda: skills.spot_on(body, target, unit))
     ee = w.ee_pose(hand)
     food_in_ee = compose(invert(ee), w.pose(body))
