@@ -631,6 +631,7 @@ class Skills:
         yield from self.straight(hand, down, unit, allow=allow)
         self.check_held(hand, name, unit)
         yield from self._open_hand(hand, name, 0.5)
+        self.known[name] = spot.pose[0]  # where it was put: a mobile robot comes back to it there
         yield Wait(0.3)
         try:
             if retreat:

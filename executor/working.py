@@ -402,6 +402,7 @@ def _set_down(skills: Skills, hand: str, body: str, target: str, unit: str) -> S
     allow = {body, "table"} | ({onto} if onto else set()) | set(skills.contents(onto))
     down = interpolate_poses(w.ee_pose(hand), hand_for(spot.pose, a, 0.004), 0.01)
     yield from skills.straight(hand, down, unit, allow=allow, speed=0.15, check=False)
+    skills.known[body] = spot.pose[0]  # where it is let go: a mobile robot comes back to it there
 
 
 def _lies_on(world: World, body: str, target: str) -> bool:

@@ -208,3 +208,16 @@ def test_a_cut_potato_is_mashed_half_by_half() -> None:
     assert report.success, report.summary()
     assert "mashed" in _seen(report)["potato"]["state"] and "cut_half" in _seen(report)["potato"]["state"]
     assert len(pressed) == 2 and all(d < 0.0 for d in pressed.values())  # a fingertip in each half
+
+
+def test_a_mobile_robot_spreads_where_it_put_the_bread() -> None:
+    """On albert (one arm on a platform) the bread is put on the work space before the butter is
+    spread on it: the robot drives back to where it put the bread (not where it last saw it, in the
+    storage, 65 cm off), and the knife spreads the butter there."""
+    scene = _scene(BREAD, BUTTER, without=("potato",))
+    albert = load_robot("albert")
+    plan = plan_recipe("Spread the butter on the bread.", scene, albert)
+    report = Executor(scene, albert, seed=1, perturb=(0.03, 15.0), time_limit=1.0).execute(plan)
+    assert report.success, report.summary()
+    seen = _seen(report)
+    assert seen["butter"]["place"] == "bread" and "coated" in seen["bread"]["state"]
