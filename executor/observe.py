@@ -16,7 +16,7 @@ from executor.effects import in_container
 from executor.world import World
 from kb.model import ObjectNode, Plan
 
-__all__ = ["observe", "support_of", "compare_final", "Mismatch", "STATE_FAMILIES"]
+__all__ = ["observe", "support_of", "place_of_body", "compare_final", "Mismatch", "STATE_FAMILIES"]
 
 STATE_FAMILIES: tuple[frozenset[str], ...] = (
     frozenset({"whole", "cut_half", "sliced", "diced", "cut", "cracked"}),
@@ -92,7 +92,9 @@ def support_of(world: World, body_id: int) -> str | None:
     return max(below, key=lambda n: below[n])
 
 
-def _place_of_body(world: World, body_id: int) -> str:
+def place_of_body(world: World, body_id: int) -> str:
+    """Where one body is: the hand holding it, what it lies in or on (a piece's whole), else the place
+    of the table under it."""
     for hand, hold in world.holds.items():
         if world.bodies.get(hold.name) is not None and world.bodies[hold.name].id == body_id:
             return f"{hand}_hand"
@@ -115,7 +117,7 @@ def observe(world: World) -> dict[str, ObjectNode]:
         elif not ids:
             place = "gone"
         else:
-            places = [_place_of_body(world, i) for i in ids]
+            places = [place_of_body(world, i) for i in ids]
             counts = {pl: places.count(pl) for pl in places}
             place = max(counts, key=lambda pl: counts[pl])
             if obj.name in world.particles and counts[place] * 3 < 2 * len(ids):

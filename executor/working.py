@@ -15,24 +15,25 @@ a held tool's blade or head (:func:`working_end`), else the closed fingertips:
 What the working does to the food (its skin taken off, a spread smoothed, dough flattened, a potato
 crushed) is not simulated: the end passes through the top of the food without pushing it, as the
 knife goes down its cut.  The food takes the unit's state only when the end reached the last pose of
-its path and the food stayed where it lay, so the final-state check reads a state the geometry earned.
+each path and is then in the food (its distance to it measured), and the food stayed where it was
+seen: the final-state check reads a state the geometry earned.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Generator, Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
 import pybullet as p
 
-from executor.effects import give_states, in_container, peel
+from executor.effects import give_states, peel
 from executor.failures import EffectFailed, IKUnsolvable, UnsupportedMotion
 from executor.grasping import Fingers, SkillGen, Skills, Wait
 from executor.motion import CollisionChecker, cartesian_path, compose, interpolate_poses, invert, offset, solve_ik
-from executor.observe import support_of
+from executor.observe import place_of_body, support_of
 from executor.world import FINGERS, HOME, Pose, World
 from kb.model import FunctionalUnit, HandNode, ObjectNode
 from kb.props import PropSpec
@@ -49,6 +50,7 @@ FINGERTIPS = 0.012
 STAY = 0.02
 #: metres a tool's end sinks into a food it carries (a spoonful, the butter on a knife)
 CARRY_DEPTH = 0.004
+
 
 @dataclass(frozen=True)
 class Work:
@@ -149,13 +151,19 @@ def _passing_through(world: World, hand: str, names: Iterable[str]) -> Iterator[
     """The working end passes through the foods it works (their deformation is not simulated)."""
     tool = world.holds[hand].name if hand in world.holds else None
     names = [n for n in names if n in world.bodies or n in world.pieces]
-    for n in names:
-        world.pair_collisions(tool, n, False) if tool else world.finger_collisions(hand, n, False)
+
+    def contact(enable: bool) -> None:
+        for n in names:
+            if tool is not None:
+                world.pair_collisions(tool, n, enable)
+            else:
+                world.finger_collisions(hand, n, enable)
+
+    contact(False)
     try:
         yield
     finally:
-        for n in names:
-            world.pair_collisions(tool, n, True) if tool else world.finger_collisions(hand, n, True)
+        contact(True)
 
 
 def _bare(skills: Skills, hand: str) -> SkillGen:
@@ -205,6 +213,34 @@ def _above(skills: Skills, hand: str, candidates: Iterable[tuple[Pose, Any]], wh
     raise IKUnsolvable(f"the {hand} hand cannot bring its working end above {what}", unit=unit, obj=what)
 
 
+def _look_at(skills: Skills, hand: str, body: str, unit: str) -> Generator[Any, Any, tuple[Any, ...]]:
+    """Come within reach of ``body`` and perceive it: its pose as seen, where it truly lay then (to
+    tell later whether it was pushed), the area to work and its top (:func:`_surface`), its yaw."""
+    w = skills.world
+    yield from skills.come_within_reach(hand, body, unit)
+    pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
+    area, height = _surface(w, body, pose)
+    return pose, w.pose(body)[0], area, height, p.getEulerFromQuaternion(pose[1])[2]
+
+
+def _set_off(skills: Skills, hand: str, q: tuple[float, ...], unit: str) -> SkillGen:
+    """To the configuration above the first stroke, press or spoonful; a held tool must still be held."""
+    yield from skills.goto(hand, q, unit)
+    tool = skills.held(hand)
+    if tool is not None:
+        skills.check_held(hand, tool, unit)
+
+
+def _done(skills: Skills, hand: str, before: dict[str, tuple[float, ...]], unit: str, doing: str) -> SkillGen:
+    """After the working: the tool still in the hand, and every worked food where it lay."""
+    yield Wait(0.05)  # contacts (the fingers' on the tool) are found again at the next steps
+    tool = skills.held(hand)
+    if tool is not None:
+        skills.check_held(hand, tool, unit)
+    for n, at in before.items():
+        _stayed(skills.world, n, at, unit, doing)
+
+
 def _over(skills: Skills, hand: str, pose: Pose, allow: set[str], what: str, unit: str) -> SkillGen:
     """To ``pose``, above the next lane or spot: in a straight line, else (where the arm cannot go
     straight there: a mobile arm near the edge of its reach) by RRT-Connect to its IK solution."""
@@ -219,21 +255,17 @@ def _over(skills: Skills, hand: str, pose: Pose, allow: set[str], what: str, uni
         yield from skills.goto(hand, q, unit, allow=allow)
 
 
-def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, depth: float,
+def run_along(skills: Skills, hand: str, body: str, unit: str, *, strokes: int, depth: float,
               doing: str = "worked", over: Iterable[str] = ()) -> SkillGen:
-    """Run the working end through the top of the body ``name``, ``depth`` below it, from end to end of its
+    """Run the working end through the top of ``body``, ``depth`` below it, from end to end of its
     long axis (the middle 60 %), ``strokes`` times side by side; either way along, whichever the arm
-    holds (seed 000, 4.2, as the peeler runs along a potato).  ``over``: what lies on it and is
-    worked too (the butter the knife spreads over the bread): the end passes through it, and it too
-    must stay where it lay."""
+    holds (seed 000, 4.2, as the peeler runs along a potato).  ``over``: bodies that lie on it and are
+    worked too (the butter the knife spreads over the bread): the end passes through them, and they
+    too must stay where they lay."""
     w = skills.world
-    body = name
-    yield from skills.come_within_reach(hand, body, unit)
-    pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
     over = list(over)
-    before = {n: w.pose(n)[0] for n in (body, *over)}  # where they lay when seen
-    (x0, x1, y0, y1), height = _surface(w, body, pose)
-    fyaw = p.getEulerFromQuaternion(pose[1])[2]
+    before = {n: w.pose(n)[0] for n in over}  # where they lay when the body was seen
+    pose, before[body], (x0, x1, y0, y1), height, fyaw = yield from _look_at(skills, hand, body, unit)
     c, s = math.cos(fyaw), math.sin(fyaw)
 
     def end_at(x: float, y: float, yaw: float, dz: float) -> Pose:
@@ -247,6 +279,7 @@ def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, 
     # from it (a mobile arm near the edge of its reach can follow the stroke only so)
     turns = [math.radians(d) for d in (0, 30, -30, 60, -60, 90, -90)]
     ways = [(a, b, fyaw + back + turn) for turn in turns for a, b, back in ((start, end, 0.0), (end, start, math.pi))]
+
     def lane(sx: float, ex: float, y: float, yaw: float) -> list[Pose]:
         """Down from above the lane's start into the food, then along the top, ``depth`` under it all
         the way (it falls away from a round food's middle)."""
@@ -270,10 +303,7 @@ def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, 
 
     yield from _bare(skills, hand)
     q, (sx, ex, yaw) = yield from skills.until_free(hand, unit, first_lane)
-    yield from skills.goto(hand, q, unit)
-    tool = skills.held(hand)
-    if tool is not None:
-        skills.check_held(hand, tool, unit)
+    yield from _set_off(skills, hand, q, unit)
     allow = {body, "table", *over} | _on_which(w, body) | set(skills.contents(body))
     with _passing_through(w, hand, {body, *over} | set(skills.contents(body))):
         for y in lanes:
@@ -283,24 +313,15 @@ def run_along(skills: Skills, hand: str, name: str, unit: str, *, strokes: int, 
             _worked(w, hand, path[-1], body, unit)
             up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.04), 0.01)
             yield from skills.straight(hand, up, unit, allow=allow, check=False)
-    yield Wait(0.05)  # contacts (the fingers' on the tool) are found again at the next steps
-    if tool is not None:
-        skills.check_held(hand, tool, unit)
-    for n, at in before.items():
-        _stayed(w, n, at, unit, doing)
+    yield from _done(skills, hand, before, unit, doing)
 
 
-def press_down(skills: Skills, hand: str, name: str, unit: str, *, presses: int, depth: float,
+def press_down(skills: Skills, hand: str, body: str, unit: str, *, presses: int, depth: float,
                doing: str = "worked") -> SkillGen:
-    """Bring the working end down into the top of the body ``name``, ``depth`` below it, at ``presses`` spots
+    """Bring the working end down into the top of ``body``, ``depth`` below it, at ``presses`` spots
     along its long axis, and up again between them (a masher's or the fingertips' presses)."""
     w = skills.world
-    body = name
-    yield from skills.come_within_reach(hand, body, unit)
-    pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
-    before = w.pose(body)[0]  # where it lay when seen
-    (x0, x1, y0, y1), height = _surface(w, body, pose)
-    fyaw = p.getEulerFromQuaternion(pose[1])[2]
+    pose, lay, (x0, x1, y0, y1), height, fyaw = yield from _look_at(skills, hand, body, unit)
     c, s = math.cos(fyaw), math.sin(fyaw)
     ym = (y0 + y1) / 2
     spots = [x0 + (x1 - x0) * (0.5 if presses == 1 else 0.25 + 0.5 * k / (presses - 1)) for k in range(presses)]
@@ -313,10 +334,7 @@ def press_down(skills: Skills, hand: str, name: str, unit: str, *, presses: int,
     yield from _bare(skills, hand)
     q, yaw = yield from skills.until_free(
         hand, unit, lambda: _above(skills, hand, ((end_at(spots[0], yaw, 0.03), yaw) for yaw in yaws), body, unit))
-    yield from skills.goto(hand, q, unit)
-    tool = skills.held(hand)
-    if tool is not None:
-        skills.check_held(hand, tool, unit)
+    yield from _set_off(skills, hand, q, unit)
     allow = {body, "table"} | _on_which(w, body) | set(skills.contents(body))
     with _passing_through(w, hand, {body} | set(skills.contents(body))):
         for x in spots:
@@ -326,28 +344,19 @@ def press_down(skills: Skills, hand: str, name: str, unit: str, *, presses: int,
             _worked(w, hand, path[-1], body, unit)
             up = interpolate_poses(w.ee_pose(hand), end_at(x, yaw, 0.03), 0.01)
             yield from skills.straight(hand, up, unit, allow=allow, check=False)
-    yield Wait(0.05)
-    if tool is not None:
-        skills.check_held(hand, tool, unit)
-    _stayed(w, body, before, unit, doing)
+    yield from _done(skills, hand, {body: lay}, unit, doing)
 
 
-def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *,
+def carry_on_end(skills: Skills, hand: str, body: str, target: str, unit: str, *,
                  depth: float = CARRY_DEPTH) -> SkillGen:
-    """The held tool's end sinks ``depth`` into the top of ``food``, which then sticks to it (a
-    spoonful, the butter on a knife), and sets it down on ``target`` (an object's support, or a free
-    spot of a place), turned as the arm can; the food must then lie on or in the target."""
+    """The held tool's end sinks ``depth`` into the top of the food ``body``, which then sticks to it
+    (a spoonful, the butter on a knife), and sets it down on ``target`` (an object's support, or a
+    free spot of a place), turned as the arm can; the food must then lie on or in the target."""
     w = skills.world
     tool = skills.held(hand)
     if tool is None:
-        raise EffectFailed(f"the {hand} hand holds no tool to carry {food} on", unit=unit, obj=food)
-    if food in w.particles:
-        raise UnsupportedMotion(f"{unit}: a liquid ({food}) is not carried on a tool in the simulation", unit=unit)
-    body = food
-    yield from skills.come_within_reach(hand, body, unit)
-    pose = yield from skills.look_again_from_home(hand, unit, lambda: skills.perceive(body, unit))
-    (x0, x1, y0, y1), height = _surface(w, body, pose)
-    fyaw = p.getEulerFromQuaternion(pose[1])[2]
+        raise EffectFailed(f"the {hand} hand holds no tool to carry {body} on", unit=unit, obj=body)
+    pose, _, (x0, x1, y0, y1), height, fyaw = yield from _look_at(skills, hand, body, unit)
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
     mid = compose(pose, ((cx, cy, 0.0), (0.0, 0.0, 0.0, 1.0)))[0]
     top = height(cx, cy)
@@ -358,10 +367,8 @@ def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *
     yaws = [fyaw + k * math.pi / 2 for k in range(4)]
     q, yaw = yield from skills.until_free(
         hand, unit, lambda: _above(skills, hand, ((end_at(yaw, 0.04), yaw) for yaw in yaws), body, unit))
-    yield from skills.goto(hand, q, unit)
-    skills.check_held(hand, tool, unit)
-    under = _on_which(w, body)
-    allow = {body, "table"} | under
+    yield from _set_off(skills, hand, q, unit)
+    allow = {body, "table"} | _on_which(w, body)
     with _passing_through(w, hand, [body]):
         down = interpolate_poses(w.ee_pose(hand), end_at(yaw, -depth), 0.005)
         yield from skills.straight(hand, down, unit, allow=allow, speed=0.15, check=False)
@@ -377,8 +384,8 @@ def carry_on_end(skills: Skills, hand: str, food: str, target: str, unit: str, *
         up = interpolate_poses(w.ee_pose(hand), offset(w.ee_pose(hand), dz=0.06), 0.01)
         yield from skills.straight(hand, up, unit, allow={body, target, "table"}, check=False)
     yield Wait(0.2)  # and comes to rest there
-    if not _lies_on(w, body, target):
-        raise EffectFailed(f"{food} did not land on {target}", unit=unit, obj=food)
+    if place_of_body(w, w.bodies[body].id) != target:
+        raise EffectFailed(f"{body} did not land on {target}", unit=unit, obj=body)
 
 
 def _set_down(skills: Skills, hand: str, body: str, target: str, unit: str) -> SkillGen:
@@ -403,19 +410,6 @@ def _set_down(skills: Skills, hand: str, body: str, target: str, unit: str) -> S
     down = interpolate_poses(w.ee_pose(hand), hand_for(spot.pose, a, 0.004), 0.01)
     yield from skills.straight(hand, down, unit, allow=allow, speed=0.15, check=False)
     skills.known[body] = spot.pose[0]  # where it is let go: a mobile robot comes back to it there
-
-
-def _lies_on(world: World, body: str, target: str) -> bool:
-    """Whether the food set down lies on or in the target object, or in the target place."""
-    if target in world.bodies:
-        b = world.bodies[target]
-        return (b.spec.inner_radius is not None and in_container(world, world.bodies[body].id, target)) or \
-            support_of(world, world.bodies[body].id) == target
-    if target in world.scene.places:
-        (cx, cy), (sw, sd) = world.scene.places[target].center, world.scene.places[target].size
-        x, y, _ = world.pose(body)[0]
-        return abs(x - cx) <= sw / 2 + 0.05 and abs(y - cy) <= sd / 2 + 0.05
-    return False
 
 
 def peel_with(skills: Skills, hand: str, food: str, unit: str, *, strokes: int = 2) -> SkillGen:

@@ -707,18 +707,17 @@ class World:
 
     def stick(self, name: str, to: str) -> None:
         """Keep a food on a tool's end (a spoonful, the butter on a knife) with a fixed constraint at
-        their current relative pose; the two do not collide while it holds (the end is in the food)."""
+        their current relative pose.  The end is in the food: the caller keeps the pair from colliding
+        (``pair_collisions``) while it holds and until the end has left the food."""
         inv = p.invertTransform(*self.pose(to))
         rel = p.multiplyTransforms(*inv, *self.pose(name))
         cid = p.createConstraint(self.bodies[to].id, -1, self.bodies[name].id, -1, p.JOINT_FIXED, (0, 0, 0), rel[0],
                                  (0, 0, 0), rel[1], (0, 0, 0, 1), physicsClientId=self.sim)
         p.changeConstraint(cid, maxForce=50, physicsClientId=self.sim)
-        self.pair_collisions(name, to, False)
         self.stuck[name] = (to, cid)
 
     def unstick(self, name: str) -> None:
-        """Let go of a food stuck on a tool (:meth:`stick`): it falls from the end.  The two still pass
-        through each other until ``pair_collisions`` turns their contact back on (the end is in the food)."""
+        """Let go of a food stuck on a tool (:meth:`stick`): it falls from the end."""
         to, cid = self.stuck.pop(name, (None, -1))
         if to is not None:
             p.removeConstraint(cid, physicsClientId=self.sim)
